@@ -1,0 +1,15 @@
+configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
+
+add_library(trussmorph_cli
+  cli.cpp
+  options.cpp
+  cmd_plan.cpp
+  cmd_generate.cpp
+  cmd_demo.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
+)
+target_include_directories(trussmorph_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(trussmorph_cli PUBLIC trussmorph_planning Boost::program_options spdlog::spdlog)
+
+add_executable(trussmorph main.cpp)
+target_link_libraries(trussmorph PRIVATE trussmorph_cli)

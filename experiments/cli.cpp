@@ -1,0 +1,74 @@
+#include "experiments/cli.hpp"
+
+#include <array>
+#include <exception>
+#include <string_view>
+
+#include <boost/program_options/errors.hpp>
+
+#include "experiments/commands.hpp"
+#include "experiments/version.hpp"
+#include "planning/errors.hpp"
+
+namespace trussmorph::experiments {
+
+namespace {
+
+struct Command {
+  std::string_view name;
+  std::string_view summary;
+  int (*run)(const Args&, std::ostream&);
+};
+
+constexpr std::array kCommands{
+    Command{"plan", "plan the reconfiguration of SOURCE into TARGET, write the plan file", runPlanCommand},
+    Command{"check", "replay a plan file and report the first violated invariant", runCheckCommand},
+    Command{"generate", "write a generated structure file (box, tower, random polycube)", runGenerateCommand},
+    Command{"demo", "the README main job: all built-in pairs beside the paper's Table I", runDemoCommand},
+};
+
+void printUsage(std::ostream& out) {
+  out << "usage: trussmorph COMMAND [OPTIONS]   (trussmorph COMMAND --help for its options)\n\ncommands:\n";
+  for (const Command& c : kCommands) {
+    out << "  " << c.name << std::string(12 - c.name.size(), ' ') << c.summary << "\n";
+  }
+}
+
+}  // namespace
+
+int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  if (args.empty()) {
+    printUsage(err);
+    return 64;
+  }
+  const std::string& name = args.front();
+  if (name == "--help" || name == "-h" || name == "help") {
+    printUsage(out);
+    return 0;
+  }
+  if (name == "--version") {
+    out << "trussmorph " << versionString() << "\n";
+    return 0;
+  }
+  for (const Command& c : kCommands) {
+    if (c.name != name) continue;
+    const Args rest(args.begin() + 1, args.end());
+    try {
+      return c.run(rest, out);
+    } catch (const Error& e) {
+      err << "trussmorph " << name << ": " << e.what() << "\n";
+      return e.exitCode();
+    } catch (const boost::program_options::error& e) {
+      err << "trussmorph " << name << ": " << e.what() << " (see trussmorph " << name << " --help)\n";
+      return 64;
+    } catch (const std::exception& e) {
+      err << "trussmorph " << name << ": internal error: " << e.what() << "\n";
+      return 70;
+    }
+  }
+  err << "trussmorph: unknown command '" << name << "'\n";
+  printUsage(err);
+  return 64;
+}
+
+}  // namespace trussmorph::experiments

@@ -1,0 +1,41 @@
+#include "experiments/options.hpp"
+
+#include <spdlog/cfg/env.h>
+#include <spdlog/spdlog.h>
+
+#include "planning/errors.hpp"
+
+namespace trussmorph::experiments {
+
+std::optional<po::variables_map> parseCommandLine(const Args& args, po::options_description options,
+                                                  const po::positional_options_description& positional,
+                                                  const std::string& synopsis, std::ostream& out) {
+  options.add_options()("help,h", "show this help")(
+      "log-level", po::value<std::string>(),
+      "stderr log level: trace, debug, info, warn, error, critical, off (default: warn, or SPDLOG_LEVEL)");
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
+  po::notify(vm);
+  if (vm.count("help")) {
+    out << "usage: trussmorph " << synopsis << "\n\n" << options << "\n";
+    return std::nullopt;
+  }
+  spdlog::set_level(spdlog::level::warn);
+  spdlog::cfg::load_env_levels();
+  if (vm.count("log-level")) {
+    const std::string level = vm["log-level"].as<std::string>();
+    const auto parsed = spdlog::level::from_str(level);
+    if (parsed == spdlog::level::off && level != "off") {
+      throw UsageError("--log-level: unknown level '" + level + "'");
+    }
+    spdlog::set_level(parsed);
+  }
+  return vm;
+}
+
+std::string requiredArg(const po::variables_map& vm, const std::string& name, const std::string& synopsis) {
+  if (!vm.count(name)) throw UsageError("missing " + name + " (usage: trussmorph " + synopsis + ")");
+  return vm[name].as<std::string>();
+}
+
+}  // namespace trussmorph::experiments

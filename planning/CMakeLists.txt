@@ -1,0 +1,10 @@
+add_library(trussmorph_planning
+  lattice.cpp
+  structure.cpp
+  placement.cpp
+  plan.cpp
+  log.cpp
+)
+target_include_directories(trussmorph_planning PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(trussmorph_planning
+  PUBLIC Eigen3::Eigen Boost::graph nlohmann_json::nlohmann_json spdlog::spdlog)

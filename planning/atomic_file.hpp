@@ -1,0 +1,11 @@
+// Whole-file output that is either complete or absent: written to a temporary name, then renamed.
+//   writeFileAtomically("plan.json", text);   // throws OutputError when it cannot
+#pragma once
+
+#include <string>
+
+namespace trussmorph::planning {
+
+void writeFileAtomically(const std::string& path, const std::string& content);
+
+}  // namespace trussmorph::planning

@@ -1,0 +1,30 @@
+// The planner: optimal matching (Algorithm 1) plus a connectivity-preserving move order (Algorithm 2).
+//   PlanOutcome out = plan(loadStructure("G1"), loadStructure("G2"), PlanOptions{});
+//   if (out.status == PlanStatus::ok) writePlan(out.plan, "plan.json");
+#pragma once
+
+#include <string>
+
+#include "planning/matcher.hpp"
+#include "planning/plan.hpp"
+#include "planning/structure.hpp"
+
+namespace trussmorph::planning {
+
+struct PlanOptions {
+  MatcherKind matcher = MatcherKind::pruned;
+};
+
+enum class PlanStatus { ok, infeasible };
+
+struct PlanOutcome {
+  PlanStatus status = PlanStatus::ok;
+  std::string reason;  // why no valid plan exists, naming the first blocking element; empty when ok
+  Plan plan;           // complete when ok; on infeasible holds the source, target and placement only
+  MatchStats stats;
+};
+
+// Both structures must be valid (see validate()); throws DataError otherwise.
+PlanOutcome plan(const Structure& source, const Structure& target, const PlanOptions& options = {});
+
+}  // namespace trussmorph::planning

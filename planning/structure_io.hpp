@@ -1,0 +1,28 @@
+// Structure files (JSON) and built-in names, read and written.
+//   Structure s = loadStructure("G3");            // built-in, or a path to a .json file
+//   writeStructure(s, "tower.json");              // atomically: complete file or none
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "planning/structure.hpp"
+
+namespace trussmorph::planning {
+
+// Parses {"name": ..., "cubes": [[x,y,z]...], "bars": [[[x,y,z],[x,y,z]]...]} and validates it.
+// Throws DataError naming `origin`, the item and the reason.
+Structure structureFromJson(const nlohmann::json& doc, const std::string& origin);
+nlohmann::json toJson(const Structure& structure);
+
+// A built-in name (G1..G6) or a file path. Throws MissingInputError / DataError.
+Structure loadStructure(const std::string& nameOrPath);
+void writeStructure(const Structure& structure, const std::string& path);
+
+// Parses JSON text, turning syntax errors into DataError with line and column.
+nlohmann::json parseJsonText(const std::string& text, const std::string& origin);
+// Reads a whole file; throws MissingInputError when it cannot be opened.
+std::string readTextFile(const std::string& path);
+
+}  // namespace trussmorph::planning

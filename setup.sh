@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# trussmorph set-up: installs what is missing (Debian packages), builds, and runs.
+#   ./setup.sh main   — Release build, then the main job (Table I comparison and more)
+#   ./setup.sh test   — Release and sanitizer builds, then the whole test suite on both
+set -euo pipefail
+cd "$(dirname "$0")"
+
+PACKAGES=(build-essential cmake git pkg-config
+          libeigen3-dev libboost-graph-dev libboost-program-options-dev
+          libspdlog-dev nlohmann-json3-dev catch2 libbenchmark-dev
+          python3 python3-matplotlib python3-pandas)
+
+as_root() {
+  if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
+}
+
+install_missing() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$p")
+    fi
+  done
+  if [ "${#missing[@]}" -gt 0 ]; then
+    echo "setup: installing ${missing[*]}" >&2
+    as_root env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+    as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+  fi
+}
+
+build() {
+  cmake --preset "$1" >&2
+  cmake --build --preset "$1" >&2
+}
+
+case "${1:-}" in
+  main)
+    install_missing
+    build release
+    ./build/release/experiments/trussmorph demo
+    ;;
+  test)
+    install_missing
+    build release
+    ctest --preset release
+    build sanitize
+    ctest --preset sanitize
+    ;;
+  *)
+    echo "usage: $0 main|test" >&2
+    exit 64
+    ;;
+esac

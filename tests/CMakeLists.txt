@@ -1,0 +1,18 @@
+# trussmorph_add_test(NAME SOURCES... LIBS ...): one Catch2 executable, cases discovered by CTest.
+function(trussmorph_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} Catch2::Catch2WithMain)
+  target_compile_definitions(${name} PRIVATE
+    TRUSSMORPH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/../data"
+    TRUSSMORPH_CLI="$<TARGET_FILE:trussmorph>"
+    TRUSSMORPH_REFERENCE="${PROJECT_SOURCE_DIR}/../shared/reference")
+  add_dependencies(${name} trussmorph)
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 900)
+endfunction()
+
+foreach(module engine planning agents experiments)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
