@@ -4,6 +4,18 @@ add_library(trussmorph_planning
   placement.cpp
   plan.cpp
   log.cpp
+  builtin.cpp
+  json_lattice.cpp
+  structure_io.cpp
+  atomic_file.cpp
+  generate.cpp
+  truss_graph.cpp
+  assignment.cpp
+  matcher.cpp
+  move_order.cpp
+  planner.cpp
+  check_plan.cpp
+  plan_io.cpp
 )
 target_include_directories(trussmorph_planning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(trussmorph_planning

@@ -1,0 +1,19 @@
+// Generated structures for tests, benchmarks and sweeps: boxes, towers, random grounded polycubes.
+//   Structure b = generateBox(3, 2, 2);                  // 3x2x2 cubes
+//   Structure r = generateRandomPolycube(40, 7);          // 40 cubes, seed 7: same seed, same bars
+#pragma once
+
+#include <cstdint>
+
+#include "planning/structure.hpp"
+
+namespace trussmorph::planning {
+
+Structure generateBox(int width, int depth, int height);
+Structure generateTower(int height);
+// A face-connected set of `cubes` unit cubes with at least one on the ground, grown at random
+// from a seed with a generator of our own (std::mt19937_64 only), so files do not depend on the
+// standard library's distributions.
+Structure generateRandomPolycube(int cubes, std::uint64_t seed);
+
+}  // namespace trussmorph::planning

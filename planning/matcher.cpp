@@ -1,0 +1,252 @@
+#include "planning/matcher.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdlib>
+#include <limits>
+#include <tuple>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "planning/assignment.hpp"
+#include "planning/log.hpp"
+#include "planning/truss_graph.hpp"
+
+namespace trussmorph::planning {
+
+namespace {
+
+constexpr std::array<BarType, 3> kTypes{BarType::side, BarType::diagonal, BarType::body};
+constexpr std::array<int, 4> kRotations{0, 90, 180, 270};
+
+std::size_t typeIndex(BarType t) { return static_cast<std::size_t>(t) - 1; }
+
+// One candidate placement with its split into kept, S (source-only) and T (target-only) per type.
+struct Candidate {
+  Placement placement;
+  std::vector<Bar> placedBars;
+  std::vector<std::size_t> kept;                  // source elements
+  std::array<std::vector<std::size_t>, 3> moving;  // source elements of S per type
+  std::array<std::vector<std::size_t>, 3> open;    // placed-bar indices of T per type
+  std::size_t pairs = 0;                          // sum over types of min(|S|, |T|)
+  long lowerBound = 0;
+};
+
+// Ordering of placements: cost, then fewer moving elements, then rotation, dx, dy.
+using Key = std::tuple<long, std::size_t, int, int, int>;
+Key keyOf(long cost, const Candidate& c) {
+  return {cost, c.pairs, c.placement.rotationDeg, c.placement.dx, c.placement.dy};
+}
+
+Candidate split(const Structure& source, const std::unordered_map<Bar, std::size_t, BarHash>& sourceIndex,
+                const Placement& placement, std::vector<Bar> placedBars) {
+  Candidate c{placement, std::move(placedBars), {}, {}, {}, 0, 0};
+  std::vector<char> isKept(source.bars.size(), 0);
+  for (std::size_t j = 0; j < c.placedBars.size(); ++j) {
+    const auto it = sourceIndex.find(c.placedBars[j]);
+    if (it != sourceIndex.end()) {
+      isKept[it->second] = 1;
+      c.kept.push_back(it->second);
+    } else {
+      c.open[typeIndex(typeOf(c.placedBars[j]))].push_back(j);
+    }
+  }
+  std::sort(c.kept.begin(), c.kept.end());
+  for (std::size_t i = 0; i < source.bars.size(); ++i) {
+    if (!isKept[i]) c.moving[typeIndex(typeOf(source.bars[i]))].push_back(i);
+  }
+  for (std::size_t t = 0; t < kTypes.size(); ++t) c.pairs += std::min(c.moving[t].size(), c.open[t].size());
+  return c;
+}
+
+// Chebyshev distance between bars: a lower bound on the hop count, since a bar changes every
+// coordinate by at most one.
+int chebyshev(const Bar& p, const Bar& q) {
+  int best = std::numeric_limits<int>::max();
+  for (const Node& u : {p.a, p.b}) {
+    for (const Node& v : {q.a, q.b}) {
+      best = std::min(best, std::max({std::abs(u.x - v.x), std::abs(u.y - v.y), std::abs(u.z - v.z)}));
+    }
+  }
+  return best;
+}
+
+// Every element of the smaller side is assigned to a distinct partner at hop cost >= its Chebyshev
+// distance to the nearest bar of the other side, so the sum of those minima bounds the optimum.
+long lowerBound(const Structure& source, const Candidate& c) {
+  long bound = 0;
+  for (std::size_t t = 0; t < kTypes.size(); ++t) {
+    const auto& s = c.moving[t];
+    const auto& o = c.open[t];
+    if (s.empty() || o.empty()) continue;
+    const bool fromSource = s.size() <= o.size();
+    const std::size_t smaller = fromSource ? s.size() : o.size();
+    const std::size_t larger = fromSource ? o.size() : s.size();
+    for (std::size_t i = 0; i < smaller; ++i) {
+      const Bar& a = fromSource ? source.bars[s[i]] : c.placedBars[o[i]];
+      int nearest = std::numeric_limits<int>::max();
+      for (std::size_t j = 0; j < larger && nearest > 0; ++j) {
+        const Bar& b = fromSource ? c.placedBars[o[j]] : source.bars[s[j]];
+        nearest = std::min(nearest, chebyshev(a, b));
+      }
+      bound += nearest;
+    }
+  }
+  return bound;
+}
+
+struct Evaluation {
+  bool feasible = false;
+  long cost = 0;
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;  // (source element, placed bar index)
+};
+
+// Exact per-type assignment over hop distances in the union graph (source ∪ placed target).
+Evaluation evaluate(const Structure& source, const Candidate& c) {
+  std::vector<Bar> unionBars = source.bars;
+  for (const auto& open : c.open) {
+    for (std::size_t j : open) unionBars.push_back(c.placedBars[j]);
+  }
+  const TrussGraph graph(unionBars);
+  auto endpoints = [&](const Bar& b) {
+    return std::array<std::size_t, 2>{*graph.nodeId(b.a), *graph.nodeId(b.b)};
+  };
+  Evaluation result{true, 0, {}};
+  for (std::size_t t = 0; t < kTypes.size(); ++t) {
+    const auto& s = c.moving[t];
+    const auto& o = c.open[t];
+    if (s.empty() || o.empty()) continue;
+    std::vector<long> costs(s.size() * o.size());
+    const bool fromSource = s.size() <= o.size();
+    const std::size_t smaller = fromSource ? s.size() : o.size();
+    const std::size_t larger = fromSource ? o.size() : s.size();
+    for (std::size_t i = 0; i < smaller; ++i) {
+      const Bar& a = fromSource ? source.bars[s[i]] : c.placedBars[o[i]];
+      const auto from = endpoints(a);
+      const std::vector<int> dist = graph.distances(from);
+      for (std::size_t j = 0; j < larger; ++j) {
+        const auto to = endpoints(fromSource ? c.placedBars[o[j]] : source.bars[s[j]]);
+        const int d0 = dist[to[0]];
+        const int d1 = dist[to[1]];
+        if (d0 == TrussGraph::unreachable && d1 == TrussGraph::unreachable) return Evaluation{};
+        const int d = d0 == TrussGraph::unreachable ? d1 : (d1 == TrussGraph::unreachable ? d0 : std::min(d0, d1));
+        const std::size_t row = fromSource ? i : j;
+        const std::size_t col = fromSource ? j : i;
+        costs[row * o.size() + col] = d;
+      }
+    }
+    const Assignment a = solveAssignment(costs, s.size(), o.size());
+    result.cost += a.cost;
+    for (const auto& [row, col] : a.pairs) result.pairs.emplace_back(s[row], o[col]);
+  }
+  std::sort(result.pairs.begin(), result.pairs.end());
+  return result;
+}
+
+std::vector<Candidate> candidates(const Structure& source, const Structure& target) {
+  std::unordered_map<Bar, std::size_t, BarHash> sourceIndex;
+  sourceIndex.reserve(source.bars.size() * 2);
+  int minX = std::numeric_limits<int>::max();
+  int minY = minX;
+  int maxX = std::numeric_limits<int>::min();
+  int maxY = maxX;
+  for (std::size_t i = 0; i < source.bars.size(); ++i) {
+    sourceIndex.emplace(source.bars[i], i);
+    for (const Node& n : {source.bars[i].a, source.bars[i].b}) {
+      minX = std::min(minX, n.x);
+      maxX = std::max(maxX, n.x);
+      minY = std::min(minY, n.y);
+      maxY = std::max(maxY, n.y);
+    }
+  }
+  std::vector<Candidate> result;
+  for (int rotation : kRotations) {
+    const Structure cornered = place(target, Placement{rotation, 0, 0});
+    int width = 0;
+    int depth = 0;
+    for (const Bar& b : cornered.bars) width = std::max({width, b.a.x, b.b.x}), depth = std::max({depth, b.a.y, b.b.y});
+    for (int dx = minX - width; dx <= maxX; ++dx) {
+      for (int dy = minY - depth; dy <= maxY; ++dy) {
+        std::vector<Bar> placed;
+        placed.reserve(cornered.bars.size());
+        for (const Bar& b : cornered.bars) {
+          placed.push_back(Bar{Node{b.a.x + dx, b.a.y + dy, b.a.z}, Node{b.b.x + dx, b.b.y + dy, b.b.z}});
+        }
+        result.push_back(split(source, sourceIndex, Placement{rotation, dx, dy}, std::move(placed)));
+      }
+    }
+  }
+  return result;
+}
+
+Matching toMatching(const Structure& source, const Structure& target, Candidate c, Evaluation e, MatchStats stats) {
+  Matching m;
+  m.placement = c.placement;
+  m.placed = Structure{target.name, std::move(c.placedBars)};
+  m.kept = std::move(c.kept);
+  m.pairs = std::move(e.pairs);
+  m.cost = e.cost;
+  m.stats = stats;
+  std::vector<char> assignedSource(source.bars.size(), 0);
+  std::vector<char> assignedTarget(m.placed.bars.size(), 0);
+  for (const auto& [s, t] : m.pairs) assignedSource[s] = assignedTarget[t] = 1;
+  for (std::size_t t = 0; t < kTypes.size(); ++t) {
+    for (std::size_t s : c.moving[t]) {
+      if (!assignedSource[s]) m.leftovers.push_back(s);
+    }
+    for (std::size_t o : c.open[t]) {
+      if (!assignedTarget[o]) m.unbuilt.push_back(o);
+    }
+  }
+  std::sort(m.leftovers.begin(), m.leftovers.end());
+  std::sort(m.unbuilt.begin(), m.unbuilt.end());
+  return m;
+}
+
+}  // namespace
+
+std::optional<MatcherKind> matcherFromString(std::string_view name) {
+  if (name == "baseline") return MatcherKind::baseline;
+  if (name == "pruned") return MatcherKind::pruned;
+  return std::nullopt;
+}
+
+std::string_view toString(MatcherKind kind) { return kind == MatcherKind::baseline ? "baseline" : "pruned"; }
+
+std::optional<Matching> match(const Structure& source, const Structure& target, MatcherKind kind) {
+  std::vector<Candidate> all = candidates(source, target);
+  MatchStats stats;
+  stats.placements = all.size();
+  if (kind == MatcherKind::pruned) {
+    for (Candidate& c : all) c.lowerBound = lowerBound(source, c);
+    std::sort(all.begin(), all.end(),
+              [](const Candidate& a, const Candidate& b) { return keyOf(a.lowerBound, a) < keyOf(b.lowerBound, b); });
+  }
+  std::optional<std::size_t> best;
+  Evaluation bestEvaluation;
+  Key bestKey{};
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (kind == MatcherKind::pruned && best && keyOf(all[i].lowerBound, all[i]) > bestKey) {
+      stats.pruned = all.size() - i;
+      break;
+    }
+    Evaluation e = evaluate(source, all[i]);
+    ++stats.evaluated;
+    if (!e.feasible) {
+      ++stats.infeasible;
+      continue;
+    }
+    const Key key = keyOf(e.cost, all[i]);
+    if (!best || key < bestKey) {
+      best = i;
+      bestKey = key;
+      bestEvaluation = std::move(e);
+    }
+  }
+  planningLog().debug("matcher {}: {} placements, {} evaluated, {} pruned, {} infeasible", toString(kind),
+                      stats.placements, stats.evaluated, stats.pruned, stats.infeasible);
+  if (!best) return std::nullopt;
+  return toMatching(source, target, std::move(all[*best]), std::move(bestEvaluation), stats);
+}
+
+}  // namespace trussmorph::planning

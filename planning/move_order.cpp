@@ -1,0 +1,443 @@
+#include "planning/move_order.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <optional>
+#include <tuple>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "planning/log.hpp"
+#include "planning/truss_graph.hpp"
+
+namespace trussmorph::planning {
+
+namespace {
+
+constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+
+// The state of the reconfiguration while moves are chosen. Bars are the union of the source bars
+// (ids 0..m-1, element i starts at bar i) and the open target bars (ids m..).
+class Orderer {
+ public:
+  Orderer(const Structure& source, const Matching& matching)
+      : source_(source), graph_(unionBars(source, matching)) {
+    const std::size_t bars = graph_.barCount();
+    const std::size_t m = source.bars.size();
+    present_.assign(bars, 0);
+    occupant_.assign(bars, kNone);
+    owner_.assign(bars, kNone);
+    isTarget_.assign(bars, 0);
+    degree_.assign(graph_.nodeCount(), 0);
+    permanent_.assign(graph_.nodeCount(), 0);
+    storedAt_.assign(graph_.nodeCount(), {});
+    location_.assign(m, Place{});
+    target_.assign(m, kNone);
+    for (std::size_t i = 0; i < m; ++i) {
+      location_[i] = Place{i, false};
+      occupant_[i] = i;
+      setPresent(i, true);
+    }
+    std::unordered_map<Bar, std::size_t, BarHash> placedIndex;
+    for (std::size_t j = 0; j < matching.placed.bars.size(); ++j) placedIndex.emplace(matching.placed.bars[j], j);
+    std::vector<std::size_t> placedToUnion(matching.placed.bars.size(), kNone);
+    for (std::size_t bar = 0; bar < bars; ++bar) {
+      const auto it = placedIndex.find(graph_.bar(bar));
+      if (it == placedIndex.end()) continue;
+      isTarget_[bar] = 1;
+      placedToUnion[it->second] = bar;
+      if (bar < m) markPermanent(bar);
+    }
+    for (const auto& [element, placed] : matching.pairs) {
+      target_[element] = placedToUnion[placed];
+      owner_[placedToUnion[placed]] = element;
+    }
+  }
+
+  OrderOutcome run() {
+    OrderOutcome out;
+    const std::size_t limit = 4 * source_.bars.size() + 16;
+    for (std::size_t iteration = 0; iteration < limit; ++iteration) {
+      if (finished()) {
+        out.moves = std::move(moves_);
+        return out;
+      }
+      const std::vector<char> bridge = graph_.bridges(present_);
+      if (moveDirect(bridge)) continue;
+      if (exchange(bridge)) continue;
+      if (buffer(bridge)) continue;
+      out.ok = false;
+      out.reason = blockedReason(bridge);
+      return out;
+    }
+    out.ok = false;
+    out.reason = "internal limit on ordering steps reached";
+    return out;
+  }
+
+ private:
+  struct Place {
+    std::size_t id = kNone;  // bar id, or node id when stored
+    bool stored = false;
+  };
+
+  // Source bars first (bar i holds element i), then the placed target bars not in the source.
+  static std::vector<Bar> unionBars(const Structure& source, const Matching& matching) {
+    std::unordered_set<Bar, BarHash> sourceBars(source.bars.begin(), source.bars.end());
+    std::vector<Bar> bars = source.bars;
+    for (const Bar& b : matching.placed.bars) {
+      if (!sourceBars.count(b)) bars.push_back(b);
+    }
+    return bars;
+  }
+
+  void setPresent(std::size_t bar, bool on) {
+    if ((present_[bar] != 0) == on) return;
+    present_[bar] = on ? 1 : 0;
+    const auto [a, b] = graph_.ends(bar);
+    const int delta = on ? 1 : -1;
+    degree_[a] += delta;
+    degree_[b] += delta;
+    presentCount_ += on ? 1 : -1;
+    if (touchesGround(graph_.bar(bar))) groundCount_ += on ? 1 : -1;
+  }
+
+  void markPermanent(std::size_t bar) {
+    const auto [a, b] = graph_.ends(bar);
+    permanent_[a] = permanent_[b] = 1;
+  }
+
+  BarType typeOfElement(std::size_t e) const { return typeOf(source_.bars[e]); }
+
+  bool atTarget(std::size_t e) const { return !location_[e].stored && isTarget_[location_[e].id]; }
+
+  bool finished() const {
+    for (std::size_t e = 0; e < target_.size(); ++e) {
+      if (target_[e] != kNone && (location_[e].stored || location_[e].id != target_[e])) return false;
+    }
+    return true;
+  }
+
+  // Why a bar cannot be detached right now, or nullopt when it can.
+  std::optional<std::string> detachBlocker(std::size_t bar, const std::vector<char>& bridge) const {
+    const auto [a, b] = graph_.ends(bar);
+    if (presentCount_ <= 1) return "it is the last bar";
+    if (bridge[bar] && degree_[a] > 1 && degree_[b] > 1) return "removing it would disconnect the structure";
+    if (touchesGround(graph_.bar(bar)) && groundCount_ <= 1) return "it is the last bar on the ground";
+    for (std::size_t n : {a, b}) {
+      if (degree_[n] == 1 && !storedAt_[n].empty()) return "stored elements rest on its node " + toString(graph_.node(n));
+    }
+    return std::nullopt;
+  }
+
+  bool canLeave(std::size_t e, const std::vector<char>& bridge) const {
+    return location_[e].stored || !detachBlocker(location_[e].id, bridge);
+  }
+
+  // Degree of a node once `leaving` (a bar id, or kNone) is gone.
+  int degreeWithout(std::size_t node, std::size_t leaving) const {
+    int d = degree_[node];
+    if (leaving != kNone) {
+      const auto [a, b] = graph_.ends(leaving);
+      if (node == a || node == b) --d;
+    }
+    return d;
+  }
+
+  std::size_t leavingBar(std::size_t e) const { return location_[e].stored ? kNone : location_[e].id; }
+
+  std::vector<std::size_t> liveEnds(std::size_t bar, std::size_t leaving) const {
+    std::vector<std::size_t> ends;
+    const auto [a, b] = graph_.ends(bar);
+    for (std::size_t n : {a, b}) {
+      if (degreeWithout(n, leaving) > 0) ends.push_back(n);
+    }
+    return ends;
+  }
+
+  bool attachable(std::size_t bar, std::size_t leaving) const { return !liveEnds(bar, leaving).empty(); }
+
+  std::vector<std::size_t> startNodes(std::size_t e) const {
+    if (location_[e].stored) return {location_[e].id};
+    return liveEnds(location_[e].id, location_[e].id);
+  }
+
+  // Hop distance in the full union graph from an element's current place to a bar: the lower bound
+  // any path through present bars can reach.
+  int unionDistance(std::size_t e, std::size_t bar) {
+    const std::vector<int>& d = unionDistances(e);
+    const auto [a, b] = graph_.ends(bar);
+    return std::min(d[a], d[b]);
+  }
+
+  const std::vector<int>& unionDistances(std::size_t e) {
+    const Place& p = location_[e];
+    const std::size_t key = p.stored ? graph_.barCount() + p.id : p.id;
+    auto it = distanceCache_.find(key);
+    if (it == distanceCache_.end()) {
+      std::vector<std::size_t> from;
+      if (p.stored) {
+        from.push_back(p.id);
+      } else {
+        const auto [a, b] = graph_.ends(p.id);
+        from = {a, b};
+      }
+      it = distanceCache_.emplace(key, graph_.distances(from)).first;
+    }
+    return it->second;
+  }
+
+  std::vector<char> presentWithout(std::size_t leaving) const {
+    std::vector<char> mask = present_;
+    if (leaving != kNone) mask[leaving] = 0;
+    return mask;
+  }
+
+  std::optional<std::vector<std::size_t>> pathTo(std::size_t e, std::span<const std::size_t> to) const {
+    const std::size_t leaving = leavingBar(e);
+    const std::vector<char> mask = presentWithout(leaving);
+    return graph_.shortestPath(startNodes(e), to, mask);
+  }
+
+  // Dismantle from the top: stored elements first, then the highest source bars, then element order.
+  std::tuple<int, int, std::size_t> fromPreference(std::size_t e) const {
+    const Place& p = location_[e];
+    const int fromZ = p.stored ? graph_.node(p.id).z : std::max(graph_.bar(p.id).a.z, graph_.bar(p.id).b.z);
+    return {p.stored ? 0 : 1, -fromZ, e};
+  }
+
+  // Build from the bottom: lower target bars first, then the dismantling preference.
+  std::tuple<int, std::tuple<int, int, std::size_t>> preference(std::size_t e, std::size_t toBar) const {
+    const Bar& t = graph_.bar(toBar);
+    return {std::min(t.a.z, t.b.z), fromPreference(e)};
+  }
+
+  void recordMove(std::size_t e, const std::vector<std::size_t>& path, Location to) {
+    Move m;
+    m.element = e;
+    m.type = typeOfElement(e);
+    const Place& p = location_[e];
+    if (p.stored) {
+      m.from = graph_.node(p.id);
+    } else {
+      m.from = graph_.bar(p.id);
+    }
+    m.to = std::move(to);
+    for (std::size_t n : path) m.path.push_back(graph_.node(n));
+    moves_.push_back(std::move(m));
+  }
+
+  void leave(std::size_t e) {
+    Place& p = location_[e];
+    if (p.stored) {
+      auto& here = storedAt_[p.id];
+      here.erase(std::find(here.begin(), here.end(), e));
+    } else {
+      occupant_[p.id] = kNone;
+      setPresent(p.id, false);
+    }
+  }
+
+  void attach(std::size_t e, std::size_t bar, const std::vector<std::size_t>& path) {
+    recordMove(e, path, graph_.bar(bar));
+    leave(e);
+    location_[e] = Place{bar, false};
+    occupant_[bar] = e;
+    setPresent(bar, true);
+    markPermanent(bar);
+  }
+
+  void store(std::size_t e, std::size_t node, const std::vector<std::size_t>& path) {
+    recordMove(e, path, graph_.node(node));
+    leave(e);
+    location_[e] = Place{node, true};
+    storedAt_[node].push_back(e);
+  }
+
+  // Moves an element to its own target when both ends allow it, preferring a move whose path is as
+  // short as the matching's distance (no excess over the optimum).
+  bool moveDirect(const std::vector<char>& bridge) {
+    std::vector<std::size_t> ready;
+    for (std::size_t e = 0; e < target_.size(); ++e) {
+      const std::size_t t = target_[e];
+      if (t == kNone || (!location_[e].stored && location_[e].id == t)) continue;
+      if (!canLeave(e, bridge) || !attachable(t, leavingBar(e))) continue;
+      ready.push_back(e);
+    }
+    if (ready.empty()) return false;
+    std::sort(ready.begin(), ready.end(),
+              [&](std::size_t a, std::size_t b) { return preference(a, target_[a]) < preference(b, target_[b]); });
+    std::optional<std::pair<std::size_t, std::vector<std::size_t>>> best;
+    int bestExcess = std::numeric_limits<int>::max();
+    for (std::size_t e : ready) {
+      const std::size_t t = target_[e];
+      const auto path = pathTo(e, liveEnds(t, leavingBar(e)));
+      if (!path) continue;
+      const int excess = static_cast<int>(path->size() - 1) - unionDistance(e, t);
+      if (excess < bestExcess) {
+        bestExcess = excess;
+        best.emplace(e, *path);
+        if (excess == 0) break;
+      }
+    }
+    if (!best) return false;
+    attach(best->first, target_[best->first], best->second);
+    return true;
+  }
+
+  // Elements that may change their destination: not at a target bar.
+  std::vector<std::size_t> movable(const std::vector<char>& bridge) const {
+    std::vector<std::size_t> result;
+    for (std::size_t e = 0; e < location_.size(); ++e) {
+      if (!atTarget(e) && canLeave(e, bridge)) result.push_back(e);
+    }
+    return result;
+  }
+
+  std::vector<std::size_t> openTargets() const {
+    std::vector<std::size_t> result;
+    for (std::size_t bar = 0; bar < isTarget_.size(); ++bar) {
+      if (isTarget_[bar] && occupant_[bar] == kNone) result.push_back(bar);
+    }
+    return result;
+  }
+
+  // Swaps destinations between a movable element whose target is out of reach and the owner of a
+  // reachable open target of the same type (or takes an unowned one), at the least added cost.
+  bool exchange(const std::vector<char>& bridge) {
+    const std::vector<std::size_t> open = openTargets();
+    std::optional<std::tuple<long, std::tuple<int, std::tuple<int, int, std::size_t>>, std::size_t, std::size_t>> best;
+    for (std::size_t e : movable(bridge)) {
+      for (std::size_t u : open) {
+        if (u == target_[e] || typeOf(graph_.bar(u)) != typeOfElement(e) || !attachable(u, leavingBar(e))) continue;
+        const std::size_t other = owner_[u];
+        long delta = unionDistance(e, u);
+        if (target_[e] != kNone) delta -= unionDistance(e, target_[e]);
+        if (other != kNone) {
+          delta -= unionDistance(other, u);
+          if (target_[e] != kNone) delta += unionDistance(other, target_[e]);
+        }
+        const auto candidate = std::make_tuple(delta, preference(e, u), e, u);
+        if (!best || candidate < *best) best = candidate;
+      }
+    }
+    if (!best) return false;
+    const std::size_t e = std::get<2>(*best);
+    const std::size_t u = std::get<3>(*best);
+    const std::size_t other = owner_[u];
+    const std::size_t old = target_[e];
+    planningLog().debug("exchange: element {} takes {} from {}", e, toString(graph_.bar(u)),
+                        other == kNone ? std::string("nobody") : std::to_string(other));
+    if (old != kNone) owner_[old] = other;
+    if (other != kNone) target_[other] = old;
+    owner_[u] = e;
+    target_[e] = u;
+    return true;
+  }
+
+  // Parks a detachable element at a node of the structure so that others become detachable: the
+  // paper's queue. Prefers an element whose removal unblocks a move, and nodes that stay touched.
+  bool buffer(const std::vector<char>& bridge) {
+    std::vector<std::size_t> candidates;
+    for (std::size_t e = 0; e < location_.size(); ++e) {
+      if (!location_[e].stored && !atTarget(e) && !detachBlocker(location_[e].id, bridge)) candidates.push_back(e);
+    }
+    if (candidates.empty()) return false;
+    std::sort(candidates.begin(), candidates.end(), [&](std::size_t a, std::size_t b) {
+      return std::make_tuple(target_[a] == kNone, fromPreference(a)) < std::make_tuple(target_[b] == kNone, fromPreference(b));
+    });
+    std::size_t chosen = candidates.front();
+    for (std::size_t e : candidates) {
+      if (unblocks(e)) {
+        chosen = e;
+        break;
+      }
+    }
+    const std::size_t leaving = location_[chosen].id;
+    const std::vector<char> mask = presentWithout(leaving);
+    const std::vector<int> reach = graph_.distances(startNodes(chosen), mask);
+    std::optional<std::tuple<int, int, int, std::size_t>> bestNode;
+    for (std::size_t n = 0; n < graph_.nodeCount(); ++n) {
+      if (reach[n] == TrussGraph::unreachable || degreeWithout(n, leaving) == 0) continue;
+      const int toGoal = target_[chosen] == kNone ? 0 : goalDistance(chosen, n);
+      const auto key = std::make_tuple(permanent_[n] ? 0 : 1, toGoal, reach[n], n);
+      if (!bestNode || key < *bestNode) bestNode = key;
+    }
+    const std::size_t node = std::get<3>(*bestNode);
+    const std::size_t nodes[] = {node};
+    const auto path = graph_.shortestPath(startNodes(chosen), nodes, mask);
+    planningLog().debug("buffer: element {} stored at {}", chosen, toString(graph_.node(node)));
+    store(chosen, node, *path);
+    return true;
+  }
+
+  // Union-graph hops from a node to an element's target bar.
+  int goalDistance(std::size_t e, std::size_t node) {
+    const auto [a, b] = graph_.ends(target_[e]);
+    auto it = nodeDistanceCache_.find(target_[e]);
+    if (it == nodeDistanceCache_.end()) {
+      const std::size_t from[] = {a, b};
+      it = nodeDistanceCache_.emplace(target_[e], graph_.distances(from)).first;
+    }
+    return it->second[node];
+  }
+
+  // Whether detaching e would let some element of a needed type reach a reachable open target.
+  bool unblocks(std::size_t e) {
+    const std::size_t bar = location_[e].id;
+    setPresent(bar, false);
+    const std::vector<char> bridge = graph_.bridges(present_);
+    bool found = false;
+    const std::vector<std::size_t> open = openTargets();
+    for (std::size_t other = 0; other < location_.size() && !found; ++other) {
+      if (other == e || atTarget(other) || location_[other].stored || !canLeave(other, bridge)) continue;
+      for (std::size_t u : open) {
+        if (typeOf(graph_.bar(u)) == typeOfElement(other) && attachable(u, leavingBar(other))) {
+          found = true;
+          break;
+        }
+      }
+    }
+    setPresent(bar, true);
+    return found;
+  }
+
+  std::string blockedReason(const std::vector<char>& bridge) const {
+    std::size_t remaining = 0;
+    for (std::size_t e = 0; e < target_.size(); ++e) remaining += target_[e] != kNone && !atTarget(e);
+    std::string reason = "no valid order: " + std::to_string(remaining) + " element(s) cannot reach their targets";
+    for (std::size_t e = 0; e < location_.size(); ++e) {
+      if (target_[e] == kNone || atTarget(e) || location_[e].stored) continue;
+      const auto blocker = detachBlocker(location_[e].id, bridge);
+      if (blocker) {
+        return reason + "; first blocking element " + std::to_string(e) + " at " + toString(graph_.bar(location_[e].id)) +
+               " (" + std::string(toString(typeOfElement(e))) + "): " + *blocker;
+      }
+    }
+    return reason + "; no open target touches the structure";
+  }
+
+  const Structure& source_;
+  TrussGraph graph_;
+  std::vector<char> present_;
+  std::vector<std::size_t> occupant_;  // element at each bar
+  std::vector<std::size_t> owner_;     // element assigned to each target bar
+  std::vector<char> isTarget_;
+  std::vector<int> degree_;            // present bars at each node
+  std::vector<char> permanent_;        // node touched by a bar that never leaves
+  std::vector<std::vector<std::size_t>> storedAt_;
+  std::vector<Place> location_;
+  std::vector<std::size_t> target_;    // destination bar of each element, kNone for leftovers
+  long presentCount_ = 0;
+  long groundCount_ = 0;
+  std::map<std::size_t, std::vector<int>> distanceCache_;
+  std::map<std::size_t, std::vector<int>> nodeDistanceCache_;
+  std::vector<Move> moves_;
+};
+
+}  // namespace
+
+OrderOutcome orderMoves(const Structure& source, const Matching& matching) { return Orderer(source, matching).run(); }
+
+}  // namespace trussmorph::planning
