@@ -41,7 +41,7 @@ PlanOutcome plan(const Structure& source, const Structure& target, const PlanOpt
   const PlanCheck replay = replayPlan(out.plan);
   if (!replay.ok) throw std::logic_error("the move order broke an invariant: " + replay.violation);
   out.plan.summary = replay.observed;
-  planningLog().info("planned {} -> {}: {} moves, cost {} (matching {})", originOf(source, "source"),
+  planningLog().debug("planned {} -> {}: {} moves, cost {} (matching {})", originOf(source, "source"),
                      originOf(target, "target"), out.plan.moves.size(), out.plan.summary.cost,
                      out.plan.summary.matchingCost);
   return out;

@@ -1,0 +1,10 @@
+trussmorph_add_test(planning_tests
+  SOURCES
+    assignment_test.cpp
+    matcher_test.cpp
+    planner_test.cpp
+    check_plan_test.cpp
+    plan_io_test.cpp
+    structure_io_test.cpp
+    generate_test.cpp
+  LIBS trussmorph_planning)

@@ -1,0 +1,110 @@
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "brute_force_matcher.hpp"
+#include "planning/builtin.hpp"
+#include "planning/matcher.hpp"
+#include "random_structures.hpp"
+
+using namespace trussmorph::planning;
+
+namespace {
+
+void requireSameMatching(const Matching& a, const Matching& b) {
+  REQUIRE(a.cost == b.cost);
+  REQUIRE(a.placement == b.placement);
+  REQUIRE(a.pairs.size() == b.pairs.size());
+  REQUIRE(a.kept == b.kept);
+}
+
+}  // namespace
+
+TEST_CASE("the matcher's cost and placement equal an independent brute force on random small pairs") {
+  std::mt19937_64 rng(2024);
+  int compared = 0;
+  int infeasible = 0;
+  for (int trial = 0; trial < 320; ++trial) {
+    const bool body = trial % 4 == 3;
+    const Structure source = testing::randomBarStructure(rng, 2 + static_cast<int>(rng() % 8), 2, body);
+    const Structure target = testing::randomBarStructure(rng, 2 + static_cast<int>(rng() % 8), 2, body);
+    const auto reference = testing::bruteForceMatch(source, target, 12);
+    const auto pruned = match(source, target, MatcherKind::pruned);
+    const auto baseline = match(source, target, MatcherKind::baseline);
+    INFO("trial " << trial);
+    REQUIRE(reference.has_value() == pruned.has_value());
+    REQUIRE(baseline.has_value() == pruned.has_value());
+    if (!reference) {
+      ++infeasible;
+      continue;
+    }
+    REQUIRE_FALSE(reference->tooLarge);
+    REQUIRE(pruned->cost == reference->cost);
+    REQUIRE(pruned->placement == Placement{reference->rotation, reference->dx, reference->dy});
+    REQUIRE(pruned->pairs.size() == reference->moving);
+    requireSameMatching(*pruned, *baseline);
+    ++compared;
+  }
+  REQUIRE(compared >= 300);
+}
+
+TEST_CASE("the matcher agrees with brute force on random polycubes with random diagonals") {
+  std::mt19937_64 rng(77);
+  int compared = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const Structure source = testing::randomDiagonalPolycube(rng, 1 + static_cast<int>(rng() % 2), 2);
+    const Structure target = testing::randomDiagonalPolycube(rng, 1 + static_cast<int>(rng() % 2), 2);
+    const auto reference = testing::bruteForceMatch(source, target, 11);
+    if (!reference || reference->tooLarge) continue;
+    const auto pruned = match(source, target, MatcherKind::pruned);
+    INFO("trial " << trial);
+    REQUIRE(pruned);
+    REQUIRE(pruned->cost == reference->cost);
+    REQUIRE(pruned->placement == Placement{reference->rotation, reference->dx, reference->dy});
+    ++compared;
+  }
+  REQUIRE(compared >= 30);
+}
+
+TEST_CASE("the pruned matcher returns the baseline's answer on every built-in pair") {
+  const auto names = builtinNames();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    for (std::size_t j = 0; j < names.size(); ++j) {
+      if (i == j) continue;
+      const Structure s = *builtinStructure(names[i]);
+      const Structure t = *builtinStructure(names[j]);
+      const auto pruned = match(s, t, MatcherKind::pruned);
+      const auto baseline = match(s, t, MatcherKind::baseline);
+      INFO(names[i] << " -> " << names[j]);
+      REQUIRE(pruned);
+      REQUIRE(baseline);
+      requireSameMatching(*pruned, *baseline);
+      REQUIRE(pruned->stats.evaluated + pruned->stats.pruned == pruned->stats.placements);
+      REQUIRE(baseline->stats.evaluated == baseline->stats.placements);
+    }
+  }
+}
+
+TEST_CASE("matching a structure onto itself keeps every bar at zero cost") {
+  const Structure g3 = *builtinStructure("G3");
+  const auto m = match(g3, g3, MatcherKind::pruned);
+  REQUIRE(m);
+  REQUIRE(m->cost == 0);
+  REQUIRE(m->kept.size() == g3.bars.size());
+  REQUIRE(m->pairs.empty());
+  REQUIRE(m->placement == Placement{0, 0, 0});
+}
+
+TEST_CASE("leftovers and unbuilt bars account for the size difference per type") {
+  const Structure g1 = *builtinStructure("G1");
+  const Structure g6 = *builtinStructure("G6");
+  const auto down = match(g1, g6, MatcherKind::pruned);
+  REQUIRE(down);
+  REQUIRE(down->kept.size() + down->pairs.size() + down->leftovers.size() == g1.bars.size());
+  REQUIRE(down->kept.size() + down->pairs.size() + down->unbuilt.size() == g6.bars.size());
+  REQUIRE(down->leftovers.size() == 8);  // 52-46 sides + 31-29 diagonals
+  const auto up = match(g6, g1, MatcherKind::pruned);
+  REQUIRE(up);
+  REQUIRE(up->kept.size() + up->pairs.size() + up->unbuilt.size() == g1.bars.size());
+  REQUIRE(up->unbuilt.size() == 8);
+}
