@@ -59,20 +59,56 @@ Candidate split(const Structure& source, const std::unordered_map<Bar, std::size
   return c;
 }
 
-// Chebyshev distance between bars: a lower bound on the hop count, since a bar changes every
-// coordinate by at most one.
-int chebyshev(const Bar& p, const Bar& q) {
-  int best = std::numeric_limits<int>::max();
-  for (const Node& u : {p.a, p.b}) {
-    for (const Node& v : {q.a, q.b}) {
-      best = std::min(best, std::max({std::abs(u.x - v.x), std::abs(u.y - v.y), std::abs(u.z - v.z)}));
-    }
-  }
-  return best;
-}
+// The bound search stops at this radius: farther elements count this much, still a lower bound.
+constexpr int kBoundRadius = 3;
 
-// Every element of the smaller side is assigned to a distinct partner at hop cost >= its Chebyshev
-// distance to the nearest bar of the other side, so the sum of those minima bounds the optimum.
+// Occupancy of lattice nodes in a box, for fast nearest-node searches.
+class NodeGrid {
+ public:
+  explicit NodeGrid(const std::vector<Node>& nodes) {
+    lo_ = hi_ = nodes.front();
+    for (const Node& n : nodes) {
+      lo_ = Node{std::min(lo_.x, n.x), std::min(lo_.y, n.y), std::min(lo_.z, n.z)};
+      hi_ = Node{std::max(hi_.x, n.x), std::max(hi_.y, n.y), std::max(hi_.z, n.z)};
+    }
+    size_ = Node{hi_.x - lo_.x + 1, hi_.y - lo_.y + 1, hi_.z - lo_.z + 1};
+    cells_.assign(static_cast<std::size_t>(size_.x) * size_.y * size_.z, 0);
+    for (const Node& n : nodes) cells_[index(n)] = 1;
+  }
+
+  bool contains(const Node& n) const {
+    if (n.x < lo_.x || n.y < lo_.y || n.z < lo_.z || n.x > hi_.x || n.y > hi_.y || n.z > hi_.z) return false;
+    return cells_[index(n)] != 0;
+  }
+
+  // Chebyshev distance to the nearest occupied node, searched in growing shells up to `cap`
+  // (returned when nothing is closer).
+  int nearest(const Node& from, int cap) const {
+    for (int r = 0; r < cap; ++r) {
+      for (int dx = -r; dx <= r; ++dx) {
+        for (int dy = -r; dy <= r; ++dy) {
+          const bool rim = std::abs(dx) == r || std::abs(dy) == r;
+          for (int dz = -r; dz <= r; dz += rim ? 1 : 2 * std::max(r, 1)) {
+            if (contains(Node{from.x + dx, from.y + dy, from.z + dz})) return r;
+          }
+        }
+      }
+    }
+    return cap;
+  }
+
+ private:
+  std::size_t index(const Node& n) const {
+    return (static_cast<std::size_t>(n.z - lo_.z) * size_.y + (n.y - lo_.y)) * size_.x + (n.x - lo_.x);
+  }
+  Node lo_, hi_, size_;
+  std::vector<char> cells_;
+};
+
+// Every element of the smaller side is assigned to a distinct partner at hop cost >= the Chebyshev
+// distance between the bars (a bar changes each coordinate by at most one), which is at least the
+// distance from one of its ends to the nearest end of any bar of the other side. The sum of those
+// minima therefore bounds the optimum from below.
 long lowerBound(const Structure& source, const Candidate& c) {
   long bound = 0;
   for (std::size_t t = 0; t < kTypes.size(); ++t) {
@@ -80,16 +116,22 @@ long lowerBound(const Structure& source, const Candidate& c) {
     const auto& o = c.open[t];
     if (s.empty() || o.empty()) continue;
     const bool fromSource = s.size() <= o.size();
-    const std::size_t smaller = fromSource ? s.size() : o.size();
-    const std::size_t larger = fromSource ? o.size() : s.size();
-    for (std::size_t i = 0; i < smaller; ++i) {
-      const Bar& a = fromSource ? source.bars[s[i]] : c.placedBars[o[i]];
-      int nearest = std::numeric_limits<int>::max();
-      for (std::size_t j = 0; j < larger && nearest > 0; ++j) {
-        const Bar& b = fromSource ? c.placedBars[o[j]] : source.bars[s[j]];
-        nearest = std::min(nearest, chebyshev(a, b));
-      }
-      bound += nearest;
+    const auto& smaller = fromSource ? s : o;
+    const auto& larger = fromSource ? o : s;
+    auto barOf = [&](bool isSource, std::size_t i) -> const Bar& {
+      return isSource ? source.bars[i] : c.placedBars[i];
+    };
+    std::vector<Node> ends;
+    ends.reserve(larger.size() * 2);
+    for (std::size_t i : larger) {
+      ends.push_back(barOf(!fromSource, i).a);
+      ends.push_back(barOf(!fromSource, i).b);
+    }
+    const NodeGrid grid(ends);
+    for (std::size_t i : smaller) {
+      const Bar& bar = barOf(fromSource, i);
+      const int first = grid.nearest(bar.a, kBoundRadius);
+      bound += std::min(first, grid.nearest(bar.b, first));
     }
   }
   return bound;
@@ -143,16 +185,21 @@ Evaluation evaluate(const Structure& source, const Candidate& c) {
   return result;
 }
 
-std::vector<Candidate> candidates(const Structure& source, const Structure& target) {
+std::unordered_map<Bar, std::size_t, BarHash> indexOf(const Structure& source) {
   std::unordered_map<Bar, std::size_t, BarHash> sourceIndex;
   sourceIndex.reserve(source.bars.size() * 2);
+  for (std::size_t i = 0; i < source.bars.size(); ++i) sourceIndex.emplace(source.bars[i], i);
+  return sourceIndex;
+}
+
+std::vector<Candidate> candidates(const Structure& source, const Structure& target) {
+  const auto sourceIndex = indexOf(source);
   int minX = std::numeric_limits<int>::max();
   int minY = minX;
   int maxX = std::numeric_limits<int>::min();
   int maxY = maxX;
-  for (std::size_t i = 0; i < source.bars.size(); ++i) {
-    sourceIndex.emplace(source.bars[i], i);
-    for (const Node& n : {source.bars[i].a, source.bars[i].b}) {
+  for (const Bar& bar : source.bars) {
+    for (const Node& n : {bar.a, bar.b}) {
       minX = std::min(minX, n.x);
       maxX = std::max(maxX, n.x);
       minY = std::min(minY, n.y);
@@ -164,7 +211,10 @@ std::vector<Candidate> candidates(const Structure& source, const Structure& targ
     const Structure cornered = place(target, Placement{rotation, 0, 0});
     int width = 0;
     int depth = 0;
-    for (const Bar& b : cornered.bars) width = std::max({width, b.a.x, b.b.x}), depth = std::max({depth, b.a.y, b.b.y});
+    for (const Bar& b : cornered.bars) {
+      width = std::max({width, b.a.x, b.b.x});
+      depth = std::max({depth, b.a.y, b.b.y});
+    }
     for (int dx = minX - width; dx <= maxX; ++dx) {
       for (int dy = minY - depth; dy <= maxY; ++dy) {
         std::vector<Bar> placed;
@@ -212,6 +262,18 @@ std::optional<MatcherKind> matcherFromString(std::string_view name) {
 }
 
 std::string_view toString(MatcherKind kind) { return kind == MatcherKind::baseline ? "baseline" : "pruned"; }
+
+Matching reassign(const Structure& source, const Matching& matching, const std::vector<std::size_t>& leftovers) {
+  Candidate c = split(source, indexOf(source), matching.placement, matching.placed.bars);
+  for (auto& moving : c.moving) {
+    std::erase_if(moving, [&](std::size_t e) { return std::find(leftovers.begin(), leftovers.end(), e) != leftovers.end(); });
+  }
+  Evaluation e = evaluate(source, c);
+  Matching result = toMatching(source, matching.placed, std::move(c), std::move(e), matching.stats);
+  result.leftovers.insert(result.leftovers.end(), leftovers.begin(), leftovers.end());
+  std::sort(result.leftovers.begin(), result.leftovers.end());
+  return result;
+}
 
 std::optional<Matching> match(const Structure& source, const Structure& target, MatcherKind kind) {
   std::vector<Candidate> all = candidates(source, target);

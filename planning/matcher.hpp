@@ -38,6 +38,10 @@ struct Matching {
   MatchStats stats;
 };
 
+// The optimal assignment for the matching's placement when the elements in `leftovers` must not
+// move: the exact optimum of that restricted problem (>= matching.cost).
+Matching reassign(const Structure& source, const Matching& matching, const std::vector<std::size_t>& leftovers);
+
 // nullopt when every placement is infeasible (no placed target shares a node with the source
 // while elements must move).
 std::optional<Matching> match(const Structure& source, const Structure& target, MatcherKind kind);

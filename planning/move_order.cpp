@@ -1,6 +1,7 @@
 #include "planning/move_order.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <optional>
@@ -436,8 +437,46 @@ class Orderer {
   std::vector<Move> moves_;
 };
 
+// Leftovers stay in place, so they should rest on the final structure: per type, as many leftovers
+// as the matching has, chosen first among the elements touching a target node (the matching's own
+// leftovers first, then those farthest from their targets); the rest re-assigned optimally.
+Matching withStableLeftovers(const Structure& source, const Matching& matching) {
+  if (matching.leftovers.empty()) return matching;
+  std::unordered_set<Node, NodeHash> targetNodes;
+  for (const Bar& b : matching.placed.bars) targetNodes.insert({b.a, b.b});
+  auto resting = [&](std::size_t e) { return targetNodes.count(source.bars[e].a) || targetNodes.count(source.bars[e].b); };
+  if (std::all_of(matching.leftovers.begin(), matching.leftovers.end(), resting)) return matching;
+  std::map<std::size_t, std::size_t> targetOf(matching.pairs.begin(), matching.pairs.end());
+  auto far = [&](std::size_t e) {
+    const auto it = targetOf.find(e);
+    if (it == targetOf.end()) return std::numeric_limits<int>::max();
+    const Bar& s = source.bars[e];
+    const Bar& t = matching.placed.bars[it->second];
+    return std::max({std::abs(s.a.z - t.a.z), std::abs(s.a.x - t.a.x), std::abs(s.a.y - t.a.y)});
+  };
+  std::vector<std::size_t> chosen;
+  for (BarType type : {BarType::side, BarType::diagonal, BarType::body}) {
+    std::vector<std::size_t> current;
+    for (std::size_t e : matching.leftovers) {
+      if (typeOf(source.bars[e]) == type) current.push_back(e);
+    }
+    if (current.empty()) continue;
+    std::vector<std::size_t> pool = current;
+    for (const auto& [e, t] : matching.pairs) {
+      if (typeOf(source.bars[e]) == type) pool.push_back(e);
+    }
+    std::stable_sort(pool.begin(), pool.end(), [&](std::size_t a, std::size_t b) {
+      return std::make_tuple(!resting(a), -far(a), a) < std::make_tuple(!resting(b), -far(b), b);
+    });
+    chosen.insert(chosen.end(), pool.begin(), pool.begin() + static_cast<std::ptrdiff_t>(current.size()));
+  }
+  return reassign(source, matching, chosen);
+}
+
 }  // namespace
 
-OrderOutcome orderMoves(const Structure& source, const Matching& matching) { return Orderer(source, matching).run(); }
+OrderOutcome orderMoves(const Structure& source, const Matching& matching) {
+  return Orderer(source, withStableLeftovers(source, matching)).run();
+}
 
 }  // namespace trussmorph::planning
