@@ -1,1 +1,4 @@
-# filled by the engine work
+add_library(trussmorph_engine
+  simulation.cpp
+)
+target_include_directories(trussmorph_engine PUBLIC ${PROJECT_SOURCE_DIR})
