@@ -15,6 +15,9 @@ namespace trussmorph::planning {
 // Throws DataError naming `origin`, the item and the reason.
 Structure structureFromJson(const nlohmann::json& doc, const std::string& origin);
 nlohmann::json toJson(const Structure& structure);
+// The file text: {"name", "bars"} with one bar per line, in structure order; same structure,
+// same bytes.
+std::string structureText(const Structure& structure);
 
 // A built-in name (G1..G6) or a file path. Throws MissingInputError / DataError.
 Structure loadStructure(const std::string& nameOrPath);
