@@ -4,16 +4,21 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "planning/structure.hpp"
 
 namespace trussmorph::planning {
 
-Structure generateBox(int width, int depth, int height);
-Structure generateTower(int height);
+// Names "box-WxDxH", "tower-H", "random-N-sS". Non-positive sizes and more than a million cubes
+// throw UsageError.
+Structure generateBox(int width, int depth, int height);  // cubes at min corners [0,W)x[0,D)x[0,H)
+Structure generateTower(int height);                      // a 1x1xH box
 // A face-connected set of `cubes` unit cubes with at least one on the ground, grown at random
 // from a seed with a generator of our own (std::mt19937_64 only), so files do not depend on the
 // standard library's distributions.
 Structure generateRandomPolycube(int cubes, std::uint64_t seed);
+// The cube corners behind generateRandomPolycube, in growth order from (0,0,0).
+std::vector<Node> randomPolycubeCubes(int cubes, std::uint64_t seed);
 
 }  // namespace trussmorph::planning
