@@ -1,0 +1,4 @@
+trussmorph_add_test(experiments_tests
+  SOURCES
+    generate_cli_test.cpp
+  LIBS trussmorph_cli)
