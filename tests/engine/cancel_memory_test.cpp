@@ -1,0 +1,40 @@
+// Replaces the global operator new of this test binary to see the largest allocation made
+// while a loop of schedule-and-cancel runs: keys of cancelled events must not pile up.
+#include "engine/simulation.hpp"
+
+#include <catch2/catch.hpp>
+#include <cstddef>
+#include <cstdlib>
+#include <new>
+
+namespace {
+
+bool tracking = false;
+std::size_t largestAllocation = 0;
+
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (tracking && size > largestAllocation) largestAllocation = size;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+TEST_CASE("scheduling and cancelling far-future events in a loop keeps memory bounded") {
+  trussmorph::engine::Simulation sim;
+  int fired = 0;
+  sim.schedule(1.0, [&fired] { ++fired; });
+  largestAllocation = 0;
+  tracking = true;
+  for (int i = 0; i < 200000; ++i) {
+    const auto handle = sim.schedule(1000.0, [] {});
+    sim.cancel(handle);
+  }
+  tracking = false;
+  CHECK(largestAllocation < 4096);
+  CHECK(sim.pending() == 1);
+  CHECK(sim.run() == 1);
+  CHECK(fired == 1);
+}
