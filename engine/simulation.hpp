@@ -31,15 +31,15 @@ class Observer {
   virtual ~Observer() = default;
   virtual void onTimeAdvanced(Time /*from*/, Time /*to*/) {}
   virtual void onEventFired(Time /*time*/, std::uint64_t /*sequence*/) {}
-  // After run() and runUntil() return normally; not after step().
+  // At the end of run() and runUntil(), unless an exception ended them; never from step().
   virtual void onRunFinished(Time /*time*/) {}
 };
 
 // A plain value: no globals, so independent simulations may run on separate threads.
 // One simulation is not thread-safe. Movable, not copyable; after a move, handlers that
 // captured the old object still refer to it.
-// A handler that throws propagates out of step/run/runUntil; that event counts as fired and
-// the simulation stays usable.
+// An exception from a handler or observer propagates out of step/run/runUntil; the event
+// counts as fired (its handler is skipped if onEventFired threw) and the simulation stays usable.
 class Simulation {
  public:
   using Handler = std::function<void()>;
