@@ -138,46 +138,64 @@ long lowerBound(const Structure& source, const Candidate& c) {
 }
 
 struct Evaluation {
-  bool feasible = false;
+  enum class Outcome { solved, infeasible, pruned } outcome = Outcome::solved;
   long cost = 0;
   std::vector<std::pair<std::size_t, std::size_t>> pairs;  // (source element, placed bar index)
 };
 
-// Exact per-type assignment over hop distances in the union graph (source ∪ placed target).
-Evaluation evaluate(const Structure& source, const Candidate& c) {
+// Exact per-type assignment over hop distances in the union graph (source ∪ placed target). With a
+// `bound` key, gives up before the assignment when the sum of row minima of the hop distances (a
+// lower bound on the assignment, like the Chebyshev one but tighter) already exceeds it.
+Evaluation evaluate(const Structure& source, const Candidate& c, const std::optional<Key>& bound) {
   std::vector<Bar> unionBars = source.bars;
+  std::vector<std::size_t> openUnion(c.placedBars.size(), 0);
   for (const auto& open : c.open) {
-    for (std::size_t j : open) unionBars.push_back(c.placedBars[j]);
+    for (std::size_t j : open) {
+      openUnion[j] = unionBars.size();
+      unionBars.push_back(c.placedBars[j]);
+    }
   }
   const TrussGraph graph(unionBars);
-  auto endpoints = [&](const Bar& b) {
-    return std::array<std::size_t, 2>{*graph.nodeId(b.a), *graph.nodeId(b.b)};
+  struct TypeCosts {
+    std::vector<long> costs;  // rows S, columns T
   };
-  Evaluation result{true, 0, {}};
+  std::array<TypeCosts, 3> matrices;
+  long rowMinima = 0;
   for (std::size_t t = 0; t < kTypes.size(); ++t) {
     const auto& s = c.moving[t];
     const auto& o = c.open[t];
     if (s.empty() || o.empty()) continue;
-    std::vector<long> costs(s.size() * o.size());
+    std::vector<long>& costs = matrices[t].costs;
+    costs.assign(s.size() * o.size(), 0);
     const bool fromSource = s.size() <= o.size();
     const std::size_t smaller = fromSource ? s.size() : o.size();
     const std::size_t larger = fromSource ? o.size() : s.size();
+    auto ends = [&](bool isSource, std::size_t k) {
+      const auto [a, b] = graph.ends(isSource ? s[k] : openUnion[o[k]]);
+      return std::array<std::size_t, 2>{a, b};
+    };
     for (std::size_t i = 0; i < smaller; ++i) {
-      const Bar& a = fromSource ? source.bars[s[i]] : c.placedBars[o[i]];
-      const auto from = endpoints(a);
-      const std::vector<int> dist = graph.distances(from);
+      const std::vector<int> dist = graph.distances(ends(fromSource, i));
+      long rowMin = std::numeric_limits<long>::max();
       for (std::size_t j = 0; j < larger; ++j) {
-        const auto to = endpoints(fromSource ? c.placedBars[o[j]] : source.bars[s[j]]);
+        const auto to = ends(!fromSource, j);
         const int d0 = dist[to[0]];
         const int d1 = dist[to[1]];
-        if (d0 == TrussGraph::unreachable && d1 == TrussGraph::unreachable) return Evaluation{};
+        if (d0 == TrussGraph::unreachable && d1 == TrussGraph::unreachable) return Evaluation{Evaluation::Outcome::infeasible, 0, {}};
         const int d = d0 == TrussGraph::unreachable ? d1 : (d1 == TrussGraph::unreachable ? d0 : std::min(d0, d1));
-        const std::size_t row = fromSource ? i : j;
-        const std::size_t col = fromSource ? j : i;
-        costs[row * o.size() + col] = d;
+        costs[fromSource ? i * o.size() + j : j * o.size() + i] = d;
+        rowMin = std::min<long>(rowMin, d);
       }
+      rowMinima += rowMin;
     }
-    const Assignment a = solveAssignment(costs, s.size(), o.size());
+  }
+  if (bound && keyOf(rowMinima, c) > *bound) return Evaluation{Evaluation::Outcome::pruned, 0, {}};
+  Evaluation result;
+  for (std::size_t t = 0; t < kTypes.size(); ++t) {
+    const auto& s = c.moving[t];
+    const auto& o = c.open[t];
+    if (s.empty() || o.empty()) continue;
+    const Assignment a = solveAssignment(matrices[t].costs, s.size(), o.size());
     result.cost += a.cost;
     for (const auto& [row, col] : a.pairs) result.pairs.emplace_back(s[row], o[col]);
   }
@@ -268,7 +286,7 @@ Matching reassign(const Structure& source, const Matching& matching, const std::
   for (auto& moving : c.moving) {
     std::erase_if(moving, [&](std::size_t e) { return std::find(leftovers.begin(), leftovers.end(), e) != leftovers.end(); });
   }
-  Evaluation e = evaluate(source, c);
+  Evaluation e = evaluate(source, c, std::nullopt);
   Matching result = toMatching(source, matching.placed, std::move(c), std::move(e), matching.stats);
   result.leftovers.insert(result.leftovers.end(), leftovers.begin(), leftovers.end());
   std::sort(result.leftovers.begin(), result.leftovers.end());
@@ -289,12 +307,16 @@ std::optional<Matching> match(const Structure& source, const Structure& target, 
   Key bestKey{};
   for (std::size_t i = 0; i < all.size(); ++i) {
     if (kind == MatcherKind::pruned && best && keyOf(all[i].lowerBound, all[i]) > bestKey) {
-      stats.pruned = all.size() - i;
+      stats.pruned += all.size() - i;
       break;
     }
-    Evaluation e = evaluate(source, all[i]);
+    Evaluation e = evaluate(source, all[i], kind == MatcherKind::pruned && best ? std::optional<Key>(bestKey) : std::nullopt);
+    if (e.outcome == Evaluation::Outcome::pruned) {
+      ++stats.pruned;
+      continue;
+    }
     ++stats.evaluated;
-    if (!e.feasible) {
+    if (e.outcome == Evaluation::Outcome::infeasible) {
       ++stats.infeasible;
       continue;
     }

@@ -22,9 +22,9 @@ std::string_view toString(MatcherKind kind);
 
 struct MatchStats {
   std::size_t placements = 0;  // candidate placements considered
-  std::size_t evaluated = 0;   // placements whose assignment was solved
-  std::size_t pruned = 0;      // placements skipped by the lower bound
-  std::size_t infeasible = 0;  // placements with an unreachable needed pair
+  std::size_t evaluated = 0;   // placements whose assignment was solved or found infeasible
+  std::size_t pruned = 0;      // placements skipped by a lower bound (Chebyshev, or hop row minima)
+  std::size_t infeasible = 0;  // evaluated placements with an unreachable needed pair
 };
 
 struct Matching {

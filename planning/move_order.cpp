@@ -17,6 +17,8 @@ namespace trussmorph::planning {
 namespace {
 
 constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+// How many detachable elements (in dismantling order) an exchange step weighs against each other.
+constexpr std::size_t kExchangeWidth = 64;
 
 // The state of the reconfiguration while moves are chosen. Bars are the union of the source bars
 // (ids 0..m-1, element i starts at bar i) and the open target bars (ids m..).
@@ -256,8 +258,8 @@ class Orderer {
     storedAt_[node].push_back(e);
   }
 
-  // Moves an element to its own target when both ends allow it, preferring a move whose path is as
-  // short as the matching's distance (no excess over the optimum).
+  // Moves an element to its own target when both ends allow it and its path through present bars
+  // is as short as the matching's distance (no excess over the optimum).
   bool moveDirect(const std::vector<char>& bridge) {
     std::vector<std::size_t> ready;
     for (std::size_t e = 0; e < target_.size(); ++e) {
@@ -266,25 +268,17 @@ class Orderer {
       if (!canLeave(e, bridge) || !attachable(t, leavingBar(e))) continue;
       ready.push_back(e);
     }
-    if (ready.empty()) return false;
     std::sort(ready.begin(), ready.end(),
               [&](std::size_t a, std::size_t b) { return preference(a, target_[a]) < preference(b, target_[b]); });
-    std::optional<std::pair<std::size_t, std::vector<std::size_t>>> best;
-    int bestExcess = std::numeric_limits<int>::max();
     for (std::size_t e : ready) {
       const std::size_t t = target_[e];
       const auto path = pathTo(e, liveEnds(t, leavingBar(e)));
-      if (!path) continue;
-      const int excess = static_cast<int>(path->size() - 1) - unionDistance(e, t);
-      if (excess < bestExcess) {
-        bestExcess = excess;
-        best.emplace(e, *path);
-        if (excess == 0) break;
+      if (path && static_cast<int>(path->size() - 1) == unionDistance(e, t)) {
+        attach(e, t, *path);
+        return true;
       }
     }
-    if (!best) return false;
-    attach(best->first, target_[best->first], best->second);
-    return true;
+    return false;
   }
 
   // Elements that may change their destination: not at a target bar.
@@ -304,22 +298,35 @@ class Orderer {
     return result;
   }
 
-  // Swaps destinations between a movable element whose target is out of reach and the owner of a
-  // reachable open target of the same type (or takes an unowned one), at the least added cost.
+  // The paper's exchange, generalised: some detachable element e goes to a reachable open target u
+  // of its type — its own (with a detour) or another's, whose owner then takes e's old target (or
+  // becomes a leftover; or the old target stays unbuilt). Chosen by the least rise of
+  // (hops travelled now + union-graph distances still to travel) over the current assignment.
   bool exchange(const std::vector<char>& bridge) {
     const std::vector<std::size_t> open = openTargets();
+    std::vector<std::size_t> elements = movable(bridge);
+    std::sort(elements.begin(), elements.end(),
+              [&](std::size_t a, std::size_t b) { return fromPreference(a) < fromPreference(b); });
+    if (elements.size() > kExchangeWidth) elements.resize(kExchangeWidth);
     std::optional<std::tuple<long, std::tuple<int, std::tuple<int, int, std::size_t>>, std::size_t, std::size_t>> best;
-    for (std::size_t e : movable(bridge)) {
+    for (std::size_t e : elements) {
+      const std::size_t leaving = leavingBar(e);
+      const std::vector<int> reach = graph_.distances(startNodes(e), presentWithout(leaving));
       for (std::size_t u : open) {
-        if (u == target_[e] || typeOf(graph_.bar(u)) != typeOfElement(e) || !attachable(u, leavingBar(e))) continue;
-        const std::size_t other = owner_[u];
-        long delta = unionDistance(e, u);
-        if (target_[e] != kNone) delta -= unionDistance(e, target_[e]);
-        if (other != kNone) {
-          delta -= unionDistance(other, u);
-          if (target_[e] != kNone) delta += unionDistance(other, target_[e]);
+        if (typeOf(graph_.bar(u)) != typeOfElement(e)) continue;
+        int hops = std::numeric_limits<int>::max();
+        for (std::size_t n : liveEnds(u, leaving)) {
+          if (reach[n] != TrussGraph::unreachable) hops = std::min(hops, reach[n]);
         }
-        const auto candidate = std::make_tuple(delta, preference(e, u), e, u);
+        if (hops == std::numeric_limits<int>::max()) continue;
+        const std::size_t other = owner_[u];
+        long rise = hops;
+        if (target_[e] != kNone) rise -= unionDistance(e, target_[e]);
+        if (other != kNone && other != e) {
+          rise -= unionDistance(other, u);
+          if (target_[e] != kNone) rise += unionDistance(other, target_[e]);
+        }
+        const auto candidate = std::make_tuple(rise, preference(e, u), e, u);
         if (!best || candidate < *best) best = candidate;
       }
     }
@@ -328,12 +335,15 @@ class Orderer {
     const std::size_t u = std::get<3>(*best);
     const std::size_t other = owner_[u];
     const std::size_t old = target_[e];
-    planningLog().debug("exchange: element {} takes {} from {}", e, toString(graph_.bar(u)),
-                        other == kNone ? std::string("nobody") : std::to_string(other));
-    if (old != kNone) owner_[old] = other;
-    if (other != kNone) target_[other] = old;
-    owner_[u] = e;
-    target_[e] = u;
+    if (other != e) {
+      planningLog().debug("exchange: element {} takes {} from {}", e, toString(graph_.bar(u)),
+                          other == kNone ? std::string("nobody") : std::to_string(other));
+      if (old != kNone) owner_[old] = other;
+      if (other != kNone) target_[other] = old;
+      owner_[u] = e;
+      target_[e] = u;
+    }
+    attach(e, u, *pathTo(e, liveEnds(u, leavingBar(e))));
     return true;
   }
 
