@@ -45,6 +45,7 @@ case "${1:-}" in
     ctest --preset release
     build sanitize
     ctest --preset sanitize
+    ./build/release/bench/trussmorph-bench --quick --out build/release/bench-quick
     ;;
   *)
     echo "usage: $0 main|test" >&2
