@@ -6,13 +6,15 @@ add_library(trussmorph_cli
   cmd_plan.cpp
   cmd_generate.cpp
   cmd_demo.cpp
+  cmd_simulate.cpp
+  cmd_check_trace.cpp
   paper_table.cpp
   plan_report.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
 )
 target_include_directories(trussmorph_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(trussmorph_cli PRIVATE TRUSSMORPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(trussmorph_cli PUBLIC trussmorph_planning Boost::program_options spdlog::spdlog)
+target_link_libraries(trussmorph_cli PUBLIC trussmorph_planning trussmorph_agents Boost::program_options spdlog::spdlog)
 
 add_executable(trussmorph main.cpp)
 target_link_libraries(trussmorph PRIVATE trussmorph_cli)

@@ -1,0 +1,404 @@
+#include "agents/check_trace.hpp"
+
+#include <algorithm>
+#include <deque>
+#include <map>
+#include <set>
+#include <tuple>
+
+#include "agents/hinge_timing.hpp"
+#include "planning/structure.hpp"
+
+namespace trussmorph::agents {
+
+namespace {
+
+using planning::Bar;
+using planning::Location;
+using planning::Node;
+
+// Thrown inside the replay to stop at the first broken rule.
+struct Broken {
+  std::string why;
+};
+
+[[noreturn]] void broken(const std::string& why) { throw Broken{why}; }
+
+std::string describe(const Location& where) {
+  if (const Bar* b = std::get_if<Bar>(&where)) return "bar " + planning::toString(*b);
+  return "node " + planning::toString(std::get<Node>(where));
+}
+
+std::string describePath(const std::vector<Node>& path) {
+  std::string out;
+  for (const Node& n : path) {
+    if (!out.empty()) out += ' ';
+    out += planning::toString(n);
+  }
+  return out;
+}
+
+struct RobotState {
+  bool onStructure = false;
+  Node node;
+  std::set<Bar> grips;
+  std::optional<Bar> swungOnto;         // the bar its last step swung onto
+  std::optional<std::size_t> carrying;
+  std::optional<std::size_t> move;      // the plan move of the carried element
+  std::vector<Node> travelled;          // nodes the carried element passed
+};
+
+class Replay {
+ public:
+  Replay(const Trace& trace, const planning::Plan& plan) : trace_(trace), plan_(plan) {
+    for (std::size_t e = 0; e < plan.source.bars.size(); ++e) {
+      present_.insert(plan.source.bars[e]);
+      occupant_[plan.source.bars[e]] = e;
+    }
+    movesOf_.resize(plan.source.bars.size());
+    for (std::size_t m = 0; m < plan.moves.size(); ++m) {
+      if (plan.moves[m].element < movesOf_.size()) movesOf_[plan.moves[m].element].push_back(m);
+    }
+  }
+
+  TraceCheck run() {
+    TraceCheck result;
+    try {
+      sequences();
+      result.robots = robots_.size();
+      for (const auto& [time, phase, row] : points()) {
+        current_ = row;
+        if (phase != 0) begin(trace_[row]);
+        if (phase != 2) end(trace_[row]);
+      }
+      current_.reset();
+      finish();
+    } catch (const Broken& b) {
+      result.ok = false;
+      result.row = current_;
+      result.violation = current_ ? "line " + std::to_string(*current_ + 2) + " (robot " +
+                                        std::to_string(trace_[*current_].robot) + " " +
+                                        std::string(toString(trace_[*current_].action)) + "): " + b.why
+                                  : b.why;
+    }
+    result.loadedHops = loadedHops_;
+    result.makespan = makespan_;
+    return result;
+  }
+
+ private:
+  // Per robot: the first row is `start` at time 0, rows do not overlap, bars and elements are
+  // given where the action needs them.
+  void sequences() {
+    std::size_t count = 0;
+    for (const TraceRow& r : trace_) count = std::max(count, r.robot + 1);
+    robots_.resize(count);
+    std::vector<std::optional<std::size_t>> last(count);
+    for (std::size_t i = 0; i < trace_.size(); ++i) {
+      current_ = i;
+      const TraceRow& r = trace_[i];
+      const bool first = !last[r.robot];
+      if (first != (r.action == Action::start)) broken(first ? "the robot's first row is not start" : "a second start");
+      if (first && (r.start != 0 || r.end != 0)) broken("start must be at time 0");
+      if (!first && r.start < trace_[*last[r.robot]].end) {
+        broken("starts before the robot's previous action ended (line " + std::to_string(*last[r.robot] + 2) + ")");
+      }
+      last[r.robot] = i;
+      const bool needsBar = r.action == Action::rotate || r.action == Action::step || r.action == Action::grip ||
+                            r.action == Action::release || r.action == Action::translate ||
+                            r.action == Action::detach || r.action == Action::attach;
+      const bool needsNode = r.action == Action::store || r.action == Action::retrieve;
+      if (needsBar && !rowBar(r)) broken("names no bar");
+      if (needsNode && (!r.a || r.b)) broken("must name one node (a) and no b");
+      const bool handles = r.action == Action::detach || r.action == Action::attach || r.action == Action::store ||
+                           r.action == Action::retrieve;
+      if (handles && !r.element) broken("names no element");
+    }
+    for (std::size_t robot = 0; robot < count; ++robot) {
+      if (!last[robot]) {
+        current_.reset();
+        broken("robot " + std::to_string(robot) + " has no rows");
+      }
+    }
+    current_.reset();
+  }
+
+  // Every row's begin and end, in time order; at one instant first the ends of actions that
+  // took time, then zero-length actions (phase 1: begin and end), then begins (phase 2).
+  std::vector<std::tuple<double, int, std::size_t>> points() const {
+    std::vector<std::tuple<double, int, std::size_t>> p;
+    for (std::size_t i = 0; i < trace_.size(); ++i) {
+      const TraceRow& r = trace_[i];
+      if (r.end > r.start) {
+        p.emplace_back(r.start, 2, i);
+        p.emplace_back(r.end, 0, i);
+      } else {
+        p.emplace_back(r.start, 1, i);
+      }
+    }
+    std::sort(p.begin(), p.end());
+    return p;
+  }
+
+  RobotState& robot(const TraceRow& r) { return robots_[r.robot]; }
+
+  void reserve(const Bar& bar, std::size_t robot) {
+    const auto [it, fresh] = reservedBy_.emplace(bar, robot);
+    if (!fresh && it->second != robot) {
+      broken("bar " + planning::toString(bar) + " is already held or reserved by robot " + std::to_string(it->second));
+    }
+  }
+
+  void unreserve(const Bar& bar, std::size_t robot) {
+    const auto it = reservedBy_.find(bar);
+    if (it != reservedBy_.end() && it->second == robot) reservedBy_.erase(it);
+  }
+
+  void onStructureAtA(const RobotState& s, const TraceRow& r) const {
+    if (!s.onStructure) broken("the robot is in the depot");
+    if (*r.a != s.node) {
+      broken("the robot's hinge is at " + planning::toString(s.node) + ", the row says " + planning::toString(*r.a));
+    }
+  }
+
+  // The one bar the robot holds, which must be present and touch `node`.
+  Bar soleGrip(const RobotState& s, const std::string& what) const {
+    if (s.grips.size() != 1) broken(what + " needs exactly one gripped bar, the robot holds " + std::to_string(s.grips.size()));
+    return *s.grips.begin();
+  }
+
+  void holdsNeighbour(const RobotState& s, const Bar& bar, const std::string& what) const {
+    for (const Bar& g : s.grips) {
+      if (g != bar && present_.count(g) && planning::touches(g, s.node)) return;
+    }
+    broken(what + " " + planning::toString(bar) + " while gripping no present bar at " + planning::toString(s.node));
+  }
+
+  void begin(const TraceRow& r) {
+    RobotState& s = robot(r);
+    const auto bar = rowBar(r);
+    switch (r.action) {
+      case Action::start:
+        if (!bar) return;
+        if (!present_.count(*bar)) broken("starts on " + planning::toString(*bar) + ", which is not in the structure");
+        if (r.a->z != 0) broken("starts on " + planning::toString(*bar) + " away from the ground");
+        reserve(*bar, r.robot);
+        s = RobotState{true, *r.a, {*bar}, std::nullopt, std::nullopt, std::nullopt, {}};
+        return;
+      case Action::rotate:
+        onStructureAtA(s, r);
+        if (!s.grips.count(*bar)) broken("rotates about " + planning::toString(*bar) + ", which it does not grip");
+        return;
+      case Action::step: {
+        onStructureAtA(s, r);
+        const Bar held = soleGrip(s, "a step");
+        if (held == *bar || !planning::touches(*bar, s.node)) broken("steps onto a bar that does not meet its bar at its hinge");
+        if (!hingeReaches(held, *bar, s.node)) broken("the hinge cannot reach that angle");
+        if (!present_.count(*bar) && !s.carrying) broken("steps onto " + planning::toString(*bar) + ", which is not present");
+        reserve(*bar, r.robot);
+        s.swungOnto = *bar;
+        return;
+      }
+      case Action::grip:
+        if (!present_.count(*bar)) broken("grips " + planning::toString(*bar) + ", which is not present");
+        if (!s.onStructure) {
+          if (r.a->z != 0) broken("climbs on away from the ground");
+          s.onStructure = true;
+          s.node = *r.a;
+        } else {
+          onStructureAtA(s, r);
+          if (s.swungOnto != *bar) broken("grips " + planning::toString(*bar) + " without a step onto it");
+        }
+        reserve(*bar, r.robot);
+        s.grips.insert(*bar);
+        return;
+      case Action::release:
+        onStructureAtA(s, r);
+        if (!s.grips.count(*bar)) broken("releases " + planning::toString(*bar) + ", which it does not grip");
+        return;
+      case Action::translate:
+        onStructureAtA(s, r);
+        if (soleGrip(s, "a translate") != *bar) broken("translates along a bar it does not grip");
+        return;
+      case Action::detach:
+        onStructureAtA(s, r);
+        if (!planning::touches(*bar, s.node)) broken("detaches " + planning::toString(*bar) + " away from its hinge");
+        holdsNeighbour(s, *bar, "detaches");
+        return;
+      case Action::attach:
+        onStructureAtA(s, r);
+        if (!planning::touches(*bar, s.node)) broken("attaches " + planning::toString(*bar) + " away from its hinge");
+        holdsNeighbour(s, *bar, "attaches");
+        if (s.carrying != r.element) broken("attaches element " + std::to_string(*r.element) + ", which it does not carry");
+        return;
+      case Action::store:
+      case Action::retrieve:
+        onStructureAtA(s, r);
+        if (s.grips.empty()) broken("grips nothing");
+        return;
+      case Action::wait:
+        if (bar) {
+          onStructureAtA(s, r);
+          if (!s.grips.count(*bar)) broken("waits on a bar it does not grip");
+        } else if (s.onStructure) {
+          broken("waits in the depot while on the structure");
+        }
+        return;
+    }
+  }
+
+  const planning::Move& nextMove(std::size_t element, const Location& from) {
+    if (element >= movesOf_.size()) broken("element " + std::to_string(element) + " does not exist");
+    if (movesOf_[element].empty()) broken("element " + std::to_string(element) + " has no move left in the plan");
+    const planning::Move& m = plan_.moves[movesOf_[element].front()];
+    if (m.from != from) {
+      broken("the plan moves element " + std::to_string(element) + " from " + describe(m.from) + ", not from " +
+             describe(from));
+    }
+    return m;
+  }
+
+  void pickUp(RobotState& s, const TraceRow& r, const Location& from) {
+    if (s.carrying) broken("the pod already holds element " + std::to_string(*s.carrying));
+    nextMove(*r.element, from);
+    s.carrying = r.element;
+    s.move = movesOf_[*r.element].front();
+    s.travelled = {s.node};
+  }
+
+  void putDown(RobotState& s, const TraceRow& r, const Location& to) {
+    if (s.carrying != r.element) broken("element " + std::to_string(*r.element) + " is not in the robot's pod");
+    const planning::Move& m = plan_.moves[*s.move];
+    if (m.to != to) broken("the plan moves element " + std::to_string(*r.element) + " to " + describe(m.to) + ", not to " + describe(to));
+    if (s.travelled != m.path) {
+      broken("element " + std::to_string(*r.element) + " travelled " + describePath(s.travelled) + ", the plan's path is " +
+             describePath(m.path));
+    }
+    movesOf_[*r.element].pop_front();
+    s.carrying.reset();
+    s.move.reset();
+    makespan_ = std::max(makespan_, r.end);
+  }
+
+  void end(const TraceRow& r) {
+    RobotState& s = robot(r);
+    const auto bar = rowBar(r);
+    switch (r.action) {
+      case Action::release:
+        s.grips.erase(*bar);
+        unreserve(*bar, r.robot);
+        if (s.grips.empty()) {
+          if (!planning::touchesGround(*bar) || s.node.z != 0) broken("lets go of the structure away from the ground");
+          s.onStructure = false;
+        }
+        return;
+      case Action::translate:
+        s.node = *r.b;
+        if (s.carrying) {
+          ++loadedHops_;
+          s.travelled.push_back(s.node);
+        }
+        return;
+      case Action::detach: {
+        if (!present_.count(*bar)) broken("detaches " + planning::toString(*bar) + ", which is not present");
+        const auto owner = reservedBy_.find(*bar);
+        if (owner != reservedBy_.end() && owner->second != r.robot) {
+          broken("detaches " + planning::toString(*bar) + " while robot " + std::to_string(owner->second) + " holds it");
+        }
+        if (occupant_[*bar] != *r.element) {
+          broken("element " + std::to_string(*r.element) + " is not at " + planning::toString(*bar) + " (element " +
+                 std::to_string(occupant_[*bar]) + " is)");
+        }
+        holdsNeighbour(s, *bar, "detaches");
+        pickUp(s, r, *bar);
+        present_.erase(*bar);
+        occupant_.erase(*bar);
+        s.grips.erase(*bar);
+        unreserve(*bar, r.robot);
+        structureHolds("after detaching element " + std::to_string(*r.element));
+        return;
+      }
+      case Action::attach: {
+        if (present_.count(*bar)) broken("attaches at " + planning::toString(*bar) + ", which is occupied");
+        const auto owner = reservedBy_.find(*bar);
+        if (owner != reservedBy_.end() && owner->second != r.robot) {
+          broken("attaches at " + planning::toString(*bar) + " reserved by robot " + std::to_string(owner->second));
+        }
+        holdsNeighbour(s, *bar, "attaches");
+        putDown(s, r, *bar);
+        present_.insert(*bar);
+        occupant_[*bar] = *r.element;
+        unreserve(*bar, r.robot);
+        structureHolds("after attaching element " + std::to_string(*r.element));
+        return;
+      }
+      case Action::store:
+        putDown(s, r, *r.a);
+        stored_[*r.a].insert(*r.element);
+        if (!nodeOnStructure(*r.a)) broken("stores at " + planning::toString(*r.a) + ", which no present bar touches");
+        return;
+      case Action::retrieve: {
+        auto it = stored_.find(*r.a);
+        if (it == stored_.end() || !it->second.count(*r.element)) {
+          broken("element " + std::to_string(*r.element) + " is not stored at " + planning::toString(*r.a));
+        }
+        pickUp(s, r, *r.a);
+        it->second.erase(*r.element);
+        if (it->second.empty()) stored_.erase(it);
+        return;
+      }
+      default:
+        return;
+    }
+  }
+
+  bool nodeOnStructure(const Node& n) const {
+    return std::any_of(present_.begin(), present_.end(), [&](const Bar& b) { return planning::touches(b, n); });
+  }
+
+  void structureHolds(const std::string& when) const {
+    const std::vector<Bar> bars(present_.begin(), present_.end());
+    const planning::Connectivity c = planning::analyse(bars);
+    if (!c.connectedAndGrounded()) {
+      broken("the structure is " + std::string(c.grounded ? "disconnected" : "not grounded") + " " + when + " (" +
+             std::to_string(c.components) + " components)");
+    }
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+      for (const Bar& g : robots_[i].grips) {
+        if (!present_.count(g)) broken("robot " + std::to_string(i) + " grips " + planning::toString(g) + ", gone " + when);
+      }
+    }
+    for (const auto& [node, elements] : stored_) {
+      if (!nodeOnStructure(node)) broken("elements stored at " + planning::toString(node) + " are off the structure " + when);
+    }
+  }
+
+  void finish() const {
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+      if (robots_[i].carrying) broken("robot " + std::to_string(i) + " ends with element " + std::to_string(*robots_[i].carrying) + " in its pod");
+    }
+    for (std::size_t e = 0; e < movesOf_.size(); ++e) {
+      if (!movesOf_[e].empty()) broken("move " + std::to_string(movesOf_[e].front()) + " (element " + std::to_string(e) + ") never happened");
+    }
+    const std::vector<Bar> bars(present_.begin(), present_.end());
+    if (bars != planning::finalBars(plan_)) broken("the final structure differs from the plan's");
+  }
+
+  const Trace& trace_;
+  const planning::Plan& plan_;
+  std::vector<RobotState> robots_;
+  std::set<Bar> present_;
+  std::map<Bar, std::size_t> occupant_;
+  std::map<Bar, std::size_t> reservedBy_;
+  std::map<Node, std::set<std::size_t>> stored_;
+  std::vector<std::deque<std::size_t>> movesOf_;
+  std::optional<std::size_t> current_;
+  std::size_t loadedHops_ = 0;
+  double makespan_ = 0;
+};
+
+}  // namespace
+
+TraceCheck checkTrace(const Trace& trace, const planning::Plan& plan) { return Replay(trace, plan).run(); }
+
+}  // namespace trussmorph::agents

@@ -1,0 +1,27 @@
+// The trace checker: replays a simulation trace against its plan, re-deriving the structure,
+// every robot's grips, position and pod, and reports the first broken rule (docs/simulator.md).
+//   TraceCheck c = checkTrace(readTraceFile("trace.csv"), readPlan("plan.json"));
+//   if (!c.ok) std::cerr << c.violation;   // names the CSV line and the rule
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "agents/trace.hpp"
+#include "planning/plan.hpp"
+
+namespace trussmorph::agents {
+
+struct TraceCheck {
+  bool ok = true;
+  std::string violation;            // empty when ok
+  std::optional<std::size_t> row;   // index into the trace of the offending row, when one is at fault
+  std::size_t robots = 0;
+  std::size_t loadedHops = 0;       // translates while carrying: element hops
+  double makespan = 0;              // end of the last attach or store
+};
+
+TraceCheck checkTrace(const Trace& trace, const planning::Plan& plan);
+
+}  // namespace trussmorph::agents

@@ -1,0 +1,69 @@
+// Hinge-robot timing: the named parameters, their defaults, INI load/print, and action durations
+// derived from the parameters and the lattice geometry (angles and bar lengths, with Eigen).
+//   HingeTiming t = timingFromIni(text, "robot.ini");  setTimingValue(t, "grip_s", "3", "--set");
+//   double s = t.translateSeconds(bar);   double deg = angleAtNodeDeg(held, next, node);
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planning/lattice.hpp"
+
+namespace trussmorph::agents {
+
+// The hinge opens from 35 to 180 degrees (paper, section II); every lattice angle lies inside.
+inline constexpr double kMinHingeDeg = 35.0;
+inline constexpr double kMaxHingeDeg = 180.0;
+
+// Defaults and their reasoning: docs/timing.md (the paper gives no timings).
+struct HingeTiming {
+  double side_length_m = 0.30;       // length of a side bar; diagonals are sqrt(2), body bars sqrt(3) times it
+  double hinge_rate_deg_s = 30.0;    // hinge swing speed of the linear actuators
+  double rotate_rate_deg_s = 45.0;   // rotation of the robot about the gripped bar
+  double translate_speed_m_s = 0.05; // wheeled grippers rolling along a bar
+  double grip_s = 2.0;
+  double release_s = 1.5;
+  double detach_s = 10.0;            // unscrew an element (several turns) into the pod
+  double attach_s = 12.0;            // align and screw an element in
+  double store_s = 4.0;              // fasten a carried element to a free connector of a node
+  double retrieve_s = 4.0;
+  int capacity = 1;                  // elements a pod carries
+
+  double barLengthM(const planning::Bar& bar) const;
+  double translateSeconds(const planning::Bar& bar) const;  // one end to the other
+  double rotateSeconds(double degrees) const;
+  double swingSeconds(double degrees) const;
+};
+
+// One parameter's name and meaning, in print order.
+struct TimingKey {
+  std::string_view name;
+  std::string_view meaning;
+};
+const std::vector<TimingKey>& timingKeys();
+
+// Throws DataError naming `origin` and the key when a value is not a finite number, a rate,
+// speed or length is not > 0, a duration is < 0, or the capacity is not an integer >= 1.
+void validate(const HingeTiming& timing, const std::string& origin);
+
+// Sets one parameter from text; throws DataError naming `origin` on an unknown key or a bad value.
+void setTimingValue(HingeTiming& timing, const std::string& key, const std::string& value, const std::string& origin);
+
+// Boost.Program_options INI syntax ("key = value" lines, '#' comments) over `base`;
+// throws DataError naming `origin` on a syntax error, an unknown key or a bad value.
+HingeTiming timingFromIni(const std::string& text, const std::string& origin, HingeTiming base = {});
+
+// The effective values in the same INI syntax, one commented line per key.
+std::string timingToIni(const HingeTiming& timing);
+
+// Geometry. The unit direction of `bar` leaving `from` (an endpoint of the bar).
+Eigen::Vector3d rayFrom(const planning::Bar& bar, const planning::Node& from);
+// The angle in degrees (0..180) between two bars meeting at `node`, seen from that node.
+double angleAtNodeDeg(const planning::Bar& first, const planning::Bar& second, const planning::Node& node);
+// The angle in degrees between two vectors; 0 when either is zero.
+double angleDeg(const Eigen::Vector3d& u, const Eigen::Vector3d& v);
+
+}  // namespace trussmorph::agents

@@ -1,0 +1,77 @@
+#include "agents/robot.hpp"
+
+#include <array>
+#include <cmath>
+
+#include "agents/hinge_timing.hpp"
+
+namespace trussmorph::agents {
+
+namespace {
+
+constexpr std::array<std::string_view, 11> kNames{"start",     "rotate", "step",   "grip",  "release", "translate",
+                                                  "detach",    "attach", "store",  "retrieve", "wait"};
+
+// The part of `direction` perpendicular to `axis` (both unit), normalised; zero when parallel.
+Eigen::Vector3d perpendicular(const Eigen::Vector3d& direction, const Eigen::Vector3d& axis) {
+  const Eigen::Vector3d p = direction - direction.dot(axis) * axis;
+  return p.norm() < 1e-9 ? Eigen::Vector3d::Zero() : p.normalized();
+}
+
+}  // namespace
+
+std::string_view toString(Action action) { return kNames[static_cast<std::size_t>(action)]; }
+
+std::optional<Action> actionFromString(std::string_view name) {
+  for (std::size_t i = 0; i < kNames.size(); ++i) {
+    if (kNames[i] == name) return static_cast<Action>(i);
+  }
+  return std::nullopt;
+}
+
+planning::Node otherEnd(const planning::Bar& bar, const planning::Node& end) { return bar.a == end ? bar.b : bar.a; }
+
+StepMotion stepMotion(const Pose& pose, const planning::Bar& next) {
+  StepMotion m;
+  m.hingeDeg = angleAtNodeDeg(pose.bar, next, pose.node);
+  const Eigen::Vector3d wanted = perpendicular(rayFrom(next, pose.node), rayFrom(pose.bar, pose.node));
+  m.rotateDeg = angleDeg(pose.free, wanted);
+  m.swingDeg = std::abs(m.hingeDeg - pose.hingeDeg);
+  return m;
+}
+
+bool hingeReaches(const planning::Bar& held, const planning::Bar& next, const planning::Node& node) {
+  const double angle = angleAtNodeDeg(held, next, node);
+  return angle >= kMinHingeDeg - 1e-9 && angle <= kMaxHingeDeg + 1e-9;
+}
+
+Pose afterRotate(const Pose& pose, const planning::Bar& next) {
+  Pose p = pose;
+  const Eigen::Vector3d wanted = perpendicular(rayFrom(next, pose.node), rayFrom(pose.bar, pose.node));
+  if (wanted.norm() > 0) p.free = wanted;
+  return p;
+}
+
+Pose afterSwing(const Pose& pose, const planning::Bar& next) {
+  Pose p = pose;
+  p.hingeDeg = angleAtNodeDeg(pose.bar, next, pose.node);
+  p.free = perpendicular(rayFrom(next, pose.node), rayFrom(pose.bar, pose.node));
+  return p;
+}
+
+Pose afterStep(const Pose& pose, const planning::Bar& next) {
+  Pose p;
+  p.bar = next;
+  p.node = pose.node;
+  p.hingeDeg = angleAtNodeDeg(pose.bar, next, pose.node);
+  p.free = perpendicular(rayFrom(pose.bar, pose.node), rayFrom(next, pose.node));
+  return p;
+}
+
+Pose afterTranslate(const Pose& pose) {
+  Pose p = pose;
+  p.node = otherEnd(pose.bar, pose.node);
+  return p;
+}
+
+}  // namespace trussmorph::agents

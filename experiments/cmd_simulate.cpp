@@ -1,0 +1,126 @@
+#include <charconv>
+#include <chrono>
+#include <iostream>
+#include <sstream>
+
+#include "agents/executor.hpp"
+#include "agents/summary.hpp"
+#include "experiments/commands.hpp"
+#include "experiments/options.hpp"
+#include "planning/atomic_file.hpp"
+#include "planning/errors.hpp"
+#include "planning/plan_io.hpp"
+#include "planning/planner.hpp"
+#include "planning/structure_io.hpp"
+
+namespace trussmorph::experiments {
+
+namespace {
+
+const std::string kSynopsis =
+    "simulate (PLAN | SOURCE TARGET) --robots K [--policy sequential|parallel] [--timing FILE] [--set KEY=VALUE]... "
+    "[--starts FILE] [--seed N] [--trace trace.csv] [--json] [--check] [--print-timing]";
+
+template <typename T>
+T integerOption(const po::variables_map& vm, const std::string& name) {
+  const std::string text = vm[name].as<std::string>();
+  T value{};
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, value);
+  if (error != std::errc() || stop != end) throw UsageError("--" + name + ": expected an integer, got '" + text + "'");
+  return value;
+}
+
+agents::HingeTiming timingFrom(const po::variables_map& vm) {
+  agents::HingeTiming timing;
+  if (vm.count("timing")) {
+    const std::string path = vm["timing"].as<std::string>();
+    timing = agents::timingFromIni(planning::readTextFile(path), path);
+  }
+  if (vm.count("set")) {
+    for (const std::string& item : vm["set"].as<std::vector<std::string>>()) {
+      const auto equals = item.find('=');
+      if (equals == std::string::npos) throw UsageError("--set: expected KEY=VALUE, got '" + item + "'");
+      agents::setTimingValue(timing, item.substr(0, equals), item.substr(equals + 1), "--set");
+    }
+  }
+  return timing;
+}
+
+planning::Plan planFrom(const std::vector<std::string>& inputs) {
+  if (inputs.size() == 1) return planning::readPlan(inputs.front());
+  if (inputs.size() != 2) throw UsageError("expected a plan file or SOURCE TARGET (usage: trussmorph " + kSynopsis + ")");
+  const planning::Structure source = planning::loadStructure(inputs[0]);
+  const planning::Structure target = planning::loadStructure(inputs[1]);
+  planning::PlanOutcome outcome = planning::plan(source, target);
+  if (outcome.status != planning::PlanStatus::ok) {
+    throw DataError(source.name + " -> " + target.name + ": no valid plan: " + outcome.reason);
+  }
+  return std::move(outcome.plan);
+}
+
+}  // namespace
+
+int runSimulateCommand(const Args& args, std::ostream& out) {
+  po::options_description options("simulate options");
+  options.add_options()("input", po::value<std::vector<std::string>>(), "a plan file, or SOURCE TARGET (positional)")(
+      "robots,k", po::value<std::string>()->default_value("1"), "number of hinge robots K (>= 1)")(
+      "policy", po::value<std::string>()->default_value("sequential"), "dispatch policy: sequential or parallel")(
+      "timing", po::value<std::string>(), "timing parameters, INI syntax (see --print-timing)")(
+      "set", po::value<std::vector<std::string>>(), "override one timing parameter: KEY=VALUE (repeatable)")(
+      "print-timing", "print the effective timing parameters in INI syntax and exit")(
+      "starts", po::value<std::string>(), "start positions: one line per robot, 'depot' or a ground bar (x,y,z)-(x,y,z)")(
+      "seed", po::value<std::string>()->default_value("0"), "seed for the start spread and ties between robots")(
+      "trace", po::value<std::string>(), "write the trace CSV here")(
+      "json", "print the summary as one JSON object")(
+      "check", "re-check the rules at every structural change")(
+      "max-events", po::value<std::string>()->default_value("0"), "hard cap on simulated events (0: from the plan size)");
+  po::positional_options_description positional;
+  positional.add("input", 2);
+  const auto vm = parseCommandLine(args, options, positional, kSynopsis, out);
+  if (!vm) return 0;
+
+  agents::SimOptions sim;
+  sim.timing = timingFrom(*vm);
+  if (vm->count("print-timing")) {
+    out << agents::timingToIni(sim.timing);
+    return 0;
+  }
+  if (!vm->count("input")) throw UsageError("missing PLAN or SOURCE TARGET (usage: trussmorph " + kSynopsis + ")");
+  sim.robots = integerOption<int>(*vm, "robots");
+  if (sim.robots < 1) throw UsageError("--robots must be at least 1, got " + std::to_string(sim.robots));
+  const std::string policyName = (*vm)["policy"].as<std::string>();
+  const auto policy = agents::policyFromString(policyName);
+  if (!policy) throw UsageError("--policy: expected sequential or parallel, got '" + policyName + "'");
+  sim.policy = *policy;
+  sim.seed = integerOption<std::uint64_t>(*vm, "seed");
+  sim.maxEvents = integerOption<std::uint64_t>(*vm, "max-events");
+  sim.check = vm->count("check") > 0;
+  const planning::Plan plan = planFrom((*vm)["input"].as<std::vector<std::string>>());
+  if (vm->count("starts")) {
+    const std::string path = (*vm)["starts"].as<std::string>();
+    sim.starts = agents::readStartPositions(planning::readTextFile(path), path, plan.source, sim.robots);
+  }
+
+  const auto wallStart = std::chrono::steady_clock::now();
+  const agents::SimResult result = agents::simulate(plan, sim);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  if (vm->count("trace")) planning::writeFileAtomically((*vm)["trace"].as<std::string>(), agents::traceCsv(result.trace));
+
+  const agents::SimSummary summary = agents::summarize(result, sim, plan.moves.size());
+  if (vm->count("json")) {
+    nlohmann::json doc = agents::toJson(summary);
+    doc["wall_time_s"] = wall;
+    out << doc.dump() << "\n";
+  } else {
+    agents::printSummary(summary, out);
+    out << "wall time   " << wall << " s\n";
+  }
+  if (result.status != agents::SimStatus::completed) {
+    std::cerr << "trussmorph simulate: " << agents::toString(result.status) << ": " << result.reason << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace trussmorph::experiments
