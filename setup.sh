@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # trussmorph set-up: installs what is missing (Debian packages), builds, and runs.
-#   ./setup.sh main   — Release build, then the main job (Table I comparison and more)
+#   ./setup.sh main   — Release build, then the main job: the default sweep into results/ (runs.csv,
+#                       plots), Table I beside the paper, makespan by robots
 #   ./setup.sh test   — Release and sanitizer builds, then the whole test suite on both
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -37,7 +38,10 @@ case "${1:-}" in
   main)
     install_missing
     build release
-    ./build/release/experiments/trussmorph demo
+    status=0
+    ./build/release/experiments/trussmorph demo --out results || status=$?
+    /usr/bin/python3 experiments/plot.py results/runs.csv --out results/plots >&2
+    exit "$status"
     ;;
   test)
     install_missing

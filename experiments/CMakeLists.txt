@@ -6,6 +6,21 @@ add_library(trussmorph_cli
   cmd_plan.cpp
   cmd_generate.cpp
   cmd_demo.cpp
+  cmd_sweep.cpp
+  cmd_merge.cpp
+  sweep_csv.cpp
+  sweep_structures.cpp
+  sweep_spec.cpp
+  sweep_grid.cpp
+  sweep_shard.cpp
+  sweep_run.cpp
+  sweep_row.cpp
+  sweep_journal.cpp
+  sweep_meta.cpp
+  sweep_resume.cpp
+  sweep_merge.cpp
+  sweep_progress.cpp
+  sweep_execute.cpp
   cmd_simulate.cpp
   cmd_check_trace.cpp
   paper_table.cpp

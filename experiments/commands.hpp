@@ -15,6 +15,8 @@ int runPlanCommand(const Args& args, std::ostream& out);
 int runCheckCommand(const Args& args, std::ostream& out);
 int runGenerateCommand(const Args& args, std::ostream& out);
 int runDemoCommand(const Args& args, std::ostream& out);
+int runSweepCommand(const Args& args, std::ostream& out);
+int runMergeCommand(const Args& args, std::ostream& out);
 int runSimulateCommand(const Args& args, std::ostream& out);
 int runCheckTraceCommand(const Args& args, std::ostream& out);
 

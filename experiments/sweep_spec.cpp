@@ -1,0 +1,217 @@
+#include "experiments/sweep_spec.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <set>
+
+#include "agents/hinge_timing.hpp"
+#include "experiments/sweep_structures.hpp"
+#include "planning/builtin.hpp"
+#include "planning/errors.hpp"
+
+namespace trussmorph::experiments {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr std::string_view kFormat = "trussmorph.sweep";
+constexpr int kVersion = 1;
+
+const std::set<std::string> kKeys = {"format",   "version",    "pairs",   "timings", "policies", "robots",
+                                     "replicates", "base_seed", "matcher", "check",   "max_events"};
+
+[[noreturn]] void fail(const std::string& where, const std::string& why) { throw DataError(where + ": " + why); }
+
+const std::string& stringAt(const json& value, const std::string& where) {
+  if (!value.is_string()) fail(where, "expected a string, got " + value.dump());
+  return value.get_ref<const std::string&>();
+}
+
+std::uint64_t unsignedAt(const json& value, const std::string& where) {
+  const bool negative = value.is_number_integer() && !value.is_number_unsigned() && value.get<std::int64_t>() < 0;
+  if (!value.is_number_integer() || negative) fail(where, "expected a non-negative integer, got " + value.dump());
+  return value.get<std::uint64_t>();
+}
+
+const json& arrayAt(const json& value, const std::string& where) {
+  if (!value.is_array() || value.empty()) fail(where, "expected a non-empty array, got " + value.dump());
+  return value;
+}
+
+bool isBuiltin(const std::string& ref) { return planning::builtinStructure(ref).has_value(); }
+
+// A structure reference, checked, with a relative file path resolved against `baseDir`.
+std::string structureRef(const std::string& ref, const std::string& where, const std::filesystem::path& baseDir) {
+  if (ref.empty()) fail(where, "empty structure reference");
+  checkStructureRef(ref, where);
+  if (isBuiltin(ref) || ref.find(':') != std::string::npos) return ref;
+  const std::filesystem::path path(ref);
+  if (path.is_absolute() || baseDir.empty()) return ref;
+  return (baseDir / path).lexically_normal().string();
+}
+
+void addPairs(std::vector<SweepPair>& pairs, const json& item, const std::string& where,
+              const std::filesystem::path& baseDir) {
+  if (item.is_object()) {
+    for (const auto& [key, value] : item.items()) {
+      if (key != "source" && key != "target") fail(where, "unknown key '" + key + "' (expected source, target)");
+    }
+    if (!item.contains("source") || !item.contains("target")) fail(where, "expected both source and target");
+    pairs.push_back({structureRef(stringAt(item["source"], where + ".source"), where + ".source", baseDir),
+                     structureRef(stringAt(item["target"], where + ".target"), where + ".target", baseDir)});
+    return;
+  }
+  const std::string& text = stringAt(item, where);
+  if (text == "all-builtin") {
+    const std::vector<std::string> names = planning::builtinNames();
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      for (std::size_t j = i + 1; j < names.size(); ++j) pairs.push_back({names[i], names[j]});
+    }
+    return;
+  }
+  if (const auto family = expandRandomFamily(text, where)) {
+    for (const auto& [source, target] : *family) pairs.push_back({source, target});
+    return;
+  }
+  const std::size_t arrow = text.find("->");
+  if (arrow == std::string::npos) {
+    fail(where, "expected \"SOURCE->TARGET\", all-builtin, random:cubes=N,count=C,seed=S or an object, got '" + text +
+                    "'");
+  }
+  pairs.push_back({structureRef(text.substr(0, arrow), where, baseDir), structureRef(text.substr(arrow + 2), where, baseDir)});
+}
+
+std::string numberText(const json& value, const std::string& where) {
+  if (value.is_string()) return value.get<std::string>();
+  if (!value.is_number()) fail(where, "expected a number, got " + value.dump());
+  return value.dump();
+}
+
+TimingVariant timingVariant(const json& item, const std::string& where, const std::filesystem::path& baseDir) {
+  if (!item.is_object()) fail(where, "expected an object {\"name\", \"file\", \"set\"}, got " + item.dump());
+  TimingVariant variant;
+  for (const auto& [key, value] : item.items()) {
+    const std::string at = where + "." + key;
+    if (key == "name") {
+      variant.name = stringAt(value, at);
+    } else if (key == "file") {
+      const std::filesystem::path path(stringAt(value, at));
+      variant.file = path.is_absolute() || baseDir.empty() ? path.string() : (baseDir / path).lexically_normal().string();
+    } else if (key == "set") {
+      if (!value.is_object()) fail(at, "expected an object of timing parameters, got " + value.dump());
+      agents::HingeTiming probe;
+      for (const auto& [name, number] : value.items()) {
+        variant.set.emplace_back(name, numberText(number, at + "." + name));
+        agents::setTimingValue(probe, name, variant.set.back().second, at);
+      }
+    } else {
+      fail(where, "unknown key '" + key + "' (expected name, file, set)");
+    }
+  }
+  if (variant.name.empty()) fail(where, "a timing variant needs a non-empty name");
+  return variant;
+}
+
+template <typename T>
+std::vector<T> parseList(const json& value, const std::string& where, auto&& one) {
+  std::vector<T> out;
+  const json& array = arrayAt(value, where);
+  for (std::size_t i = 0; i < array.size(); ++i) out.push_back(one(array[i], where + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+}  // namespace
+
+SweepSpec parseSweepSpec(const json& doc, const std::string& origin, const std::filesystem::path& baseDir) {
+  if (!doc.is_object()) fail(origin, "expected a JSON object with at least \"pairs\"");
+  for (const auto& [key, value] : doc.items()) {
+    if (!kKeys.count(key)) {
+      std::string known;
+      for (const std::string& k : kKeys) known += (known.empty() ? "" : ", ") + k;
+      fail(origin, "unknown key '" + key + "' (known: " + known + ")");
+    }
+  }
+  SweepSpec spec;
+  if (doc.contains("format") && doc["format"] != kFormat) fail(origin + ": format", "expected \"trussmorph.sweep\"");
+  if (doc.contains("version") && doc["version"] != kVersion) fail(origin + ": version", "expected 1");
+  if (!doc.contains("pairs")) fail(origin, "missing \"pairs\"");
+  const json& pairs = arrayAt(doc["pairs"], origin + ": pairs");
+  for (std::size_t i = 0; i < pairs.size(); ++i) addPairs(spec.pairs, pairs[i], origin + ": pairs[" + std::to_string(i) + "]", baseDir);
+  if (spec.pairs.empty()) fail(origin + ": pairs", "expands to no pairs");
+  if (doc.contains("timings")) {
+    spec.timings = parseList<TimingVariant>(doc["timings"], origin + ": timings", [&](const json& v, const std::string& w) {
+      return timingVariant(v, w, baseDir);
+    });
+    std::set<std::string> names;
+    for (const TimingVariant& t : spec.timings) {
+      if (!names.insert(t.name).second) fail(origin + ": timings", "duplicate name '" + t.name + "'");
+    }
+  }
+  for (TimingVariant& t : spec.timings) std::sort(t.set.begin(), t.set.end());
+  if (doc.contains("policies")) {
+    spec.policies = parseList<agents::DispatchPolicy>(doc["policies"], origin + ": policies", [](const json& v, const std::string& w) {
+      const auto policy = agents::policyFromString(stringAt(v, w));
+      if (!policy) fail(w, "unknown policy " + v.dump() + " (expected sequential or parallel)");
+      return *policy;
+    });
+  }
+  if (doc.contains("robots")) {
+    spec.robots = parseList<int>(doc["robots"], origin + ": robots", [](const json& v, const std::string& w) {
+      const std::uint64_t k = unsignedAt(v, w);
+      if (k < 1 || k > 10000) fail(w, "robot count must be between 1 and 10000, got " + v.dump());
+      return static_cast<int>(k);
+    });
+  }
+  if (doc.contains("replicates")) {
+    const std::uint64_t n = unsignedAt(doc["replicates"], origin + ": replicates");
+    if (n < 1 || n > 1000000) fail(origin + ": replicates", "must be between 1 and 1000000");
+    spec.replicates = static_cast<int>(n);
+  }
+  if (doc.contains("base_seed")) spec.baseSeed = unsignedAt(doc["base_seed"], origin + ": base_seed");
+  if (doc.contains("matcher")) {
+    const auto matcher = planning::matcherFromString(stringAt(doc["matcher"], origin + ": matcher"));
+    if (!matcher) fail(origin + ": matcher", "expected pruned or baseline, got " + doc["matcher"].dump());
+    spec.matcher = *matcher;
+  }
+  if (doc.contains("check")) {
+    if (!doc["check"].is_boolean()) fail(origin + ": check", "expected true or false, got " + doc["check"].dump());
+    spec.check = doc["check"].get<bool>();
+  }
+  if (doc.contains("max_events")) spec.maxEvents = unsignedAt(doc["max_events"], origin + ": max_events");
+  return spec;
+}
+
+json toJson(const SweepSpec& spec) {
+  json pairs = json::array();
+  for (const SweepPair& p : spec.pairs) pairs.push_back({{"source", p.source}, {"target", p.target}});
+  json timings = json::array();
+  for (const TimingVariant& t : spec.timings) {
+    json set = json::object();
+    for (const auto& [key, value] : t.set) set[key] = value;
+    json variant = {{"name", t.name}, {"set", set}};
+    if (!t.file.empty()) variant["file"] = t.file;
+    timings.push_back(variant);
+  }
+  json policies = json::array();
+  for (agents::DispatchPolicy p : spec.policies) policies.push_back(std::string(agents::toString(p)));
+  return {{"format", kFormat},         {"version", kVersion},
+          {"pairs", pairs},            {"timings", timings},
+          {"policies", policies},      {"robots", spec.robots},
+          {"replicates", spec.replicates}, {"base_seed", spec.baseSeed},
+          {"matcher", std::string(planning::toString(spec.matcher))}, {"check", spec.check},
+          {"max_events", spec.maxEvents}};
+}
+
+std::string specId(const SweepSpec& spec) {
+  std::uint64_t hash = 14695981039346656037ULL;
+  for (unsigned char c : toJson(spec).dump()) {
+    hash ^= c;
+    hash *= 1099511628211ULL;
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+  return text;
+}
+
+}  // namespace trussmorph::experiments

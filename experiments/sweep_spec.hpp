@@ -1,0 +1,59 @@
+// A sweep spec: structure pairs × timing variants × policies × robot counts × replicates, read
+// from a sweep file (JSON) and validated as a whole; its canonical JSON and the spec id derived from it.
+//   SweepSpec spec = parseSweepSpec(planning::parseJsonText(text, path), path, "dir/of/sweep/file");
+//   std::string id = specId(spec);   nlohmann::json expanded = toJson(spec);   // for runs.meta.json
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "agents/dispatch_policy.hpp"
+#include "planning/matcher.hpp"
+
+namespace trussmorph::experiments {
+
+// Structure references as in sweep_structures.hpp; relative file paths already resolved against
+// the sweep file's directory.
+struct SweepPair {
+  std::string source;
+  std::string target;
+  std::string name() const { return source + "->" + target; }
+};
+
+// The default timing, or a timing file, then KEY=VALUE overrides in key order.
+struct TimingVariant {
+  std::string name;
+  std::string file;                                        // empty: the built-in defaults
+  std::vector<std::pair<std::string, std::string>> set;    // sorted by key
+};
+
+struct SweepSpec {
+  std::vector<SweepPair> pairs;
+  std::vector<TimingVariant> timings{{"default", "", {}}};
+  std::vector<agents::DispatchPolicy> policies{agents::DispatchPolicy::sequential};
+  std::vector<int> robots{1};
+  int replicates = 1;
+  std::uint64_t baseSeed = 1;
+  planning::MatcherKind matcher = planning::MatcherKind::pruned;
+  bool check = true;             // the simulator's self-check (SimOptions::check)
+  std::uint64_t maxEvents = 0;   // SimOptions::maxEvents
+};
+
+// The keys (all but "pairs" optional): pairs, timings, policies, robots, replicates, base_seed,
+// matcher, check, max_events, and format/version as written by toJson. Throws DataError naming
+// `origin`, the item and the reason for an unknown key, a wrong type or a bad value.
+SweepSpec parseSweepSpec(const nlohmann::json& doc, const std::string& origin, const std::filesystem::path& baseDir);
+
+// Canonical form: every list expanded (families into pairs), every default written out; parsing it
+// again gives the same spec.
+nlohmann::json toJson(const SweepSpec& spec);
+
+// 16 hex digits: FNV-1a (64 bit) of toJson(spec).dump(). Same spec, same id.
+std::string specId(const SweepSpec& spec);
+
+}  // namespace trussmorph::experiments
