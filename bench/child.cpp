@@ -22,8 +22,19 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-// Child → parent message: a status byte, then either the wall time, a count and the values, or an
-// error text up to the end of the pipe.
+double processCpuSeconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+double cpuOf(const rusage& usage) {
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
+// Child → parent message: a status byte, then either the wall and CPU times, a count and the
+// values, or an error text up to the end of the pipe.
 constexpr char kOk = 'k';
 constexpr char kError = 'e';
 
@@ -40,12 +51,13 @@ void writeAll(int fd, const void* data, std::size_t size) {
 
 [[noreturn]] void childMain(int fd, const std::function<std::vector<double>()>& work) {
   try {
+    const double cpuStart = processCpuSeconds();
     const auto start = Clock::now();
     const std::vector<double> values = work();
-    const double wall = secondsSince(start);
+    const double times[2] = {secondsSince(start), processCpuSeconds() - cpuStart};
     const std::size_t count = values.size();
     writeAll(fd, &kOk, 1);
-    writeAll(fd, &wall, sizeof wall);
+    writeAll(fd, times, sizeof times);
     writeAll(fd, &count, sizeof count);
     writeAll(fd, values.data(), count * sizeof(double));
     _exit(0);
@@ -86,8 +98,9 @@ bool readUntil(int fd, Clock::time_point deadline, std::string& bytes) {
   }
 }
 
-// Waits for the child, killing it first when `kill` is set; fills the end state and peak RSS.
-void reap(pid_t pid, bool kill, ChildRun& run) {
+// Waits for the child, killing it first when `kill` is set; fills the end state and peak RSS and
+// returns the child's CPU time.
+double reap(pid_t pid, bool kill, ChildRun& run) {
   if (kill) ::kill(pid, SIGKILL);
   int status = 0;
   rusage usage{};
@@ -105,6 +118,7 @@ void reap(pid_t pid, bool kill, ChildRun& run) {
                                     : "killed by signal " + std::to_string(WTERMSIG(status));
     }
   }
+  return cpuOf(usage);
 }
 
 void decode(const std::string& bytes, ChildRun& run) {
@@ -115,12 +129,15 @@ void decode(const std::string& bytes, ChildRun& run) {
   }
   std::size_t at = 1;
   std::size_t count = 0;
-  if (bytes.size() < at + sizeof run.wallSeconds + sizeof count) return;
-  std::memcpy(&run.wallSeconds, bytes.data() + at, sizeof run.wallSeconds);
-  at += sizeof run.wallSeconds;
+  double times[2] = {0, 0};
+  if (bytes.size() < at + sizeof times + sizeof count) return;
+  std::memcpy(times, bytes.data() + at, sizeof times);
+  at += sizeof times;
   std::memcpy(&count, bytes.data() + at, sizeof count);
   at += sizeof count;
   if (bytes.size() != at + count * sizeof(double)) return;
+  run.wallSeconds = times[0];
+  run.cpuSeconds = times[1];
   run.values.resize(count);
   std::memcpy(run.values.data(), bytes.data() + at, count * sizeof(double));
 }
@@ -169,7 +186,7 @@ ChildRun runCommand(const std::vector<std::string>& argv, double limitSeconds) {
   const bool done = readUntil(fds[0], deadline, ignored);
   ::close(fds[0]);
   ChildRun run;
-  reap(pid, !done, run);
+  run.cpuSeconds = reap(pid, !done, run);
   run.wallSeconds = secondsSince(start);
   return run;
 }

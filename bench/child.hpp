@@ -14,12 +14,13 @@ enum class ChildEnd { finished, failed, timedOut };
 struct ChildRun {
   ChildEnd end = ChildEnd::failed;
   double wallSeconds = 0;   // the work alone (runInChild) or the whole command (runCommand)
+  double cpuSeconds = 0;    // CPU time (user + system) over the same span; less sensitive to a busy machine
   long peakRssKiB = 0;      // the child's ru_maxrss from wait4, also when it was killed
   std::vector<double> values;  // what the work returned
   std::string error;        // why it failed: the exception's message or the exit status
 };
 
-// Forks; the child times `work` with a steady clock and sends back its values. The child starts
+// Forks; the child times `work` (steady clock and process CPU clock) and sends back its values. The child starts
 // from a copy of this process, so inputs built before the call are outside the timed region and
 // its peak RSS includes this process's resident pages at the fork (see baselineRssKiB). Past
 // `limitSeconds` the child is killed and the run ends timedOut.

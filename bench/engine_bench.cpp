@@ -1,6 +1,5 @@
 #include "bench/engine_bench.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -36,42 +35,38 @@ struct HoldModel {
   }
 };
 
-// Fills the queue and warms it up for as many events as are pending, then times `events` steps.
-std::vector<double> timeHold(const std::vector<double>& delays, std::size_t pending, std::size_t events) {
-  HoldModel model;
-  model.delays = &delays;
-  for (std::size_t i = 0; i < pending; ++i) model.hold();
-  for (std::size_t i = 0; i < pending; ++i) model.sim.step();
-  const auto start = std::chrono::steady_clock::now();
-  for (std::size_t i = 0; i < events; ++i) model.sim.step();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return {seconds, static_cast<double>(model.sim.pending())};
-}
-
 }  // namespace
 
 PartResult benchEngine(const BenchConfig& config) {
   PartResult result{Table("engine: hold model (pop one event, schedule one at now + Exp(1))",
-                          {"pending", "events_timed", "runs", "events_per_s", "ns_per_event"}),
+                          {"pending", "events_timed", "runs", "events_per_s", "events_per_cpu_s", "cpu_ns_per_event"}),
                     {}};
   const std::vector<double> delays = exponentialDelays();
   const std::size_t events = config.quick ? 200'000 : 5'000'000;
   for (std::size_t pending : {std::size_t{10}, std::size_t{1'000}, std::size_t{100'000}}) {
-    const Repeated r = repeatInChildren([&] { return timeHold(delays, pending, events); },
-                                        Budget{config.repetitions, 120, 60}, [](const ChildRun& run) { return run.values[0]; });
+    // Filled here, outside the timed region; every child steps its own copy.
+    HoldModel model;
+    model.delays = &delays;
+    for (std::size_t i = 0; i < pending; ++i) model.hold();
+    const Repeated r = repeatInChildren(
+        [&] {
+          for (std::size_t i = 0; i < events; ++i) model.sim.step();
+          return std::vector<double>{static_cast<double>(model.sim.pending())};
+        },
+        Budget{config.repetitions, 120, 60});
+    const Cell first = Cell::integer(static_cast<long long>(pending));
+    const Cell timed = Cell::integer(static_cast<long long>(events));
     if (!r.ok()) {
       result.failures.push_back("engine, " + std::to_string(pending) + " pending: " + r.why());
-      result.table.add({Cell::integer(static_cast<long long>(pending)), Cell::integer(static_cast<long long>(events)),
-                        Cell::integer(r.runs), Cell::of(r.why())});
+      result.table.add({first, timed, Cell::integer(r.runs), Cell::of(r.why())});
       continue;
     }
-    if (r.values[1] != static_cast<double>(pending)) {
+    if (r.values[0] != static_cast<double>(pending)) {
       result.failures.push_back("engine: the hold model lost events at " + std::to_string(pending) + " pending");
     }
     const double count = static_cast<double>(events);
-    result.table.add({Cell::integer(static_cast<long long>(pending)), Cell::integer(static_cast<long long>(events)),
-                      Cell::integer(r.runs), Cell::spread(ratesOf(r.seconds, count), 0),
-                      Cell::spread(scaled(r.seconds, 1e9 / count), 1)});
+    result.table.add({first, timed, Cell::integer(r.runs), Cell::spread(ratesOf(r.wall, count), 0),
+                      Cell::spread(ratesOf(r.cpu, count), 0), Cell::spread(scaled(r.cpu, 1e9 / count), 1)});
   }
   result.table.note("target: >= 10,000,000 events/s at 1,000 pending (one core)");
   return result;

@@ -1,7 +1,6 @@
 #include "bench/planner_bench.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -17,13 +16,7 @@ namespace {
 
 using planning::MatcherKind;
 
-double secondsOf(const std::function<void()>& f) {
-  const auto start = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// What one run of a case reports, summed over its pairs, with each pair's answer.
+// A pair's answer: whether a placement was found, its matching cost and the placement.
 struct Answer {
   bool found = false;
   long cost = 0;
@@ -31,21 +24,14 @@ struct Answer {
   bool operator==(const Answer&) const = default;
 };
 
+// What a case's match() run reports, summed over its pairs, with each pair's answer.
 struct Figures {
-  double matchSeconds = 0;
-  double planSeconds = 0;
   planning::MatchStats stats;
-  std::size_t planned = 0;  // pairs whose plan() was ok
   std::vector<Answer> answers;
 
   std::vector<double> encode() const {
-    std::vector<double> v{matchSeconds,
-                          planSeconds,
-                          static_cast<double>(stats.placements),
-                          static_cast<double>(stats.evaluated),
-                          static_cast<double>(stats.pruned),
-                          static_cast<double>(stats.infeasible),
-                          static_cast<double>(planned)};
+    std::vector<double> v{static_cast<double>(stats.placements), static_cast<double>(stats.evaluated),
+                          static_cast<double>(stats.pruned), static_cast<double>(stats.infeasible)};
     for (const Answer& a : answers) {
       v.insert(v.end(), {a.found ? 1.0 : 0.0, static_cast<double>(a.cost), static_cast<double>(a.placement.rotationDeg),
                          static_cast<double>(a.placement.dx), static_cast<double>(a.placement.dy)});
@@ -54,10 +40,10 @@ struct Figures {
   }
 
   static Figures decode(const std::vector<double>& v) {
-    Figures f{v[0], v[1], {}, static_cast<std::size_t>(v[6]), {}};
-    f.stats = {static_cast<std::size_t>(v[2]), static_cast<std::size_t>(v[3]), static_cast<std::size_t>(v[4]),
-               static_cast<std::size_t>(v[5])};
-    for (std::size_t i = 7; i + 4 < v.size(); i += 5) {
+    Figures f;
+    f.stats = {static_cast<std::size_t>(v[0]), static_cast<std::size_t>(v[1]), static_cast<std::size_t>(v[2]),
+               static_cast<std::size_t>(v[3])};
+    for (std::size_t i = 4; i + 4 < v.size(); i += 5) {
       f.answers.push_back({v[i] != 0, static_cast<long>(v[i + 1]),
                            {static_cast<int>(v[i + 2]), static_cast<int>(v[i + 3]), static_cast<int>(v[i + 4])}});
     }
@@ -65,25 +51,29 @@ struct Figures {
   }
 };
 
-// match() on every pair, timed; then, when asked, plan() (matching and move order) on every pair.
-Figures runPairs(const std::vector<BenchPair>& pairs, MatcherKind kind, bool withPlan) {
+// match() on every pair.
+Figures matchPairs(const std::vector<BenchPair>& pairs, MatcherKind kind) {
   Figures f;
   for (const BenchPair& p : pairs) {
-    std::optional<planning::Matching> m;
-    f.matchSeconds += secondsOf([&] { m = planning::match(p.source, p.target, kind); });
-    f.stats.placements += m ? m->stats.placements : 0;
-    f.stats.evaluated += m ? m->stats.evaluated : 0;
-    f.stats.pruned += m ? m->stats.pruned : 0;
-    f.stats.infeasible += m ? m->stats.infeasible : 0;
-    f.answers.push_back(m ? Answer{true, m->cost, m->placement} : Answer{});
-  }
-  if (!withPlan) return f;
-  for (const BenchPair& p : pairs) {
-    planning::PlanOutcome out;
-    f.planSeconds += secondsOf([&] { out = planning::plan(p.source, p.target, planning::PlanOptions{kind}); });
-    f.planned += out.status == planning::PlanStatus::ok ? 1 : 0;
+    const std::optional<planning::Matching> m = planning::match(p.source, p.target, kind);
+    if (!m) {
+      f.answers.emplace_back();
+      continue;
+    }
+    f.stats.placements += m->stats.placements;
+    f.stats.evaluated += m->stats.evaluated;
+    f.stats.pruned += m->stats.pruned;
+    f.stats.infeasible += m->stats.infeasible;
+    f.answers.push_back({true, m->cost, m->placement});
   }
   return f;
+}
+
+// plan() (matching, move order and its replay check) on every pair: how many came out ok.
+std::vector<double> planPairs(const std::vector<BenchPair>& pairs, MatcherKind kind) {
+  double ok = 0;
+  for (const BenchPair& p : pairs) ok += planning::plan(p.source, p.target, planning::PlanOptions{kind}).status == planning::PlanStatus::ok;
+  return {ok};
 }
 
 std::string placementText(const std::vector<Answer>& answers) {
@@ -114,13 +104,29 @@ std::string timesText(const char* prefix, double ratio) {
   return text;
 }
 
+const std::vector<std::string> kColumns{"case",       "bars",        "matcher",   "runs",          "match_cpu_s",
+                                        "match_wall_s", "plan_cpu_s", "plan_wall_s", "peak_rss_mib", "placements",
+                                        "evaluated",  "pruned",      "infeasible", "matching_cost", "placement",
+                                        "speedup",    "status"};
+
+// A case's match() repetitions and, for the matchers that plan, its plan() repetitions.
+struct Measured {
+  Repeated match;
+  std::optional<Repeated> plan;
+  long peakRssKiB() const { return std::max(match.peakRssKiB, plan ? plan->peakRssKiB : 0L); }
+};
+
+struct Row {
+  std::string name;
+  std::string bars;  // "source->target", empty for a group of pairs
+};
+
 class PlannerBench {
  public:
   explicit PlannerBench(const BenchConfig& config)
       : config_(config),
-        result_{Table("planner: default (pruned) vs baseline matcher; match() alone, then plan() = match + order + replay",
-                      {"case", "bars", "matcher", "runs", "match_s", "plan_s", "peak_rss_mib", "placements", "evaluated",
-                       "pruned", "infeasible", "matching_cost", "placement", "speedup", "status"}),
+        result_{Table("planner: default (pruned) vs baseline matcher; match() alone, and plan() = match + order + replay",
+                      kColumns),
                 {}} {}
 
   PartResult run() {
@@ -132,7 +138,8 @@ class PlannerBench {
     noteGrowth();
     result_.table.note("targets: 15 built-in pairs planned < 50 ms in total; pruned >= 20x faster than baseline at ~1,000 "
                        "bars with identical answers; ~10,000 bars planned < 60 s with peak RSS < 2 GiB");
-    result_.table.note("speedup = baseline match_s / pruned match_s (medians); peak RSS of the run's child process");
+    result_.table.note("CPU seconds median [min, max], wall seconds median; speedup = baseline / pruned match CPU medians; "
+                       "peak RSS: the largest of the case's child processes");
     return std::move(result_);
   }
 
@@ -143,71 +150,85 @@ class PlannerBench {
 
   void runCase(const std::string& name, const std::vector<BenchPair>& pairs) {
     const std::string family = pairs.front().family;
-    const std::string bars = pairs.size() == 1 ? std::to_string(pairs.front().bars()) + "->" +
-                                                     std::to_string(pairs.front().target.bars.size())
-                                               : "";
+    const bool builtin = family == "builtin";
+    const Row row{name, builtin ? "" : std::to_string(pairs.front().bars()) + "->" + std::to_string(pairs.front().target.bars.size())};
     const double n = static_cast<double>(pairs.front().bars());
     const Budget budget{config_.repetitions, limitSeconds(), config_.quick ? 5.0 : 60.0};
-    const auto matchTime = [](const ChildRun& run) { return run.values[0]; };
+    const auto measure = [&](MatcherKind kind, bool withPlan) {
+      Measured m{repeatInChildren([&] { return matchPairs(pairs, kind).encode(); }, budget), std::nullopt};
+      if (withPlan && m.match.ok()) m.plan = repeatInChildren([&] { return planPairs(pairs, kind); }, budget);
+      return m;
+    };
 
-    const Repeated pruned =
-        repeatInChildren([&] { return runPairs(pairs, MatcherKind::pruned, true).encode(); }, budget, matchTime);
-    const std::optional<Figures> prunedFigures = addRow(name, bars, "pruned", pruned, std::nullopt);
-    if (prunedFigures && family != "builtin") {
-      prunedPoints_[family].emplace_back(n, pruned.seconds.median);
-      memoryPoints_[family].emplace_back(n, static_cast<double>(std::max(1L, pruned.peakRssKiB - baselineKiB_)));
+    const Measured pruned = measure(MatcherKind::pruned, true);
+    const std::optional<Figures> prunedFigures = addRow(row, "pruned", pruned, std::nullopt);
+    if (prunedFigures && !builtin) {
+      prunedPoints_[family].emplace_back(n, pruned.match.cpu.median);
+      memoryPoints_[family].emplace_back(n, static_cast<double>(std::max(1L, pruned.peakRssKiB() - baselineKiB_)));
     }
-
-    const auto& points = baselinePoints_[family];
-    if (points.size() >= 2) {
-      const double predicted = fitPower(points).at(n);
-      if (predicted > baselineSkipSeconds()) {
-        const Cell speedup = prunedFigures ? Cell::of(timesText("~", predicted / pruned.seconds.median)) : Cell::of("");
-        result_.table.add({Cell::of(name), Cell::of(bars), Cell::of("baseline"), Cell::integer(0), Cell::of("skipped"),
-                           Cell::of(""), Cell::of(""), Cell::of(""), Cell::of(""), Cell::of(""), Cell::of(""), Cell::of(""),
-                           Cell::of(""), speedup, Cell::of("skipped, extrapolated " + secondsText(predicted))});
-        result_.table.note(name + ": baseline skipped, a power fit over its smaller sizes predicts " + secondsText(predicted) +
-                           " for match() (skip above " + secondsText(baselineSkipSeconds()) + ")");
-        return;
-      }
+    if (const auto predicted = baselinePrediction(family, n); predicted && *predicted > baselineSkipSeconds()) {
+      const std::string why = "skipped, extrapolated " + secondsText(*predicted);
+      std::vector<Cell> cells{Cell::of(row.name), Cell::of(row.bars), Cell::of("baseline"), Cell::integer(0), Cell::of(why)};
+      cells.resize(kColumns.size() - 2, Cell::of(""));
+      cells.push_back(prunedFigures ? Cell::of(timesText("~", *predicted / pruned.match.cpu.median)) : Cell::of(""));
+      cells.push_back(Cell::of(why));
+      result_.table.add(std::move(cells));
+      result_.table.note(name + ": baseline skipped, a power fit over its smaller sizes predicts " + secondsText(*predicted) +
+                         " of CPU for match() (skip above " + secondsText(baselineSkipSeconds()) + ")");
+      return;
     }
-    const Repeated baseline = repeatInChildren(
-        [&] { return runPairs(pairs, MatcherKind::baseline, family == "builtin").encode(); }, budget, matchTime);
+    const Measured baseline = measure(MatcherKind::baseline, builtin);
     std::optional<double> speedup;
-    if (prunedFigures && baseline.ok()) speedup = baseline.seconds.median / pruned.seconds.median;
-    const std::optional<Figures> baselineFigures = addRow(name, bars, "baseline", baseline, speedup);
-    if (baselineFigures && family != "builtin") baselinePoints_[family].emplace_back(n, baseline.seconds.median);
-    if (baseline.end == ChildEnd::timedOut && prunedFigures) {
+    if (prunedFigures && baseline.match.ok()) speedup = baseline.match.cpu.median / pruned.match.cpu.median;
+    const std::optional<Figures> baselineFigures = addRow(row, "baseline", baseline, speedup);
+    if (baselineFigures && !builtin) baselinePoints_[family].emplace_back(n, baseline.match.cpu.median);
+    if (baseline.match.end == ChildEnd::timedOut && prunedFigures) {
       result_.table.note(name + ": baseline exceeded " + secondsText(limitSeconds()) + ", so the speedup is " +
-                         timesText("above ", limitSeconds() / pruned.seconds.median));
+                         timesText("above ", limitSeconds() / pruned.match.wall.median));
     }
     if (prunedFigures && baselineFigures) compare(name, pairs, *prunedFigures, *baselineFigures);
   }
 
-  std::optional<Figures> addRow(const std::string& name, const std::string& bars, const std::string& matcher,
-                                const Repeated& r, std::optional<double> speedup) {
-    const double peakMiB = static_cast<double>(r.peakRssKiB) / 1024;
-    if (!r.ok()) {
-      if (r.end == ChildEnd::failed) result_.failures.push_back("planner " + name + " " + matcher + ": " + r.why());
-      result_.table.add({Cell::of(name), Cell::of(bars), Cell::of(matcher), Cell::integer(r.runs), Cell::of(r.why()),
-                         Cell::of(""), Cell::number(peakMiB, 1), Cell::of(""), Cell::of(""), Cell::of(""), Cell::of(""),
-                         Cell::of(""), Cell::of(""), Cell::of(""), Cell::of(r.why())});
+  // From a power fit over the family's measured baseline sizes; nullopt with fewer than two.
+  std::optional<double> baselinePrediction(const std::string& family, double n) {
+    const auto& points = baselinePoints_[family];
+    if (points.size() < 2) return std::nullopt;
+    return fitPower(points).at(n);
+  }
+
+  std::optional<Figures> addRow(const Row& row, const std::string& matcher, const Measured& m, std::optional<double> speedup) {
+    const Cell peak = Cell::number(static_cast<double>(m.peakRssKiB()) / 1024, 1);
+    std::vector<Cell> cells{Cell::of(row.name), Cell::of(row.bars), Cell::of(matcher), Cell::integer(m.match.runs)};
+    if (!m.match.ok()) {
+      if (m.match.end == ChildEnd::failed) result_.failures.push_back("planner " + row.name + " " + matcher + ": " + m.match.why());
+      cells.push_back(Cell::of(m.match.why()));
+      cells.resize(6, Cell::of(""));
+      cells.push_back(peak);
+      cells.resize(kColumns.size() - 1, Cell::of(""));
+      cells.push_back(Cell::of(m.match.why()));
+      result_.table.add(std::move(cells));
       return std::nullopt;
     }
-    const Figures f = Figures::decode(r.values);
-    const bool withPlan = matcher == "pruned" || name.rfind("builtin", 0) == 0;
+    const Figures f = Figures::decode(m.match.values);
     std::string status = "ok";
-    if (withPlan && f.planned != f.answers.size()) {
-      status = std::to_string(f.answers.size() - f.planned) + " plan(s) infeasible";
+    cells.push_back(Cell::spread(m.match.cpu, 4));
+    cells.push_back(Cell::number(m.match.wall.median, 4));
+    if (!m.plan) {
+      cells.insert(cells.end(), {Cell::of("-"), Cell::of("-")});
+    } else if (!m.plan->ok()) {
+      status = "plan " + m.plan->why();
+      if (m.plan->end == ChildEnd::failed) result_.failures.push_back("planner " + row.name + " " + matcher + ": " + status);
+      cells.insert(cells.end(), {Cell::of(m.plan->why()), Cell::of("")});
+    } else {
+      cells.insert(cells.end(), {Cell::spread(m.plan->cpu, 4), Cell::number(m.plan->wall.median, 4)});
+      const auto planned = static_cast<std::size_t>(m.plan->values[0]);
+      if (planned != f.answers.size()) status = std::to_string(f.answers.size() - planned) + " plan(s) infeasible";
     }
-    result_.table.add({Cell::of(name), Cell::of(bars), Cell::of(matcher), Cell::integer(r.runs),
-                       Cell::spread(r.seconds, 4), withPlan ? Cell::number(f.planSeconds, 4) : Cell::of("-"),
-                       Cell::number(peakMiB, 1), Cell::integer(static_cast<long long>(f.stats.placements)),
-                       Cell::integer(static_cast<long long>(f.stats.evaluated)),
-                       Cell::integer(static_cast<long long>(f.stats.pruned)),
-                       Cell::integer(static_cast<long long>(f.stats.infeasible)), Cell::integer(totalCost(f.answers)),
-                       Cell::of(placementText(f.answers)), speedup ? Cell::number(*speedup, 1) : Cell::of(""),
-                       Cell::of(status)});
+    const auto count = [](std::size_t v) { return Cell::integer(static_cast<long long>(v)); };
+    cells.insert(cells.end(), {peak, count(f.stats.placements), count(f.stats.evaluated), count(f.stats.pruned),
+                               count(f.stats.infeasible), Cell::integer(totalCost(f.answers)), Cell::of(placementText(f.answers)),
+                               speedup ? Cell::number(*speedup, 1) : Cell::of(""), Cell::of(status)});
+    result_.table.add(std::move(cells));
     return f;
   }
 

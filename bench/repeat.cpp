@@ -14,13 +14,11 @@ std::string Repeated::why() const {
   return end == ChildEnd::failed ? "failed: " + error : "ok";
 }
 
-double wallOf(const ChildRun& run) { return run.wallSeconds; }
-
-Repeated repeatInChildren(const std::function<std::vector<double>()>& work, const Budget& budget,
-                          const std::function<double(const ChildRun&)>& seconds) {
+Repeated repeatInChildren(const std::function<std::vector<double>()>& work, const Budget& budget) {
   Repeated result;
   result.limitSeconds = budget.limitSeconds;
-  std::vector<double> samples;
+  std::vector<double> walls;
+  std::vector<double> cpus;
   double spent = 0;
   while (result.runs < budget.repetitions && (result.runs == 0 || spent < budget.totalSeconds)) {
     ChildRun run = runInChild(work, budget.limitSeconds);
@@ -33,9 +31,11 @@ Repeated repeatInChildren(const std::function<std::vector<double>()>& work, cons
       return result;
     }
     if (result.runs == 1) result.values = run.values;
-    samples.push_back(seconds(run));
+    walls.push_back(run.wallSeconds);
+    cpus.push_back(run.cpuSeconds);
   }
-  result.seconds = spreadOf(samples);
+  result.wall = spreadOf(walls);
+  result.cpu = spreadOf(cpus);
   return result;
 }
 

@@ -1,6 +1,6 @@
 // Repetitions of one case, each in a fresh child: the spread of its times and its peak memory.
-//   Repeated r = repeatInChildren(work, Budget{5, 60, 30}, wallOf);
-//   if (r.ok()) table.add({..., Cell::spread(r.seconds, 3)});  else table.note(r.why());
+//   Repeated r = repeatInChildren(work, Budget{5, 60, 30});
+//   if (r.ok()) table.add({..., Cell::spread(r.wall, 3), Cell::spread(r.cpu, 3)});  else table.note(r.why());
 #pragma once
 
 #include <functional>
@@ -20,7 +20,8 @@ struct Budget {
 
 struct Repeated {
   int runs = 0;
-  Spread seconds;              // of the figure the time function picks from each run
+  Spread wall;                 // seconds of the work, over the runs
+  Spread cpu;                  // CPU seconds of the work, over the runs
   long peakRssKiB = 0;         // the largest over the runs
   std::vector<double> values;  // the first run's values
   ChildEnd end = ChildEnd::finished;
@@ -31,11 +32,7 @@ struct Repeated {
   std::string why() const;     // "exceeded 60 s" or "failed: ..."
 };
 
-// `seconds` picks the timed figure from a finished run: its wall time, or a value when the work
-// times a part of itself. Stops at the first run that fails or is killed.
-Repeated repeatInChildren(const std::function<std::vector<double>()>& work, const Budget& budget,
-                          const std::function<double(const ChildRun&)>& seconds);
-// The figure of runs that time the whole work.
-double wallOf(const ChildRun& run);
+// Stops at the first run that fails or is killed.
+Repeated repeatInChildren(const std::function<std::vector<double>()>& work, const Budget& budget);
 
 }  // namespace trussmorph::bench

@@ -27,8 +27,8 @@ class SimulatorBench {
   explicit SimulatorBench(const BenchConfig& config)
       : config_(config),
         result_{Table("simulator: parallel dispatch, self-check on (the defaults but the policy)",
-                      {"pair", "bars", "moves", "robots", "runs", "wall_s", "events", "events_per_s", "makespan_s",
-                       "status"}),
+                      {"pair", "bars", "moves", "robots", "runs", "wall_s", "cpu_s", "events", "events_per_cpu_s",
+                       "makespan_s", "status"}),
                 {}} {}
 
   PartResult run() {
@@ -75,11 +75,11 @@ class SimulatorBench {
     const Cell moves = Cell::integer(static_cast<long long>(plan->moves.size()));
     for (int robots : kRobotCounts) {
       const Repeated r = repeatInChildren([&] { return simulateOnce(*plan, robots); },
-                                          Budget{config_.repetitions, limitSeconds(), config_.quick ? 3.0 : 60.0}, wallOf);
+                                          Budget{config_.repetitions, limitSeconds(), config_.quick ? 3.0 : 60.0});
       if (!r.ok()) {
         if (r.end == ChildEnd::failed) result_.failures.push_back("simulator " + pair.name() + " K=" + std::to_string(robots) + ": " + r.why());
         result_.table.add({name, bars, moves, Cell::integer(robots), Cell::integer(r.runs), Cell::of(r.why()), Cell::of(""),
-                           Cell::of(""), Cell::of(""), Cell::of(r.why())});
+                           Cell::of(""), Cell::of(""), Cell::of(""), Cell::of(r.why())});
         if (r.end == ChildEnd::timedOut) {
           result_.table.note(pair.name() + ", K = " + std::to_string(robots) + ": " + r.why() + " (killed; not repeated)");
         }
@@ -90,8 +90,9 @@ class SimulatorBench {
       if (status == agents::SimStatus::violation) {
         result_.failures.push_back("simulator " + pair.name() + " K=" + std::to_string(robots) + ": rule violation");
       }
-      result_.table.add({name, bars, moves, Cell::integer(robots), Cell::integer(r.runs), Cell::spread(r.seconds, 3),
-                         Cell::integer(static_cast<long long>(events)), Cell::spread(ratesOf(r.seconds, events), 0),
+      result_.table.add({name, bars, moves, Cell::integer(robots), Cell::integer(r.runs), Cell::spread(r.wall, 3),
+                         Cell::spread(r.cpu, 3), Cell::integer(static_cast<long long>(events)),
+                         Cell::spread(ratesOf(r.cpu, events), 0),
                          Cell::number(r.values[1], 1), Cell::of(std::string(agents::toString(status)))});
     }
   }

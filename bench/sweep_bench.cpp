@@ -29,7 +29,7 @@ std::size_t dataLines(const std::string& path) {
 
 PartResult benchSweep(const BenchConfig& config) {
   PartResult result{Table("sweep: the default sweep through `trussmorph sweep` (process start and CSV writing included)",
-                          {"jobs", "runs", "repetitions", "wall_s", "runs_per_s", "status"}),
+                          {"jobs", "runs", "repetitions", "wall_s", "cpu_s", "runs_per_s", "status"}),
                     {}};
   const double limit = config.quick ? 60 : 600;
   if (!std::filesystem::exists(config.trussmorph)) {
@@ -45,11 +45,13 @@ PartResult benchSweep(const BenchConfig& config) {
     const std::string csv = config.outDir + "/sweep-j" + std::to_string(jobs) + "/runs.csv";
     std::filesystem::create_directories(std::filesystem::path(csv).parent_path());
     std::vector<double> walls;
+    std::vector<double> cpus;
     std::string why;
     for (int i = 0; i < repetitions && why.empty(); ++i) {
       const ChildRun run = runCommand(sweepCommand(config, jobs, csv), limit);
       if (run.end == ChildEnd::finished) {
         walls.push_back(run.wallSeconds);
+        cpus.push_back(run.cpuSeconds);
       } else {
         why = run.end == ChildEnd::timedOut ? "exceeded " + std::to_string(static_cast<int>(limit)) + " s" : "failed: " + run.error;
       }
@@ -59,12 +61,12 @@ PartResult benchSweep(const BenchConfig& config) {
       if (why.empty()) why = "failed: no rows in " + csv;
       if (why.rfind("failed", 0) == 0) result.failures.push_back("sweep -j " + std::to_string(jobs) + ": " + why);
       result.table.add({Cell::integer(jobs), Cell::integer(static_cast<long long>(runs)), Cell::integer(static_cast<long long>(walls.size())),
-                        Cell::of(why), Cell::of(""), Cell::of(why)});
+                        Cell::of(why), Cell::of(""), Cell::of(""), Cell::of(why)});
       continue;
     }
     const Spread wall = spreadOf(walls);
     result.table.add({Cell::integer(jobs), Cell::integer(static_cast<long long>(runs)), Cell::integer(static_cast<long long>(walls.size())),
-                      Cell::spread(wall, 3), Cell::spread(ratesOf(wall, static_cast<double>(runs)), 1), Cell::of("ok")});
+                      Cell::spread(wall, 3), Cell::spread(spreadOf(cpus), 3), Cell::spread(ratesOf(wall, static_cast<double>(runs)), 1), Cell::of("ok")});
   }
   return result;
 }
