@@ -67,6 +67,7 @@ inline pid_t spawnTrussmorph(const std::vector<std::string>& args,
   const pid_t pid = ::fork();
   if (pid != 0) return pid;
   for (const auto& [name, value] : env) ::setenv(name.c_str(), value.c_str(), 1);
+  ::signal(SIGINT, SIG_DFL);  // a background shell may have set it to ignored, which exec keeps
   const int null = ::open("/dev/null", O_WRONLY);  // dup2, not freopen: the parent's buffers stay unflushed here
   ::dup2(null, STDOUT_FILENO);
   ::dup2(null, STDERR_FILENO);
