@@ -11,6 +11,7 @@ add_library(trussmorph_planning
   generate.cpp
   truss_graph.cpp
   assignment.cpp
+  transport.cpp
   matcher.cpp
   move_order.cpp
   planner.cpp

@@ -10,6 +10,7 @@
 
 #include "planning/assignment.hpp"
 #include "planning/log.hpp"
+#include "planning/transport.hpp"
 #include "planning/truss_graph.hpp"
 
 namespace trussmorph::planning {
@@ -138,15 +139,36 @@ long lowerBound(const Structure& source, const Candidate& c) {
 }
 
 struct Evaluation {
-  enum class Outcome { solved, infeasible, pruned } outcome = Outcome::solved;
+  bool feasible = true;
   long cost = 0;
   std::vector<std::pair<std::size_t, std::size_t>> pairs;  // (source element, placed bar index)
 };
 
-// Exact per-type assignment over hop distances in the union graph (source ∪ placed target). With a
-// `bound` key, gives up before the assignment when the sum of row minima of the hop distances (a
-// lower bound on the assignment, like the Chebyshev one but tighter) already exceeds it.
-Evaluation evaluate(const Structure& source, const Candidate& c, const std::optional<Key>& bound) {
+// The baseline's per-type solve: the dense |S|x|T| matrix of hop distances (one BFS per element of
+// the smaller side) and the Hungarian method, as in the paper.
+bool denseAssignment(const TrussGraph& graph, const std::vector<std::array<std::size_t, 2>>& s,
+                     const std::vector<std::array<std::size_t, 2>>& o, Assignment& out) {
+  std::vector<long> costs(s.size() * o.size(), 0);
+  const bool fromSource = s.size() <= o.size();
+  const auto& smaller = fromSource ? s : o;
+  const auto& larger = fromSource ? o : s;
+  for (std::size_t i = 0; i < smaller.size(); ++i) {
+    const std::vector<int> dist = graph.distances(smaller[i]);
+    for (std::size_t j = 0; j < larger.size(); ++j) {
+      const int d0 = dist[larger[j][0]];
+      const int d1 = dist[larger[j][1]];
+      if (d0 == TrussGraph::unreachable && d1 == TrussGraph::unreachable) return false;
+      const int d = d0 == TrussGraph::unreachable ? d1 : (d1 == TrussGraph::unreachable ? d0 : std::min(d0, d1));
+      costs[fromSource ? i * o.size() + j : j * o.size() + i] = d;
+    }
+  }
+  out = solveAssignment(costs, s.size(), o.size());
+  return true;
+}
+
+// Exact per-type assignment over hop distances in the union graph (source ∪ placed target): the
+// baseline builds the dense matrix; the pruned matcher solves a min-cost flow over the graph.
+Evaluation evaluate(const Structure& source, const Candidate& c, MatcherKind kind) {
   std::vector<Bar> unionBars = source.bars;
   std::vector<std::size_t> openUnion(c.placedBars.size(), 0);
   for (const auto& open : c.open) {
@@ -156,48 +178,32 @@ Evaluation evaluate(const Structure& source, const Candidate& c, const std::opti
     }
   }
   const TrussGraph graph(unionBars);
-  struct TypeCosts {
-    std::vector<long> costs;  // rows S, columns T
+  auto ends = [&](std::size_t unionBar) {
+    const auto [a, b] = graph.ends(unionBar);
+    return std::array<std::size_t, 2>{a, b};
   };
-  std::array<TypeCosts, 3> matrices;
-  long rowMinima = 0;
-  for (std::size_t t = 0; t < kTypes.size(); ++t) {
-    const auto& s = c.moving[t];
-    const auto& o = c.open[t];
-    if (s.empty() || o.empty()) continue;
-    std::vector<long>& costs = matrices[t].costs;
-    costs.assign(s.size() * o.size(), 0);
-    const bool fromSource = s.size() <= o.size();
-    const std::size_t smaller = fromSource ? s.size() : o.size();
-    const std::size_t larger = fromSource ? o.size() : s.size();
-    auto ends = [&](bool isSource, std::size_t k) {
-      const auto [a, b] = graph.ends(isSource ? s[k] : openUnion[o[k]]);
-      return std::array<std::size_t, 2>{a, b};
-    };
-    for (std::size_t i = 0; i < smaller; ++i) {
-      const std::vector<int> dist = graph.distances(ends(fromSource, i));
-      long rowMin = std::numeric_limits<long>::max();
-      for (std::size_t j = 0; j < larger; ++j) {
-        const auto to = ends(!fromSource, j);
-        const int d0 = dist[to[0]];
-        const int d1 = dist[to[1]];
-        if (d0 == TrussGraph::unreachable && d1 == TrussGraph::unreachable) return Evaluation{Evaluation::Outcome::infeasible, 0, {}};
-        const int d = d0 == TrussGraph::unreachable ? d1 : (d1 == TrussGraph::unreachable ? d0 : std::min(d0, d1));
-        costs[fromSource ? i * o.size() + j : j * o.size() + i] = d;
-        rowMin = std::min<long>(rowMin, d);
-      }
-      rowMinima += rowMin;
-    }
-  }
-  if (bound && keyOf(rowMinima, c) > *bound) return Evaluation{Evaluation::Outcome::pruned, 0, {}};
   Evaluation result;
   for (std::size_t t = 0; t < kTypes.size(); ++t) {
     const auto& s = c.moving[t];
     const auto& o = c.open[t];
     if (s.empty() || o.empty()) continue;
-    const Assignment a = solveAssignment(matrices[t].costs, s.size(), o.size());
-    result.cost += a.cost;
-    for (const auto& [row, col] : a.pairs) result.pairs.emplace_back(s[row], o[col]);
+    std::vector<std::array<std::size_t, 2>> supplies;
+    std::vector<std::array<std::size_t, 2>> demands;
+    for (std::size_t e : s) supplies.push_back(ends(e));
+    for (std::size_t j : o) demands.push_back(ends(openUnion[j]));
+    std::vector<std::pair<std::size_t, std::size_t>> pairs;
+    if (kind == MatcherKind::baseline) {
+      Assignment a;
+      if (!denseAssignment(graph, supplies, demands, a)) return Evaluation{false, 0, {}};
+      result.cost += a.cost;
+      pairs = std::move(a.pairs);
+    } else {
+      Transport flow = transport(graph, supplies, demands);
+      if (!flow.feasible) return Evaluation{false, 0, {}};
+      result.cost += flow.cost;
+      pairs = std::move(flow.pairs);
+    }
+    for (const auto& [row, col] : pairs) result.pairs.emplace_back(s[row], o[col]);
   }
   std::sort(result.pairs.begin(), result.pairs.end());
   return result;
@@ -286,7 +292,7 @@ Matching reassign(const Structure& source, const Matching& matching, const std::
   for (auto& moving : c.moving) {
     std::erase_if(moving, [&](std::size_t e) { return std::find(leftovers.begin(), leftovers.end(), e) != leftovers.end(); });
   }
-  Evaluation e = evaluate(source, c, std::nullopt);
+  Evaluation e = evaluate(source, c, MatcherKind::pruned);
   Matching result = toMatching(source, matching.placed, std::move(c), std::move(e), matching.stats);
   result.leftovers.insert(result.leftovers.end(), leftovers.begin(), leftovers.end());
   std::sort(result.leftovers.begin(), result.leftovers.end());
@@ -310,13 +316,9 @@ std::optional<Matching> match(const Structure& source, const Structure& target, 
       stats.pruned += all.size() - i;
       break;
     }
-    Evaluation e = evaluate(source, all[i], kind == MatcherKind::pruned && best ? std::optional<Key>(bestKey) : std::nullopt);
-    if (e.outcome == Evaluation::Outcome::pruned) {
-      ++stats.pruned;
-      continue;
-    }
+    Evaluation e = evaluate(source, all[i], kind);
     ++stats.evaluated;
-    if (e.outcome == Evaluation::Outcome::infeasible) {
+    if (!e.feasible) {
       ++stats.infeasible;
       continue;
     }

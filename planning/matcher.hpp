@@ -15,7 +15,8 @@
 namespace trussmorph::planning {
 
 // baseline: every placement, dense cost matrix, Hungarian (the paper's method).
-// pruned: skips placements whose proven lower bound cannot beat the best found; same answer.
+// pruned: skips placements whose proven lower bound cannot beat the best found, and solves each
+// assignment as a min-cost flow over the truss graph (transport.hpp); same placement and cost.
 enum class MatcherKind { baseline, pruned };
 std::optional<MatcherKind> matcherFromString(std::string_view name);
 std::string_view toString(MatcherKind kind);
@@ -23,7 +24,7 @@ std::string_view toString(MatcherKind kind);
 struct MatchStats {
   std::size_t placements = 0;  // candidate placements considered
   std::size_t evaluated = 0;   // placements whose assignment was solved or found infeasible
-  std::size_t pruned = 0;      // placements skipped by a lower bound (Chebyshev, or hop row minima)
+  std::size_t pruned = 0;      // placements skipped by the lower bound
   std::size_t infeasible = 0;  // evaluated placements with an unreachable needed pair
 };
 
