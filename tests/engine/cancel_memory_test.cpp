@@ -1,11 +1,22 @@
 // Replaces the global operator new of this test binary to see the largest allocation made
 // while a loop of schedule-and-cancel runs: keys of cancelled events must not pile up.
+// AddressSanitizer owns operator new, so under it the check is skipped.
 #include "engine/simulation.hpp"
 
 #include <catch2/catch.hpp>
 #include <cstddef>
 #include <cstdlib>
 #include <new>
+
+namespace {
+constexpr char testName[] = "cancelling far-future events in a loop keeps memory bounded";
+}  // namespace
+
+#if defined(__SANITIZE_ADDRESS__)
+
+TEST_CASE(testName) { WARN("skipped: AddressSanitizer replaces operator new"); }
+
+#else
 
 namespace {
 
@@ -22,7 +33,7 @@ void* operator new(std::size_t size) {
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
-TEST_CASE("scheduling and cancelling far-future events in a loop keeps memory bounded") {
+TEST_CASE(testName) {
   trussmorph::engine::Simulation sim;
   int fired = 0;
   sim.schedule(1.0, [&fired] { ++fired; });
@@ -38,3 +49,5 @@ TEST_CASE("scheduling and cancelling far-future events in a loop keeps memory bo
   CHECK(sim.run() == 1);
   CHECK(fired == 1);
 }
+
+#endif
