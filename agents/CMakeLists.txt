@@ -8,6 +8,7 @@ add_library(trussmorph_agents
   route_planner.cpp
   start_positions.cpp
   task.cpp
+  reservations.cpp
   dispatch_policy.cpp
   executor.cpp
   summary.cpp

@@ -14,16 +14,22 @@ std::string_view toString(DispatchPolicy policy) {
 
 std::vector<std::string> policyNames() { return {"sequential", "parallel"}; }
 
-std::string admission(DispatchPolicy policy, const Task& next, std::span<const InFlight> inFlight,
+std::size_t lookahead(DispatchPolicy policy, std::size_t robots) {
+  return policy == DispatchPolicy::sequential ? 1 : 4 * robots;
+}
+
+std::string admission(DispatchPolicy policy, const Task& next, std::span<const Pending> pending,
                       const StructureState& structure, std::span<const std::size_t> storage) {
   if (policy == DispatchPolicy::sequential) {
-    if (!inFlight.empty()) return "waits for move " + std::to_string(inFlight.front().task->move) + " (sequential)";
+    for (const Pending& p : pending) {
+      if (p.started) return "waits for move " + std::to_string(p.task->move) + " (sequential)";
+    }
     return {};
   }
   std::vector<std::size_t> detaches;
   std::vector<std::size_t> touching;
   std::vector<std::size_t> nodes(storage.begin(), storage.end());
-  auto pending = [&](const Task& t, bool detached) {
+  auto open = [&](const Task& t, bool detached) {
     if (t.fromBar && !detached) {
       detaches.push_back(*t.fromBar);
       touching.push_back(*t.fromBar);
@@ -31,14 +37,14 @@ std::string admission(DispatchPolicy policy, const Task& next, std::span<const I
     if (t.toBar) touching.push_back(*t.toBar);
     if (t.toNode) nodes.push_back(*t.toNode);
   };
-  for (const InFlight& f : inFlight) {
-    if (const auto dep = dependency(*f.task, next)) {
-      return "waits for move " + std::to_string(f.task->move) +
+  for (const Pending& p : pending) {
+    if (const auto dep = dependency(*p.task, next)) {
+      return "waits for move " + std::to_string(p.task->move) +
              (dep->sameElement ? " (same element)" : " (shares a bar location)");
     }
-    pending(*f.task, f.detached);
   }
-  pending(next, false);
+  for (const Pending& p : pending) open(*p.task, p.detached);
+  open(next, false);
   if (std::string why = structure.problemWithout(detaches, touching, nodes); !why.empty()) {
     return "waits for the moves in flight: " + why;
   }

@@ -1,7 +1,7 @@
-// Dispatch policies: when the next plan move may start while others are in flight.
-// Moves start in plan order under both; which robot takes a move is the executor's choice.
+// Dispatch policies: which plan moves may start while others are in flight. Which robot takes
+// a move is the executor's choice.
 //   auto policy = policyFromString("parallel");                 // nullopt for unknown names
-//   std::string why = admission(*policy, next, inFlight, structure, storage);  // "" = may start
+//   std::string why = admission(*policy, move, earlier, structure, storage);  // "" = may start
 #pragma once
 
 #include <cstddef>
@@ -16,24 +16,31 @@
 
 namespace trussmorph::agents {
 
-// sequential: one move in flight at a time (the baseline).
-// parallel: the next move starts as soon as it is independent of every move in flight (no
-//   shared element, nobody removes or fills a bar another travels over, removes or fills) and
-//   the structure stays connected and grounded under every order of the pending detaches and
-//   attaches (docs/simulator.md).
+// sequential: one move in flight at a time, in plan order (the baseline).
+// parallel: a move may start, also ahead of earlier ones (within lookahead()), when it is
+//   independent of every earlier unfinished move (no shared element; nobody removes or fills
+//   a bar location another travels over, removes or fills) and the structure stays connected
+//   and grounded under every order of the detaches and attaches of all moves started or
+//   skipped so far (docs/simulator.md).
 enum class DispatchPolicy { sequential, parallel };
 std::optional<DispatchPolicy> policyFromString(std::string_view name);
 std::string_view toString(DispatchPolicy policy);
 std::vector<std::string> policyNames();
 
-struct InFlight {
+// A move that is not finished: in flight, or not started although a later one is considered.
+struct Pending {
   const Task* task = nullptr;
+  bool started = false;
   bool detached = false;  // its element has left its source location
 };
 
-// Empty when `next` may start now; otherwise why not, naming the move it waits for.
-// `storage` holds the node ids where elements are stored now.
-std::string admission(DispatchPolicy policy, const Task& next, std::span<const InFlight> inFlight,
+// How many not-yet-started moves, from the first one on, the executor offers.
+std::size_t lookahead(DispatchPolicy policy, std::size_t robots);
+
+// Empty when `move` may start now; otherwise why not, naming the move it waits for.
+// `pending` holds every move in flight and every unstarted move before `move`; `storage` the
+// node ids where elements are stored now.
+std::string admission(DispatchPolicy policy, const Task& move, std::span<const Pending> pending,
                       const StructureState& structure, std::span<const std::size_t> storage);
 
 }  // namespace trussmorph::agents

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <deque>
 #include <map>
-#include <stdexcept>
 
 #include "agents/bar_index.hpp"
 #include "agents/log.hpp"
+#include "agents/reservations.hpp"
 #include "agents/robot.hpp"
 #include "agents/route_planner.hpp"
 #include "agents/structure_state.hpp"
@@ -22,7 +22,6 @@ namespace {
 using planning::Bar;
 using planning::Node;
 
-constexpr int kNobody = -1;
 
 // One primitive action queued for a robot, with the pose it leaves the robot in.
 struct Op {
@@ -46,26 +45,25 @@ struct Robot {
   double idleSince = 0;
   std::optional<std::size_t> task;     // index into tasks while working
   std::optional<std::size_t> carrying;
-  std::vector<std::size_t> locks;      // bar ids this robot has locked
-  std::vector<std::size_t> escape;     // locked bars of its way back to the depot
+  bool sentHome = false;               // idle, asked to climb down to the depot
 };
 
-// A robot's way to a move: the approach (from its bar, or from the depot through `entry`),
-// the route home afterwards, and every bar it must lock.
-struct Assignment {
+// A timed itinerary for one robot: its actions from a start time t0 on, and the bars it holds.
+struct Itinerary {
   std::size_t robot = 0;
-  std::optional<RouteState> entry;
-  Route approach;
-  Route escape;
-  std::vector<std::size_t> locks;
-  double arrival = 0;  // seconds until it stands ready at the move's first node
+  std::vector<Op> ops;
+  std::vector<Occupancy> holds;        // relative to t0, without the bar it stands on now
+  std::optional<double> heldUntil;     // relative release of the bar it stands on now
+  double t0 = 0;
+  double ready = 0;                    // absolute time it stands ready to start the move
+};
+
+struct InFlight {
+  const Task* task = nullptr;
+  bool detached = false;
 };
 
 bool contains(const std::vector<std::size_t>& v, std::size_t x) { return std::find(v.begin(), v.end(), x) != v.end(); }
-
-void addUnique(std::vector<std::size_t>& v, std::size_t x) {
-  if (!contains(v, x)) v.push_back(x);
-}
 
 class Executor {
  public:
@@ -77,7 +75,8 @@ class Executor {
         structure_(index_, plan.source.bars),
         routes_(index_, timing_),
         tasks_(tasksFromPlan(plan, index_)),
-        owner_(index_.size(), kNobody) {
+        reservations_(index_.size()),
+        started_(tasks_.size(), 0) {
     robots_.resize(starts.size());
     for (std::size_t r = 0; r < robots_.size(); ++r) {
       Robot& robot = robots_[r];
@@ -87,7 +86,7 @@ class Executor {
         const std::size_t bar = index_.id(*starts[r]);
         robot.pose = Pose{*starts[r], startNode(*starts[r])};
         robot.grips = {bar};
-        lock(robot, bar);
+        reservations_.add(bar, r, 0, kForever);
         row.a = robot.pose->node;
         row.b = otherEnd(*starts[r], robot.pose->node);
       }
@@ -140,33 +139,6 @@ class Executor {
   }
 
  private:
-  // ---- locks ----------------------------------------------------------------------------
-
-  void lock(Robot& robot, std::size_t bar) {
-    owner_[bar] = static_cast<int>(robot.id);
-    addUnique(robot.locks, bar);
-  }
-
-  bool needs(const Robot& robot, std::size_t bar) const {
-    if (contains(robot.grips, bar) || contains(robot.escape, bar)) return true;
-    return std::any_of(robot.ops.begin(), robot.ops.end(), [&](const Op& op) { return op.bar == bar; });
-  }
-
-  void unlockUnneeded(Robot& robot) {
-    auto& locks = robot.locks;
-    const auto keep = std::stable_partition(locks.begin(), locks.end(), [&](std::size_t bar) {
-      return needs(robot, bar);
-    });
-    for (auto it = keep; it != locks.end(); ++it) owner_[*it] = kNobody;
-    if (keep != locks.end()) routesChanged_ = true;
-    locks.erase(keep, locks.end());
-  }
-
-  bool idleOnStructure(int owner) const {
-    return owner != kNobody && robots_[static_cast<std::size_t>(owner)].mode == Mode::idle &&
-           robots_[static_cast<std::size_t>(owner)].pose.has_value();
-  }
-
   // ---- op generation --------------------------------------------------------------------
 
   void pushOp(std::vector<Op>& ops, Action action, std::optional<std::size_t> bar, const Node& node,
@@ -212,20 +184,19 @@ class Executor {
     }
   }
 
-  // Climbing on from the depot, then the approach route; `pose` ends at the approach's end.
-  std::vector<Op> approachOps(const Assignment& a, Pose& pose) const {
+  // Climbing on from the depot when `entering`, then the route; `pose` ends at the route's end.
+  std::vector<Op> routeOps(const Route& route, bool entering, Pose& pose) const {
     std::vector<Op> ops;
-    if (a.entry) {
-      const Bar& bar = index_.bar(a.entry->bar);
-      pose = Pose{bar, a.entry->end == 0 ? bar.a : bar.b};
-      pushOp(ops, Action::grip, a.entry->bar, pose.node, std::nullopt, timing_.grip_s, pose);
+    if (entering) {
+      const Bar& bar = index_.bar(route.front().bar);
+      pose = Pose{bar, route.front().end == 0 ? bar.a : bar.b};
+      pushOp(ops, Action::grip, route.front().bar, pose.node, std::nullopt, timing_.grip_s, pose);
     }
-    follow(ops, pose, a.approach);
+    follow(ops, pose, route);
     return ops;
   }
 
-  std::vector<Op> taskOps(const Task& t, Pose& pose) const {
-    std::vector<Op> ops;
+  void taskOps(std::vector<Op>& ops, const Task& t, Pose& pose) const {
     const std::optional<std::size_t> element = t.element;
     if (t.fromBar) {
       aim(ops, pose, *t.fromBar, std::nullopt);
@@ -244,20 +215,63 @@ class Executor {
     } else {
       pushOp(ops, Action::store, std::nullopt, pose.node, element, timing_.store_s, pose);
     }
-    return ops;
-  }
-
-  std::vector<Op> leaveOps(Pose pose, const Route& escape) const {
-    std::vector<Op> ops;
-    follow(ops, pose, escape);
-    pushOp(ops, Action::release, index_.id(pose.bar), pose.node, std::nullopt, timing_.release_s, std::nullopt);
-    return ops;
   }
 
   static double seconds(const std::vector<Op>& ops) {
     double total = 0;
     for (const Op& op : ops) total += op.seconds;
     return total;
+  }
+
+  // ---- timing ---------------------------------------------------------------------------
+
+  // The bars the ops hold and when, relative to their start: from the start of the step onto
+  // a present bar (or the climb onto it) to the end of its release; a detached bar and the bar
+  // the robot ends on are held for good. `held` is the bar the robot stands on at the start.
+  void timeHolds(Itinerary& it, std::optional<std::size_t> held) const {
+    std::vector<std::pair<std::size_t, double>> open;
+    if (held) open.emplace_back(*held, -kForever);
+    double t = 0;
+    auto close = [&](std::size_t bar, double end) {
+      const auto found = std::find_if(open.begin(), open.end(), [&](const auto& o) { return o.first == bar; });
+      if (found == open.end()) return;
+      if (found->second == -kForever) {
+        it.heldUntil = end;
+      } else {
+        it.holds.push_back(Occupancy{bar, found->second, end});
+      }
+      open.erase(found);
+    };
+    for (const Op& op : it.ops) {
+      const double end = t + op.seconds;
+      const bool opens = (op.action == Action::step && structure_.present(*op.bar)) ||
+                         (op.action == Action::grip && !contains(openBars(open), *op.bar));
+      if (opens) open.emplace_back(*op.bar, t);
+      if (op.action == Action::release) close(*op.bar, end);
+      if (op.action == Action::detach) close(*op.bar, kForever);
+      t = end;
+    }
+    for (const auto& [bar, from] : open) {
+      if (from != -kForever) it.holds.push_back(Occupancy{bar, from, kForever});
+    }
+  }
+
+  static std::vector<std::size_t> openBars(const std::vector<std::pair<std::size_t, double>>& open) {
+    std::vector<std::size_t> bars;
+    for (const auto& [bar, from] : open) bars.push_back(bar);
+    return bars;
+  }
+
+  // Times the itinerary (ops already in it) for `robot` (nullopt: from the depot); false when
+  // an open-ended hold is in the way.
+  bool schedule(Itinerary& it, std::optional<std::size_t> robot) const {
+    std::optional<std::size_t> held;
+    if (robot && robots_[*robot].pose) held = index_.id(robots_[*robot].pose->bar);
+    timeHolds(it, held);
+    const auto t0 = reservations_.earliestStart(it.holds, robot, sim_.now());
+    if (!t0) return false;
+    it.t0 = *t0;
+    return true;
   }
 
   // ---- assignment -----------------------------------------------------------------------
@@ -271,66 +285,63 @@ class Executor {
     return RouteState{bar, index_.endOf(bar, pose.node)};
   }
 
+  bool idle(std::size_t robot) const {
+    return robots_[robot].mode == Mode::idle && robots_[robot].pose.has_value();
+  }
+
+  // A bar a robot may plan to hold: present and not held for good by someone else (with
+  // `ignoreIdle`, idle robots do not count: they can be sent home).
+  bool open(std::size_t bar, std::optional<std::size_t> robot, bool ignoreIdle) const {
+    if (!structure_.present(bar)) return false;
+    const auto holder = reservations_.holderForever(bar, robot);
+    return !holder || (ignoreIdle && idle(*holder));
+  }
+
   // Where a robot stands to start task t: on the first path bar at the path's first node, or
   // (no hops) on any other bar at that node.
   bool isWorkState(const Task& t, const RouteState& s) const {
-    const Node& first = t.path.front();
     const Bar& bar = index_.bar(s.bar);
-    if ((s.end == 0 ? bar.a : bar.b) != first) return false;
+    if ((s.end == 0 ? bar.a : bar.b) != t.path.front()) return false;
     if (!t.pathBars.empty()) return s.bar == t.pathBars.front();
     return s.bar != t.fromBar;
   }
 
-  // A plan for `robot` (nullopt: a robot from the depot) to do task t, or nullopt when some bar
-  // it needs is locked. With `ignoreIdle`, bars of idle robots count as free.
-  std::optional<Assignment> assignmentFor(const Task& t, std::optional<std::size_t> robot, bool ignoreIdle) const {
-    const int me = robot ? static_cast<int>(*robot) : kNobody;
-    auto free = [&](std::size_t bar) {
-      const int o = owner_[bar];
-      return o == kNobody || o == me || (ignoreIdle && idleOnStructure(o));
-    };
+  std::vector<RouteState> entries(const std::function<bool(std::size_t)>& usable) const {
+    std::vector<RouteState> sources;
+    for (std::size_t bar = 0; bar < index_.size(); ++bar) {
+      if (!usable(bar) || !planning::touchesGround(index_.bar(bar))) continue;
+      if (index_.bar(bar).a.z == 0) sources.push_back({bar, 0});
+      if (index_.bar(bar).b.z == 0) sources.push_back({bar, 1});
+    }
+    return sources;
+  }
+
+  // The way for `robot` (nullopt: a robot from the depot) to task t, or nullopt when a bar
+  // it needs is held for good by someone else.
+  std::optional<Route> approachTo(const Task& t, std::optional<std::size_t> robot, bool ignoreIdle) const {
     const std::function<bool(std::size_t)> usable = [&](std::size_t bar) {
-      return structure_.present(bar) && bar != t.fromBar && free(bar);
+      return bar != t.fromBar && open(bar, robot, ignoreIdle);
     };
-    if (t.fromBar && !free(*t.fromBar)) return std::nullopt;
+    if (t.fromBar && !open(*t.fromBar, robot, ignoreIdle)) return std::nullopt;
     for (std::size_t bar : t.pathBars) {
       if (!usable(bar)) return std::nullopt;
     }
-    std::vector<RouteState> sources;
-    if (robot) {
-      sources.push_back(stateOf(*robots_[*robot].pose));
-    } else {
-      for (std::size_t bar = 0; bar < index_.size(); ++bar) {
-        if (!usable(bar) || !planning::touchesGround(index_.bar(bar))) continue;
-        if (index_.bar(bar).a.z == 0) sources.push_back({bar, 0});
-        if (index_.bar(bar).b.z == 0) sources.push_back({bar, 1});
-      }
-    }
+    const std::vector<RouteState> sources = robot ? std::vector<RouteState>{stateOf(*robots_[*robot].pose)} : entries(usable);
     const std::function<bool(const RouteState&)> atWork = [&](const RouteState& s) { return isWorkState(t, s); };
-    auto approach = routes_.shortest(sources, usable, atWork);
+    return routes_.shortest(sources, usable, atWork);
+  }
+
+  std::optional<Itinerary> itineraryFor(const Task& t, std::optional<std::size_t> robot) const {
+    const auto approach = approachTo(t, robot, false);
     if (!approach) return std::nullopt;
-    const RouteState end = t.pathBars.empty()
-                               ? approach->back()
-                               : RouteState{t.pathBars.back(), index_.endOf(t.pathBars.back(), t.path.back())};
-    const std::function<bool(const RouteState&)> exit = [&](const RouteState& s) {
-      const Bar& bar = index_.bar(s.bar);
-      return (s.end == 0 ? bar.a : bar.b).z == 0;
-    };
-    const RouteState from[] = {end};
-    auto escape = routes_.shortest(from, usable, exit);
-    if (!escape) return std::nullopt;
-    Assignment a;
-    a.robot = robot.value_or(0);
-    if (!robot) a.entry = approach->front();
-    a.approach = std::move(*approach);
-    a.escape = std::move(*escape);
-    for (const RouteState& s : a.approach) addUnique(a.locks, s.bar);
-    if (t.fromBar) addUnique(a.locks, *t.fromBar);
-    for (std::size_t bar : t.pathBars) addUnique(a.locks, bar);
-    for (const RouteState& s : a.escape) addUnique(a.locks, s.bar);
+    Itinerary it;
     Pose pose = robot ? *robots_[*robot].pose : Pose{};
-    a.arrival = seconds(approachOps(a, pose));
-    return a;
+    it.ops = routeOps(*approach, !robot, pose);
+    const double arrival = seconds(it.ops);
+    taskOps(it.ops, t, pose);
+    if (!schedule(it, robot)) return std::nullopt;
+    it.ready = it.t0 + arrival;
+    return it;
   }
 
   std::optional<std::size_t> firstInDepot() const {
@@ -342,21 +353,24 @@ class Executor {
     return best;
   }
 
-  std::optional<Assignment> bestAssignment(const Task& t) const {
-    std::optional<Assignment> best;
-    auto consider = [&](std::optional<Assignment> a) {
-      if (!a) return;
-      if (!best || a->arrival < best->arrival || (a->arrival == best->arrival && tieKey(a->robot) < tieKey(best->robot))) {
-        best = std::move(a);
+  std::optional<Itinerary> bestItinerary(const Task& t) const {
+    std::optional<Itinerary> best;
+    auto consider = [&](std::optional<Itinerary> it) {
+      if (!it) return;
+      if (!best || it->ready < best->ready || (it->ready == best->ready && tieKey(it->robot) < tieKey(best->robot))) {
+        best = std::move(it);
       }
     };
     for (const Robot& r : robots_) {
-      if (r.mode == Mode::idle && r.pose) consider(assignmentFor(t, r.id, false));
+      if (!idle(r.id)) continue;
+      auto it = itineraryFor(t, r.id);
+      if (it) it->robot = r.id;
+      consider(std::move(it));
     }
     if (const auto depot = firstInDepot()) {
-      auto a = assignmentFor(t, std::nullopt, false);
-      if (a) a->robot = *depot;
-      consider(std::move(a));
+      auto it = itineraryFor(t, std::nullopt);
+      if (it) it->robot = *depot;
+      consider(std::move(it));
     }
     return best;
   }
@@ -371,110 +385,136 @@ class Executor {
     return nodes;
   }
 
+  bool robotAvailable() const {
+    return std::any_of(robots_.begin(), robots_.end(), [](const Robot& r) { return r.mode == Mode::idle; });
+  }
+
+  // Offers the policy the first unstarted moves in plan order and starts each it admits and a
+  // robot can be scheduled for; runs after every change that can unblock one (a robot idle,
+  // a bar gone or added).
   void dispatch() {
-    while (nextMove_ < tasks_.size()) {
-      const Task& t = tasks_[nextMove_];
-      if (admissionDirty_) {
-        admissionProblem_ = admission(options_.policy, t, inFlight_, structure_, storageNodes());
-        admissionDirty_ = false;
-        routesChanged_ = true;
+    if (!changed_) return;
+    changed_ = false;
+    sendHome();
+    std::vector<Pending> pending;
+    for (const InFlight& f : inFlight_) pending.push_back(Pending{f.task, true, f.detached});
+    const std::size_t window = lookahead(options_.policy, robots_.size());
+    const std::vector<std::size_t> storage = storageNodes();
+    for (std::size_t m = nextMove_, offered = 0; m < tasks_.size() && offered < window && robotAvailable(); ++m) {
+      if (started_[m]) continue;
+      ++offered;
+      const Task& t = tasks_[m];
+      std::string why = admission(options_.policy, t, pending, structure_, storage);
+      if (why.empty()) {
+        if (auto it = bestItinerary(t)) {
+          begin(t, std::move(*it));
+          pending.push_back(Pending{&t, true, false});
+          continue;
+        }
+        why = "cannot start: idle robots or elements about to move stand on every way to it";
+        if (m == nextMove_) evictFor(t);
       }
-      if (!admissionProblem_.empty()) {
-        blocked_ = admissionProblem_;
-        return;
-      }
-      if (!routesChanged_) return;
-      routesChanged_ = false;
-      auto a = bestAssignment(t);
-      if (!a) {
-        blocked_ = "cannot start: every way to it crosses bars locked by robots at work";
-        evictFor(t);
-        return;
-      }
-      begin(t, *a);
-      ++nextMove_;
-      admissionDirty_ = true;
+      if (m == nextMove_) blocked_ = why;
+      pending.push_back(Pending{&t, false, false});
     }
+    if (nextMove_ < tasks_.size()) return;
     for (Robot& r : robots_) {
-      if (r.mode == Mode::idle && r.pose) leave(r);
+      if (idle(r.id)) r.sentHome = true;
     }
+    sendHome();
   }
 
-  // Idle robots whose bars block every way to task t go home.
+  // Idle robots on some way to task t go home.
   void evictFor(const Task& t) {
-    const auto a = assignmentFor(t, std::nullopt, true);
-    if (!a) return;
-    for (std::size_t bar : a->locks) {
-      if (idleOnStructure(owner_[bar])) leave(robots_[static_cast<std::size_t>(owner_[bar])]);
+    if (const auto route = approachTo(t, std::nullopt, true)) {
+      std::vector<std::size_t> bars = t.pathBars;
+      if (t.fromBar) bars.push_back(*t.fromBar);
+      for (const RouteState& s : *route) bars.push_back(s.bar);
+      evict(bars);
     }
   }
 
-  void endIdle(Robot& r) {
-    if (sim_.now() > r.idleSince) {
-      TraceRow row{r.id, Action::wait, r.idleSince, sim_.now(), std::nullopt, std::nullopt, std::nullopt};
-      if (r.pose) {
-        row.a = r.pose->node;
-        row.b = otherEnd(r.pose->bar, r.pose->node);
+  void evict(const std::vector<std::size_t>& bars) {
+    bool more = false;
+    for (std::size_t bar : bars) {
+      const auto holder = reservations_.holderForever(bar, std::nullopt);
+      if (!holder || !idle(*holder) || robots_[*holder].sentHome) continue;
+      robots_[*holder].sentHome = more = true;
+    }
+    if (more) sendHome();
+  }
+
+  // Every robot sent home climbs down as soon as a way to the ground is free of open-ended
+  // holds; one that has none sends home the idle robots in its way. The robot nearest the
+  // ground always has a way free of idle robots, so this ends.
+  void sendHome() {
+    for (Robot& r : robots_) {
+      if (!idle(r.id) || !r.sentHome) continue;
+      if (auto route = homeRoute(r, false)) {
+        Itinerary it;
+        it.robot = r.id;
+        Pose pose = *r.pose;
+        it.ops = routeOps(*route, false, pose);
+        pushOp(it.ops, Action::release, index_.id(pose.bar), pose.node, std::nullopt, timing_.release_s, std::nullopt);
+        if (schedule(it, r.id)) {
+          commit(r, std::move(it), Mode::leaving);
+          continue;
+        }
       }
-      trace_.push_back(row);
+      if (auto blocked = homeRoute(r, true)) {
+        std::vector<std::size_t> bars;
+        for (const RouteState& s : *blocked) bars.push_back(s.bar);
+        evict(bars);
+      }
     }
   }
 
-  void begin(const Task& t, const Assignment& a) {
-    Robot& r = robots_[a.robot];
-    endIdle(r);
-    agentsLog().debug("t={} robot {} takes move {} (arrives in {} s)", sim_.now(), r.id, t.move, a.arrival);
-    Pose pose = r.pose.value_or(Pose{});
-    std::vector<Op> ops = approachOps(a, pose);
-    std::vector<Op> work = taskOps(t, pose);
-    ops.insert(ops.end(), work.begin(), work.end());
-    r.ops.assign(ops.begin(), ops.end());
-    r.escape.clear();
-    for (const RouteState& s : a.escape) addUnique(r.escape, s.bar);
-    for (std::size_t bar : a.locks) lock(r, bar);
-    unlockUnneeded(r);
-    r.mode = Mode::working;
-    r.task = t.move;
-    inFlight_.push_back(InFlight{&t, false});
-    startNextOp(r);
-  }
-
-  void leave(Robot& r) {
-    endIdle(r);
-    Pose pose = *r.pose;
-    Route escape;
-    for (const RouteState& s : escapeRoute(r)) escape.push_back(s);
-    const std::vector<Op> ops = leaveOps(pose, escape);
-    r.ops.assign(ops.begin(), ops.end());
-    r.escape.clear();
-    r.mode = Mode::leaving;
-    startNextOp(r);
-  }
-
-  // The route home over the robot's own locked bars (it always holds one).
-  Route escapeRoute(const Robot& r) const {
-    const std::function<bool(std::size_t)> mine = [&](std::size_t bar) {
-      return structure_.present(bar) && owner_[bar] == static_cast<int>(r.id);
-    };
+  std::optional<Route> homeRoute(const Robot& r, bool ignoreIdle) const {
+    const std::function<bool(std::size_t)> usable = [&](std::size_t bar) { return open(bar, r.id, ignoreIdle); };
     const std::function<bool(const RouteState&)> exit = [&](const RouteState& s) {
       const Bar& bar = index_.bar(s.bar);
       return (s.end == 0 ? bar.a : bar.b).z == 0;
     };
     const RouteState from[] = {stateOf(*r.pose)};
-    auto route = routes_.shortest(from, mine, exit);
-    if (!route) throw std::logic_error("robot " + std::to_string(r.id) + " holds no way back to the depot");
-    return *route;
+    return routes_.shortest(from, usable, exit);
+  }
+
+  void begin(const Task& t, Itinerary it) {
+    Robot& r = robots_[it.robot];
+    agentsLog().debug("t={} robot {} takes move {} (ready at {} s)", sim_.now(), r.id, t.move, it.ready);
+    r.task = t.move;
+    inFlight_.push_back(InFlight{&t, false});
+    started_[t.move] = 1;
+    while (nextMove_ < tasks_.size() && started_[nextMove_]) ++nextMove_;
+    commit(r, std::move(it), Mode::working);
+  }
+
+  // Books the itinerary's holds and starts it, waiting first until its start time.
+  void commit(Robot& r, Itinerary it, Mode mode) {
+    const double now = sim_.now();
+    if (r.pose && it.heldUntil) reservations_.close(index_.id(r.pose->bar), r.id, it.t0 + *it.heldUntil);
+    for (const Occupancy& o : it.holds) {
+      reservations_.prune(o.bar, now);
+      reservations_.add(o.bar, r.id, it.t0 + o.from, o.to == kForever ? kForever : it.t0 + o.to);
+    }
+    r.ops.clear();
+    if (it.t0 > now || now > r.idleSince) {
+      const std::optional<std::size_t> bar = r.pose ? std::optional<std::size_t>(index_.id(r.pose->bar)) : std::nullopt;
+      r.ops.push_back(Op{Action::wait, bar, r.pose ? r.pose->node : Node{}, std::nullopt, it.t0 - now, r.pose});
+    }
+    r.ops.insert(r.ops.end(), it.ops.begin(), it.ops.end());
+    r.mode = mode;
+    r.sentHome = false;
+    r.opStart = r.idleSince;
+    scheduleFront(r);
   }
 
   // ---- execution ------------------------------------------------------------------------
 
-  void startNextOp(Robot& r) {
-    if (r.ops.empty()) {
-      finishItinerary(r);
-      return;
-    }
-    r.opStart = sim_.now();
+  // The robot's next op ends `seconds` from now; a wait row reaches back to when it went idle.
+  void scheduleFront(Robot& r) {
     const std::size_t id = r.id;
+    if (r.ops.front().action != Action::wait) r.opStart = sim_.now();
     sim_.schedule(r.ops.front().seconds, [this, id] { completeOp(robots_[id]); });
   }
 
@@ -482,7 +522,7 @@ class Executor {
     r.mode = Mode::idle;
     r.idleSince = sim_.now();
     r.task.reset();
-    routesChanged_ = true;
+    changed_ = true;
   }
 
   void fail(const std::string& why) {
@@ -494,11 +534,15 @@ class Executor {
     r.ops.pop_front();
     TraceRow row{r.id, op.action, r.opStart, sim_.now(), op.element, op.node, std::nullopt};
     if (op.bar) row.b = otherEnd(index_.bar(*op.bar), op.node);
-    trace_.push_back(row);
+    if (op.action == Action::wait && !op.bar) row.a.reset();
+    if (row.end > row.start || op.action != Action::wait) trace_.push_back(row);
     apply(r, op);
     r.pose = op.after;
-    unlockUnneeded(r);
-    startNextOp(r);
+    if (r.ops.empty()) {
+      finishItinerary(r);
+    } else {
+      scheduleFront(r);
+    }
     dispatch();
   }
 
@@ -516,6 +560,7 @@ class Executor {
       case Action::detach:
         r.grips.erase(std::remove(r.grips.begin(), r.grips.end(), *op.bar), r.grips.end());
         structure_.remove(*op.bar);
+        reservations_.clear(*op.bar);
         r.carrying = op.element;
         markDetached(r);
         structureChanged("robot " + std::to_string(r.id) + " detached element " + std::to_string(*op.element));
@@ -543,7 +588,7 @@ class Executor {
     for (InFlight& f : inFlight_) {
       if (f.task->move == *r.task) f.detached = true;
     }
-    admissionDirty_ = true;
+    changed_ = true;
   }
 
   void finishMove(Robot& r) {
@@ -553,12 +598,12 @@ class Executor {
                     inFlight_.end());
     ++done_;
     makespan_ = sim_.now();
-    admissionDirty_ = true;
+    changed_ = true;
   }
 
   // The self-check (rules 1, 3 and 4 of docs/simulator.md) after a detach or an attach.
   void structureChanged(const std::string& what) {
-    routesChanged_ = true;
+    changed_ = true;
     if (!options_.check) return;
     if (std::string why = structure_.problem(); !why.empty()) return fail(what + ": " + why);
     for (const Robot& robot : robots_) {
@@ -567,8 +612,9 @@ class Executor {
           return fail(what + ": robot " + std::to_string(robot.id) + " grips " + planning::toString(index_.bar(bar)) +
                       ", which is not present");
         }
-        if (owner_[bar] != static_cast<int>(robot.id)) {
-          return fail(what + ": robot " + std::to_string(robot.id) + " grips an unreserved bar");
+        if (!reservations_.heldBy(bar, robot.id, sim_.now())) {
+          return fail(what + ": robot " + std::to_string(robot.id) + " grips " + planning::toString(index_.bar(bar)) +
+                      " without holding it");
         }
       }
       if (robot.pose && robot.grips.empty()) return fail(what + ": robot " + std::to_string(robot.id) + " grips nothing");
@@ -603,19 +649,18 @@ class Executor {
   StructureState structure_;
   RoutePlanner routes_;
   std::vector<Task> tasks_;
-  std::vector<int> owner_;  // robot locking each bar, or kNobody
+  Reservations reservations_;
   std::vector<Robot> robots_;
   std::map<std::size_t, std::size_t> storage_;  // node id -> stored elements
   std::vector<InFlight> inFlight_;
+  std::vector<char> started_;
   engine::Simulation sim_;
   Trace trace_;
   std::size_t nextMove_ = 0;
   std::size_t done_ = 0;
   double makespan_ = 0;
   std::uint64_t cap_ = 0;
-  bool admissionDirty_ = true;
-  bool routesChanged_ = true;
-  std::string admissionProblem_;
+  bool changed_ = true;
   std::string blocked_;
   std::string failure_;
 };

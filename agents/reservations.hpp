@@ -1,0 +1,59 @@
+// The reservation table: which robot holds which bar over which interval of simulated time.
+// A robot's itinerary is timed as a whole: the earliest start at which every bar it will hold
+// is free of other robots' intervals (an idle robot or a bar about to be detached holds an
+// open-ended one).
+//   Reservations table(index.size());
+//   auto t0 = table.earliestStart(occupancies, robot, now);   // nullopt: blocked for good
+//   table.add(bar, robot, t0 + a, t0 + b);
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <vector>
+
+namespace trussmorph::agents {
+
+inline constexpr double kForever = std::numeric_limits<double>::infinity();
+
+// A bar held from `from` to `to` seconds after an itinerary starts (to may be kForever).
+struct Occupancy {
+  std::size_t bar = 0;
+  double from = 0;
+  double to = 0;
+};
+
+class Reservations {
+ public:
+  // Intervals are kept apart by this margin so that rounding in the engine's sums of
+  // durations can never make two robots' holds overlap.
+  static constexpr double kMargin = 1e-6;
+
+  explicit Reservations(std::size_t bars) : table_(bars) {}
+
+  void add(std::size_t bar, std::size_t robot, double from, double to);
+  // Ends `robot`'s open-ended hold of `bar` at `to`.
+  void close(std::size_t bar, std::size_t robot, double to);
+  void clear(std::size_t bar) { table_[bar].clear(); }
+  // Drops intervals that ended before `now`.
+  void prune(std::size_t bar, double now);
+
+  // The robot (other than `except`) holding `bar` open-endedly, if any.
+  std::optional<std::size_t> holderForever(std::size_t bar, std::optional<std::size_t> except) const;
+  bool heldBy(std::size_t bar, std::size_t robot, double t) const;
+
+  // The earliest t0 >= now at which every occupancy, shifted by t0, misses the intervals of
+  // robots other than `robot`; nullopt when an open-ended hold is in the way.
+  std::optional<double> earliestStart(const std::vector<Occupancy>& occupancies, std::optional<std::size_t> robot,
+                                      double now) const;
+
+ private:
+  struct Interval {
+    std::size_t robot = 0;
+    double from = 0;
+    double to = 0;
+  };
+  std::vector<std::vector<Interval>> table_;
+};
+
+}  // namespace trussmorph::agents
