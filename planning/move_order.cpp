@@ -17,8 +17,12 @@ namespace trussmorph::planning {
 namespace {
 
 constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
-// How many detachable elements (in dismantling order) an exchange step weighs against each other.
-constexpr std::size_t kExchangeWidth = 64;
+// How many ready elements (in preference order) a direct step tries for a path without excess, and
+// how many detachable elements an exchange step weighs against each other. Each try is one BFS, so
+// large structures (more than kWideLimit bars in source and target) get the narrow widths.
+constexpr std::size_t kWideLimit = 2000;
+constexpr std::size_t kDirectWidth[2] = {std::numeric_limits<std::size_t>::max(), 32};
+constexpr std::size_t kExchangeWidth[2] = {64, 16};
 
 // The state of the reconfiguration while moves are chosen. Bars are the union of the source bars
 // (ids 0..m-1, element i starts at bar i) and the open target bars (ids m..).
@@ -110,6 +114,8 @@ class Orderer {
     const auto [a, b] = graph_.ends(bar);
     permanent_[a] = permanent_[b] = 1;
   }
+
+  std::size_t narrow() const { return graph_.barCount() > kWideLimit ? 1 : 0; }
 
   BarType typeOfElement(std::size_t e) const { return typeOf(source_.bars[e]); }
 
@@ -270,6 +276,7 @@ class Orderer {
     }
     std::sort(ready.begin(), ready.end(),
               [&](std::size_t a, std::size_t b) { return preference(a, target_[a]) < preference(b, target_[b]); });
+    if (ready.size() > kDirectWidth[narrow()]) ready.resize(kDirectWidth[narrow()]);
     for (std::size_t e : ready) {
       const std::size_t t = target_[e];
       const auto path = pathTo(e, liveEnds(t, leavingBar(e)));
@@ -307,7 +314,7 @@ class Orderer {
     std::vector<std::size_t> elements = movable(bridge);
     std::sort(elements.begin(), elements.end(),
               [&](std::size_t a, std::size_t b) { return fromPreference(a) < fromPreference(b); });
-    if (elements.size() > kExchangeWidth) elements.resize(kExchangeWidth);
+    if (elements.size() > kExchangeWidth[narrow()]) elements.resize(kExchangeWidth[narrow()]);
     std::optional<std::tuple<long, std::tuple<int, std::tuple<int, int, std::size_t>>, std::size_t, std::size_t>> best;
     for (std::size_t e : elements) {
       const std::size_t leaving = leavingBar(e);
