@@ -58,12 +58,14 @@ StartPositions defaultStartPositions(const planning::Structure& source, int robo
   }
   StartPositions starts(static_cast<std::size_t>(robots));
   if (ground.empty()) return starts;
+  // nearest[i]: squared distance to the closest pick so far, -1 once picked
   std::vector<long> nearest(ground.size(), std::numeric_limits<long>::max());
   std::size_t pick = static_cast<std::size_t>(seed % ground.size());
   for (std::size_t r = 0; r < starts.size() && r < ground.size(); ++r) {
     starts[r] = ground[pick];
+    nearest[pick] = -1;
     for (std::size_t i = 0; i < ground.size(); ++i) {
-      nearest[i] = std::min(nearest[i], squaredMidpointDistance(ground[i], ground[pick]));
+      if (nearest[i] >= 0) nearest[i] = std::min(nearest[i], squaredMidpointDistance(ground[i], ground[pick]));
     }
     pick = static_cast<std::size_t>(std::max_element(nearest.begin(), nearest.end()) - nearest.begin());
   }

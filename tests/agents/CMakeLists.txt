@@ -1,0 +1,10 @@
+trussmorph_add_test(agents_tests
+  SOURCES
+    timing_test.cpp
+    trace_test.cpp
+    reservations_test.cpp
+    start_positions_test.cpp
+    executor_test.cpp
+    check_trace_test.cpp
+    cli_test.cpp
+  LIBS trussmorph_agents)

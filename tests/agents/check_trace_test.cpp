@@ -1,0 +1,120 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+
+#include "sim_fixtures.hpp"
+
+using namespace trussmorph;
+using namespace trussmorph::agents;
+using namespace trussmorph::agents::testing;
+
+namespace {
+
+// A good multi-robot trace to corrupt.
+const Trace& goodTrace() {
+  static const Trace trace = [] {
+    const CheckedRun run = simulateChecked(builtinPlan("G1", "G3"), 4, DispatchPolicy::parallel);
+    requireGoodRun(run, builtinPlan("G1", "G3"));
+    return run.result.trace;
+  }();
+  return trace;
+}
+
+std::size_t firstRow(const Trace& t, Action action, std::size_t from = 0) {
+  for (std::size_t i = from; i < t.size(); ++i) {
+    if (t[i].action == action) return i;
+  }
+  FAIL("no " << toString(action) << " row");
+  return 0;
+}
+
+TraceCheck check(const Trace& t) { return checkTrace(t, builtinPlan("G1", "G3")); }
+
+}  // namespace
+
+TEST_CASE("the checker accepts the executor's trace", "[check_trace]") {
+  const TraceCheck c = check(goodTrace());
+  INFO(c.violation);
+  CHECK(c.ok);
+  CHECK(c.robots == 4);
+  CHECK(static_cast<long>(c.loadedHops) == builtinPlan("G1", "G3").summary.cost);
+}
+
+TEST_CASE("the checker rejects corrupted traces", "[check_trace]") {
+  SECTION("a dropped translate") {
+    Trace t = goodTrace();
+    t.erase(t.begin() + static_cast<long>(firstRow(t, Action::translate)));
+    CHECK_FALSE(check(t).ok);
+  }
+  SECTION("a dropped attach: the move never happens") {
+    Trace t = goodTrace();
+    const auto last = std::find_if(t.rbegin(), t.rend(), [](const TraceRow& r) { return r.action == Action::attach; });
+    t.erase(std::next(last).base());
+    const TraceCheck c = check(t);
+    CHECK_FALSE(c.ok);
+  }
+  SECTION("swapped times: a robot acts before its previous action ended") {
+    Trace t = goodTrace();
+    const std::size_t i = firstRow(t, Action::translate);
+    std::size_t j = i + 1;
+    while (t[j].robot != t[i].robot) ++j;
+    std::swap(t[i].start, t[j].start);
+    std::swap(t[i].end, t[j].end);
+    const TraceCheck c = check(t);
+    CHECK_FALSE(c.ok);
+    CHECK_THAT(c.violation, Catch::Contains("before the robot's previous action ended"));
+  }
+  SECTION("a grip of a bar that is not present") {
+    Trace t = goodTrace();
+    const std::size_t i = firstRow(t, Action::grip);
+    t[i].a = planning::Node{50, 50, 0};
+    t[i].b = planning::Node{51, 50, 0};
+    const TraceCheck c = check(t);
+    CHECK_FALSE(c.ok);
+    CHECK_THAT(c.violation, Catch::Contains("not present"));
+    REQUIRE(c.row);
+    CHECK(*c.row == i);
+  }
+  SECTION("a detach of the wrong element") {
+    Trace t = goodTrace();
+    const std::size_t i = firstRow(t, Action::detach);
+    t[i].element = *t[i].element + 1;
+    CHECK_FALSE(check(t).ok);
+  }
+  SECTION("two robots on one bar") {
+    Trace t = goodTrace();
+    const std::size_t first = firstRow(t, Action::start);
+    std::size_t second = firstRow(t, Action::start, first + 1);
+    while (!t[second].a) second = firstRow(t, Action::start, second + 1);
+    REQUIRE(t[first].a);
+    t[second].a = t[first].a;
+    t[second].b = t[first].b;
+    const TraceCheck c = check(t);
+    CHECK_FALSE(c.ok);
+    CHECK_THAT(c.violation, Catch::Contains("already held or reserved by robot"));
+  }
+  SECTION("a missing start row") {
+    Trace t = goodTrace();
+    t.erase(t.begin());
+    CHECK_THAT(check(t).violation, Catch::Contains("first row is not start"));
+  }
+  SECTION("an element carried off the plan's path") {
+    Trace t = goodTrace();
+    const std::size_t i = firstRow(t, Action::translate);
+    for (std::size_t k = i; k < t.size(); ++k) {
+      if (t[k].robot == t[i].robot && t[k].action == Action::translate && t[k].element) {
+        t.erase(t.begin() + static_cast<long>(k));
+        break;
+      }
+    }
+    CHECK_FALSE(check(t).ok);
+  }
+  SECTION("the detach moved before its step: the robot holds no neighbour") {
+    Trace t = goodTrace();
+    const std::size_t d = firstRow(t, Action::detach);
+    TraceRow row = t[d];
+    row.a = planning::Node{0, 0, 0};
+    t[d] = row;
+    CHECK_FALSE(check(t).ok);
+  }
+}

@@ -1,0 +1,188 @@
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "agents/summary.hpp"
+#include "planning/errors.hpp"
+#include "planning/generate.hpp"
+#include "sim_fixtures.hpp"
+#include "tests/planning/random_structures.hpp"
+
+using namespace trussmorph;
+using namespace trussmorph::agents;
+using namespace trussmorph::agents::testing;
+
+namespace {
+
+std::size_t loadedHops(const Trace& trace) {
+  std::size_t hops = 0;
+  for (const TraceRow& r : trace) hops += r.action == Action::translate && r.element ? 1 : 0;
+  return hops;
+}
+
+// Elements in the order the trace picks them up (detach or retrieve).
+std::vector<std::size_t> pickUpOrder(const Trace& trace) {
+  std::vector<std::size_t> order;
+  for (const TraceRow& r : trace) {
+    if (r.action == Action::detach || r.action == Action::retrieve) order.push_back(*r.element);
+  }
+  return order;
+}
+
+const std::vector<DispatchPolicy> kPolicies{DispatchPolicy::sequential, DispatchPolicy::parallel};
+
+}  // namespace
+
+TEST_CASE("one robot carries a side one hop along the plan's path", "[executor]") {
+  const planning::Structure cube = unitCube();
+  const planning::Plan plan = handPlan(
+      cube, {move(cube, bar({0, 0, 1}, {0, 1, 1}), bar({1, 0, 1}, {2, 0, 1}), {{0, 0, 1}, {1, 0, 1}})});
+  const CheckedRun run = simulateChecked(plan, 1, DispatchPolicy::sequential);
+  requireGoodRun(run, plan);
+  CHECK(loadedHops(run.result.trace) == 1);
+  CHECK(run.check.loadedHops == 1);
+  CHECK(run.result.makespan > 0);
+  CHECK(run.result.endTime >= run.result.makespan);
+}
+
+TEST_CASE("a move without hops is done from a bar at the shared node", "[executor]") {
+  const planning::Structure cube = unitCube();
+  const planning::Plan plan =
+      handPlan(cube, {move(cube, bar({0, 1, 1}, {1, 1, 1}), bar({1, 1, 1}, {2, 1, 1}), {{1, 1, 1}})});
+  for (int k : {1, 2}) {
+    const CheckedRun run = simulateChecked(plan, k, DispatchPolicy::parallel);
+    requireGoodRun(run, plan);
+    CHECK(loadedHops(run.result.trace) == 0);
+  }
+}
+
+TEST_CASE("an element stored at a node and retrieved later", "[executor]") {
+  const planning::Structure cube = unitCube();
+  const Bar from = bar({0, 0, 1}, {0, 1, 1});
+  const std::size_t e = elementAt(cube, from);
+  planning::Move store = move(cube, from, Node{1, 0, 1}, {{0, 0, 1}, {1, 0, 1}});
+  planning::Move retrieve{e, planning::BarType::side, Node{1, 0, 1}, bar({1, 0, 1}, {2, 0, 1}), {{1, 0, 1}}};
+  const planning::Plan plan = handPlan(cube, {store, retrieve});
+  for (DispatchPolicy policy : kPolicies) {
+    for (int k : {1, 3}) {
+      const CheckedRun run = simulateChecked(plan, k, policy);
+      requireGoodRun(run, plan);
+      const SimSummary s = summarize(run.result, SimOptions{}, plan.moves.size());
+      CHECK(s.actions[static_cast<std::size_t>(Action::store)].count == 1);
+      CHECK(s.actions[static_cast<std::size_t>(Action::retrieve)].count == 1);
+    }
+  }
+}
+
+TEST_CASE("every built-in pair, K in {1,2,4,8,16}, both policies: completes and checks", "[executor][builtin]") {
+  const std::vector<std::string> names = planning::builtinNames();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    for (std::size_t j = i + 1; j < names.size(); ++j) {
+      const planning::Plan& plan = builtinPlan(names[i], names[j]);
+      for (DispatchPolicy policy : kPolicies) {
+        for (int k : {1, 2, 4, 8, 16}) {
+          INFO(names[i] << "->" << names[j] << " K=" << k << " " << toString(policy));
+          requireGoodRun(simulateChecked(plan, k, policy), plan);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("with K = 1 moves run in plan order and loaded hops equal the plan's cost", "[executor][builtin]") {
+  for (const auto& [s, t] : std::vector<std::pair<std::string, std::string>>{{"G1", "G2"}, {"G2", "G6"}, {"G4", "G5"}}) {
+    const planning::Plan& plan = builtinPlan(s, t);
+    std::vector<std::size_t> planOrder;
+    for (const planning::Move& m : plan.moves) planOrder.push_back(m.element);
+    for (DispatchPolicy policy : kPolicies) {
+      INFO(s << "->" << t << " " << toString(policy));
+      const CheckedRun run = simulateChecked(plan, 1, policy);
+      requireGoodRun(run, plan);
+      CHECK(static_cast<long>(loadedHops(run.result.trace)) == plan.summary.cost);
+      CHECK(pickUpOrder(run.result.trace) == planOrder);
+    }
+  }
+}
+
+TEST_CASE("the parallel policy beats sequential on makespan for every built-in pair at K = 4", "[executor][builtin]") {
+  const std::vector<std::string> names = planning::builtinNames();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    for (std::size_t j = i + 1; j < names.size(); ++j) {
+      const planning::Plan& plan = builtinPlan(names[i], names[j]);
+      const CheckedRun sequential = simulateChecked(plan, 4, DispatchPolicy::sequential);
+      const CheckedRun parallel = simulateChecked(plan, 4, DispatchPolicy::parallel);
+      INFO(names[i] << "->" << names[j] << ": sequential " << sequential.result.makespan << " s, parallel "
+                    << parallel.result.makespan << " s");
+      CHECK(parallel.result.makespan < sequential.result.makespan);
+    }
+  }
+}
+
+TEST_CASE("same plan, options and seed give the identical trace", "[executor][determinism]") {
+  const planning::Plan& plan = builtinPlan("G1", "G3");
+  for (std::uint64_t seed : {0u, 5u}) {
+    const CheckedRun a = simulateChecked(plan, 8, DispatchPolicy::parallel, seed);
+    const CheckedRun b = simulateChecked(plan, 8, DispatchPolicy::parallel, seed);
+    CHECK(traceCsv(a.result.trace) == traceCsv(b.result.trace));
+    CHECK(toJson(summarize(a.result, SimOptions{}, 0)) == toJson(summarize(b.result, SimOptions{}, 0)));
+  }
+}
+
+TEST_CASE("property: random pairs x K in {1,3,8}, both policies", "[executor][property]") {
+  std::mt19937_64 rng(2024);
+  int pairs = 0;
+  for (int attempt = 0; pairs < 60 && attempt < 400; ++attempt) {
+    const bool cubes = attempt % 2 == 0;
+    const planning::Structure source =
+        cubes ? planning::generateRandomPolycube(2 + attempt % 5, rng())
+              : planning::testing::randomBarStructure(rng, 6 + attempt % 10, 2, attempt % 4 == 1);
+    const planning::Structure target =
+        cubes ? planning::generateRandomPolycube(2 + (attempt / 2) % 5, rng())
+              : planning::testing::randomBarStructure(rng, 6 + attempt % 10, 2, attempt % 4 == 1);
+    const planning::PlanOutcome out = planning::plan(source, target);
+    if (out.status != planning::PlanStatus::ok || out.plan.moves.empty()) continue;
+    ++pairs;
+    for (DispatchPolicy policy : kPolicies) {
+      for (int k : {1, 3, 8}) {
+        INFO("attempt " << attempt << " K=" << k << " " << toString(policy) << " moves " << out.plan.moves.size());
+        const CheckedRun run = simulateChecked(out.plan, k, policy, static_cast<std::uint64_t>(attempt));
+        requireGoodRun(run, out.plan);
+        if (k == 1) CHECK(static_cast<long>(loadedHops(run.result.trace)) == out.plan.summary.cost);
+      }
+    }
+  }
+  CHECK(pairs >= 50);
+}
+
+TEST_CASE("misuse and bad input are exceptions", "[executor][errors]") {
+  const planning::Plan& plan = builtinPlan("G2", "G3");
+  SimOptions options;
+  options.robots = 0;
+  CHECK_THROWS_AS(simulate(plan, options), UsageError);
+  options.robots = 2;
+  options.timing.capacity = 0;
+  CHECK_THROWS_AS(simulate(plan, options), DataError);
+  options.timing = HingeTiming{};
+  options.starts = StartPositions{std::nullopt};
+  CHECK_THROWS_WITH(simulate(plan, options), Catch::Contains("name 1 robot(s), expected 2"));
+  options.starts = StartPositions{bar({0, 0, 0}, {1, 0, 0}), bar({0, 0, 0}, {1, 0, 0})};
+  CHECK_THROWS_WITH(simulate(plan, options), Catch::Contains("already taken by robot 0"));
+  planning::Plan broken = plan;
+  broken.summary.cost += 1;
+  options.starts.reset();
+  CHECK_THROWS_WITH(simulate(broken, options), Catch::Contains("the plan does not check"));
+}
+
+TEST_CASE("a robot starting on the bar to detach is sent out of the way", "[executor]") {
+  const planning::Structure cube = unitCube();
+  const Bar ground = bar({0, 0, 0}, {1, 0, 0});
+  const planning::Plan plan = handPlan(cube, {move(cube, ground, bar({1, 0, 1}, {2, 0, 1}), {{1, 0, 0}, {1, 0, 1}})});
+  SimOptions options;
+  options.robots = 2;
+  options.policy = DispatchPolicy::parallel;
+  options.starts = StartPositions{ground, bar({0, 0, 0}, {0, 1, 0})};
+  const SimResult result = simulate(plan, options);
+  INFO(result.reason);
+  REQUIRE(result.status == SimStatus::completed);
+  CHECK(checkTrace(result.trace, plan).ok);
+}
