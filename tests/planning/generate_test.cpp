@@ -1,7 +1,7 @@
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <climits>
+#include <ctime>
 #include <cstdint>
 #include <deque>
 #include <random>
@@ -178,10 +178,12 @@ TEST_CASE("A random polycube does not depend on the standard library: seed 7 gro
 }
 
 TEST_CASE("Generating 10,000-bar structures takes well under a second") {
-  const auto start = std::chrono::steady_clock::now();
+  // Processor time, not wall time, so a busy machine does not fail the test; a Release build
+  // needs about 0.05 s, a sanitizer build about 0.2 s.
+  const std::clock_t start = std::clock();
   const Structure random = generateRandomPolycube(1600, 99);
   const Structure box = generateBox(20, 20, 5);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
   CHECK(random.bars.size() >= 10'000);
   CHECK(box.bars.size() >= 10'000);
   CHECK(seconds < 0.5);
