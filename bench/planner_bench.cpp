@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <iostream>
 #include <map>
 #include <optional>
 
@@ -155,6 +156,7 @@ class PlannerBench {
     const double n = static_cast<double>(pairs.front().bars());
     const Budget budget{config_.repetitions, limitSeconds(), config_.quick ? 5.0 : 60.0};
     const auto measure = [&](MatcherKind kind, bool withPlan) {
+      std::cerr << "planner: " << name << ", " << planning::toString(kind) << "\n";
       Measured m{repeatInChildren([&] { return matchPairs(pairs, kind).encode(); }, budget), std::nullopt};
       if (withPlan && m.match.ok()) m.plan = repeatInChildren([&] { return planPairs(pairs, kind); }, budget);
       return m;

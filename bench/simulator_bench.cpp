@@ -1,6 +1,7 @@
 #include "bench/simulator_bench.hpp"
 
 #include <cstdio>
+#include <iostream>
 
 #include "agents/executor.hpp"
 #include "bench/pairs.hpp"
@@ -41,8 +42,14 @@ class SimulatorBench {
  private:
   double limitSeconds() const { return config_.quick ? 30 : 120; }
 
+  struct Planned {
+    std::optional<planning::Plan> plan;
+    std::string why;      // when there is no plan
+    bool failed = false;  // planning broke (rather than ran out of time)
+  };
+
   // Plans in a child (bounded like everything else), which hands the plan over as a plan file.
-  std::optional<planning::Plan> planFor(const BenchPair& pair, std::string& why, bool& failed) {
+  Planned planFor(const BenchPair& pair) {
     const std::string path = config_.outDir + "/plan-" + pair.family + "-" + std::to_string(pair.nominalBars) + ".json";
     const ChildRun planned = runInChild(
         [&] {
@@ -52,28 +59,27 @@ class SimulatorBench {
           return std::vector<double>{};
         },
         config_.quick ? 30 : 600);
-    if (planned.end == ChildEnd::finished) return planning::readPlan(path);
+    if (planned.end == ChildEnd::finished) return {planning::readPlan(path), "", false};
+    if (planned.end == ChildEnd::failed) return {std::nullopt, "planning failed: " + planned.error, true};
     char text[64];
     std::snprintf(text, sizeof text, "planning exceeded %g s", config_.quick ? 30.0 : 600.0);
-    failed = planned.end == ChildEnd::failed;
-    why = failed ? "planning failed: " + planned.error : text;
-    return std::nullopt;
+    return {std::nullopt, text, false};
   }
 
   void runPair(const BenchPair& pair) {
-    std::string why;
-    bool failed = false;
-    const std::optional<planning::Plan> plan = planFor(pair, why, failed);
+    const Planned planned = planFor(pair);
+    const std::optional<planning::Plan>& plan = planned.plan;
     const Cell name = Cell::of(pair.name());
     const Cell bars = Cell::integer(static_cast<long long>(pair.bars()));
     if (!plan) {
-      if (failed) result_.failures.push_back("simulator " + pair.name() + ": " + why);
-      result_.table.note(pair.name() + ": " + why + ", no simulation");
-      result_.table.add({name, bars, Cell::of(""), Cell::of("all"), Cell::integer(0), Cell::of(why)});
+      if (planned.failed) result_.failures.push_back("simulator " + pair.name() + ": " + planned.why);
+      result_.table.note(pair.name() + ": " + planned.why + ", no simulation");
+      result_.table.add({name, bars, Cell::of(""), Cell::of("all"), Cell::integer(0), Cell::of(planned.why)});
       return;
     }
     const Cell moves = Cell::integer(static_cast<long long>(plan->moves.size()));
     for (int robots : kRobotCounts) {
+      std::cerr << "simulator: " << pair.name() << ", K = " << robots << "\n";
       const Repeated r = repeatInChildren([&] { return simulateOnce(*plan, robots); },
                                           Budget{config_.repetitions, limitSeconds(), config_.quick ? 3.0 : 60.0});
       if (!r.ok()) {
