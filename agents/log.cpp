@@ -1,15 +1,11 @@
 #include "agents/log.hpp"
 
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/spdlog.h>
+#include "planning/log.hpp"
 
 namespace trussmorph::agents {
 
 spdlog::logger& agentsLog() {
-  static const std::shared_ptr<spdlog::logger> logger = [] {
-    auto existing = spdlog::get("agents");
-    return existing ? existing : spdlog::stderr_color_mt("agents");
-  }();
+  static const std::shared_ptr<spdlog::logger> logger = planning::moduleLogger("agents");
   return *logger;
 }
 
