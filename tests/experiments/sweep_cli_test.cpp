@@ -14,7 +14,7 @@ const std::string kSmall = kSweepData + "/small.json";
 
 }  // namespace
 
-TEST_CASE("sweep -j 1 and -j 2 write identical rows; same spec, same bytes apart from wall times") {
+TEST_CASE("sweep -j 1 and -j 2 write identical rows, same spec, same bytes apart from wall times") {
   ScratchDir dir;
   const CliRun one = runTrussmorph({"sweep", kSmall, "-o", dir.file("a/runs.csv"), "-j", "1", "--quiet"});
   const CliRun two = runTrussmorph({"sweep", kSmall, "-o", dir.file("b/runs.csv"), "-j", "2", "--quiet"});
@@ -83,7 +83,7 @@ TEST_CASE("a bad sweep spec or flag exits 64/65/66 with file, item and reason, a
   CHECK_FALSE(std::filesystem::exists(dir.file("out")));
 }
 
-TEST_CASE("sweep --list prints the numbered runs without running them; flags override the file") {
+TEST_CASE("sweep --list prints the numbered runs without running them, flags override the file") {
   ScratchDir dir;
   const CliRun list = runTrussmorph({"sweep", kSmall, "--list", "--robots", "1,2,4", "-o", dir.file("runs.csv")});
   REQUIRE(list.status == 0);
@@ -94,7 +94,7 @@ TEST_CASE("sweep --list prints the numbered runs without running them; flags ove
   CHECK(std::count(flags.out.begin(), flags.out.end(), '\n') == 1 + 15 * 2);
 }
 
-TEST_CASE("existing output is refused without --resume or --overwrite; --overwrite replaces it") {
+TEST_CASE("existing output is refused without --resume or --overwrite, --overwrite replaces it") {
   ScratchDir dir;
   const std::vector<std::string> args = {"sweep", "--pair", "G2->G5", "-o", dir.file("runs.csv"), "-q"};
   REQUIRE(runTrussmorph(args).status == 0);
@@ -106,7 +106,7 @@ TEST_CASE("existing output is refused without --resume or --overwrite; --overwri
   CHECK(runTrussmorph(overwrite).status == 0);
 }
 
-TEST_CASE("progress: a log line on a non-terminal stderr, nothing with --quiet; traces per run") {
+TEST_CASE("progress: a log line on a non-terminal stderr, nothing with --quiet, traces per run") {
   ScratchDir dir;
   const CliRun logged = runTrussmorph({"sweep", "--pair", "G2->G5", "--robots", "1,2", "-o", dir.file("a.csv"),
                                        "--traces", dir.file("traces")});

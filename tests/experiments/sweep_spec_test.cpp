@@ -65,7 +65,7 @@ TEST_CASE("sweep pair items: all-builtin, SOURCE->TARGET, objects, random famili
   CHECK(relative.pairs[0].source == "d/sub/a.json");
 }
 
-TEST_CASE("the canonical spec parses back to the same spec and id; any change changes the id") {
+TEST_CASE("the canonical spec parses back to the same spec and id, any change changes the id") {
   const SweepSpec spec = parse({{"pairs", {"all-builtin"}},
                                 {"robots", {1, 2}},
                                 {"timings", {{{"name", "slow"}, {"set", {{"grip_s", 3}}}}}}});
