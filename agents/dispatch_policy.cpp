@@ -1,5 +1,7 @@
 #include "agents/dispatch_policy.hpp"
 
+#include <algorithm>
+
 namespace trussmorph::agents {
 
 std::optional<DispatchPolicy> policyFromString(std::string_view name) {
@@ -15,7 +17,7 @@ std::string_view toString(DispatchPolicy policy) {
 std::vector<std::string> policyNames() { return {"sequential", "parallel"}; }
 
 std::size_t lookahead(DispatchPolicy policy, std::size_t robots) {
-  return policy == DispatchPolicy::sequential ? 1 : 4 * robots;
+  return policy == DispatchPolicy::sequential ? 1 : std::min<std::size_t>(4 * robots, 64);
 }
 
 std::string admission(DispatchPolicy policy, const Task& next, std::span<const Pending> pending,

@@ -297,51 +297,68 @@ class Executor {
     return !holder || (ignoreIdle && idle(*holder));
   }
 
-  // Where a robot stands to start task t: on the first path bar at the path's first node, or
-  // (no hops) on any other bar at that node.
-  bool isWorkState(const Task& t, const RouteState& s) const {
+  bool isEntry(const RouteState& s) const {
     const Bar& bar = index_.bar(s.bar);
-    if ((s.end == 0 ? bar.a : bar.b) != t.path.front()) return false;
-    if (!t.pathBars.empty()) return s.bar == t.pathBars.front();
-    return s.bar != t.fromBar;
+    return (s.end == 0 ? bar.a : bar.b).z == 0;
   }
 
-  std::vector<RouteState> entries(const std::function<bool(std::size_t)>& usable) const {
-    std::vector<RouteState> sources;
-    for (std::size_t bar = 0; bar < index_.size(); ++bar) {
-      if (!usable(bar) || !planning::touchesGround(index_.bar(bar))) continue;
-      if (index_.bar(bar).a.z == 0) sources.push_back({bar, 0});
-      if (index_.bar(bar).b.z == 0) sources.push_back({bar, 1});
+  // The states where a robot stands ready to start task t.
+  std::vector<RouteState> workStates(const Task& t) const {
+    if (!t.pathBars.empty()) return {RouteState{t.pathBars.front(), index_.endOf(t.pathBars.front(), t.path.front())}};
+    std::vector<RouteState> states;
+    for (std::size_t bar : index_.barsAt(index_.nodeId(t.path.front()))) {
+      if (bar != t.fromBar) states.push_back(RouteState{bar, index_.endOf(bar, t.path.front())});
     }
-    return sources;
+    return states;
   }
 
-  // The way for `robot` (nullopt: a robot from the depot) to task t, or nullopt when a bar
-  // it needs is held for good by someone else.
-  std::optional<Route> approachTo(const Task& t, std::optional<std::size_t> robot, bool ignoreIdle) const {
-    const std::function<bool(std::size_t)> usable = [&](std::size_t bar) {
-      return bar != t.fromBar && open(bar, robot, ignoreIdle);
+  // Whether the element's bar and path are free for a robot to take task t.
+  bool taskOpen(const Task& t, bool ignoreIdle) const {
+    if (t.fromBar && !open(*t.fromBar, std::nullopt, ignoreIdle)) return false;
+    return std::all_of(t.pathBars.begin(), t.pathBars.end(),
+                       [&](std::size_t bar) { return bar != t.fromBar && open(bar, std::nullopt, ignoreIdle); });
+  }
+
+  // The way from the nearest available robot (an idle one, or one climbing on from the depot)
+  // to task t, found by one search outwards from where the task starts; the route ends there.
+  std::optional<std::pair<std::optional<std::size_t>, Route>> nearestApproach(const Task& t) const {
+    if (!taskOpen(t, false)) return std::nullopt;
+    std::vector<std::optional<std::size_t>> idleOn(index_.size());
+    for (const Robot& r : robots_) {
+      if (idle(r.id)) idleOn[index_.id(r.pose->bar)] = r.id;
+    }
+    const bool depot = firstInDepot().has_value();
+    // An idle robot's bar is a goal, never a way through.
+    const std::function<bool(const RouteState&)> usable = [&](const RouteState& s) {
+      return s.bar != t.fromBar && (idleOn[s.bar] || open(s.bar, std::nullopt, false));
     };
-    if (t.fromBar && !open(*t.fromBar, robot, ignoreIdle)) return std::nullopt;
-    for (std::size_t bar : t.pathBars) {
-      if (!usable(bar)) return std::nullopt;
+    const std::function<bool(const RouteState&)> goal = [&](const RouteState& s) {
+      return idleOn[s.bar] || (depot && isEntry(s));
+    };
+    // Reaching an idle robot's bar at its far end costs the translate to that end.
+    const std::function<double(const RouteState&)> extra = [&](const RouteState& s) {
+      if (!idleOn[s.bar] || stateOf(*robots_[*idleOn[s.bar]].pose) == s) return 0.0;
+      return timing_.translateSeconds(index_.bar(s.bar));
+    };
+    auto found = routes_.shortest(workStates(t), usable, goal, extra);
+    if (!found) return std::nullopt;
+    std::reverse(found->begin(), found->end());
+    const std::optional<std::size_t> robot = idleOn[found->front().bar];
+    if (robot) {
+      const RouteState at = stateOf(*robots_[*robot].pose);
+      if (at != found->front()) found->insert(found->begin(), at);
     }
-    const std::vector<RouteState> sources = robot ? std::vector<RouteState>{stateOf(*robots_[*robot].pose)} : entries(usable);
-    const std::function<bool(const RouteState&)> atWork = [&](const RouteState& s) { return isWorkState(t, s); };
-    return routes_.shortest(sources, usable, atWork);
+    return std::make_pair(robot, std::move(*found));
   }
 
-  std::optional<Itinerary> itineraryFor(const Task& t, std::optional<std::size_t> robot) const {
-    const auto approach = approachTo(t, robot, false);
-    if (!approach) return std::nullopt;
-    Itinerary it;
-    Pose pose = robot ? *robots_[*robot].pose : Pose{};
-    it.ops = routeOps(*approach, !robot, pose);
-    const double arrival = seconds(it.ops);
-    taskOps(it.ops, t, pose);
-    if (!schedule(it, robot)) return std::nullopt;
-    it.ready = it.t0 + arrival;
-    return it;
+  // The way from the depot to task t counting idle robots as gone: who would have to leave.
+  std::optional<Route> approachIgnoringIdle(const Task& t) const {
+    if (!taskOpen(t, true)) return std::nullopt;
+    const std::function<bool(const RouteState&)> usable = [&](const RouteState& s) {
+      return s.bar != t.fromBar && open(s.bar, std::nullopt, true);
+    };
+    const std::function<bool(const RouteState&)> entry = [&](const RouteState& s) { return isEntry(s); };
+    return routes_.shortest(workStates(t), usable, entry);
   }
 
   std::optional<std::size_t> firstInDepot() const {
@@ -353,26 +370,19 @@ class Executor {
     return best;
   }
 
-  std::optional<Itinerary> bestItinerary(const Task& t) const {
-    std::optional<Itinerary> best;
-    auto consider = [&](std::optional<Itinerary> it) {
-      if (!it) return;
-      if (!best || it->ready < best->ready || (it->ready == best->ready && tieKey(it->robot) < tieKey(best->robot))) {
-        best = std::move(it);
-      }
-    };
-    for (const Robot& r : robots_) {
-      if (!idle(r.id)) continue;
-      auto it = itineraryFor(t, r.id);
-      if (it) it->robot = r.id;
-      consider(std::move(it));
-    }
-    if (const auto depot = firstInDepot()) {
-      auto it = itineraryFor(t, std::nullopt);
-      if (it) it->robot = *depot;
-      consider(std::move(it));
-    }
-    return best;
+  std::optional<Itinerary> itineraryFor(const Task& t) const {
+    const auto approach = nearestApproach(t);
+    if (!approach) return std::nullopt;
+    const auto& [robot, route] = *approach;
+    Itinerary it;
+    it.robot = robot ? *robot : *firstInDepot();
+    Pose pose = robot ? *robots_[*robot].pose : Pose{};
+    it.ops = routeOps(route, !robot, pose);
+    const double arrival = seconds(it.ops);
+    taskOps(it.ops, t, pose);
+    if (!schedule(it, robot)) return std::nullopt;
+    it.ready = it.t0 + arrival;
+    return it;
   }
 
   // ---- dispatch -------------------------------------------------------------------------
@@ -404,9 +414,12 @@ class Executor {
       if (started_[m]) continue;
       ++offered;
       const Task& t = tasks_[m];
-      std::string why = admission(options_.policy, t, pending, structure_, storage);
+      const bool open = taskOpen(t, false);
+      std::string why = open ? admission(options_.policy, t, pending, structure_, storage)
+                             : "waits: its element or a bar of its path is held";
+      if (!open && m == nextMove_) evictFor(t);
       if (why.empty()) {
-        if (auto it = bestItinerary(t)) {
+        if (auto it = itineraryFor(t)) {
           begin(t, std::move(*it));
           pending.push_back(Pending{&t, true, false});
           continue;
@@ -426,7 +439,7 @@ class Executor {
 
   // Idle robots on some way to task t go home.
   void evictFor(const Task& t) {
-    if (const auto route = approachTo(t, std::nullopt, true)) {
+    if (const auto route = approachIgnoringIdle(t)) {
       std::vector<std::size_t> bars = t.pathBars;
       if (t.fromBar) bars.push_back(*t.fromBar);
       for (const RouteState& s : *route) bars.push_back(s.bar);
@@ -470,11 +483,10 @@ class Executor {
   }
 
   std::optional<Route> homeRoute(const Robot& r, bool ignoreIdle) const {
-    const std::function<bool(std::size_t)> usable = [&](std::size_t bar) { return open(bar, r.id, ignoreIdle); };
-    const std::function<bool(const RouteState&)> exit = [&](const RouteState& s) {
-      const Bar& bar = index_.bar(s.bar);
-      return (s.end == 0 ? bar.a : bar.b).z == 0;
+    const std::function<bool(const RouteState&)> usable = [&](const RouteState& s) {
+      return open(s.bar, r.id, ignoreIdle);
     };
+    const std::function<bool(const RouteState&)> exit = [&](const RouteState& s) { return isEntry(s); };
     const RouteState from[] = {stateOf(*r.pose)};
     return routes_.shortest(from, usable, exit);
   }

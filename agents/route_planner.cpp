@@ -21,25 +21,37 @@ std::size_t vertexOf(const RouteState& s) { return 2 * s.bar + static_cast<std::
 RouteState stateOf(std::size_t v) { return RouteState{v / 2, static_cast<int>(v % 2)}; }
 
 struct UsableVertex {
-  const std::function<bool(std::size_t)>* usable = nullptr;
-  bool operator()(Vertex v) const { return (*usable)(v / 2); }
+  const std::function<bool(const RouteState&)>* usable = nullptr;
+  bool operator()(Vertex v) const { return (*usable)(stateOf(v)); }
 };
 
-struct Reached {
-  Vertex vertex;
-};
+struct Done {};
 
-// Stops the search at the first goal state taken off the queue: it is the nearest one.
-class StopAtGoal : public boost::default_dijkstra_visitor {
+// Records the cheapest goal (its distance plus its extra cost) and stops the search once no
+// state left in the queue can beat it.
+class BestGoal : public boost::default_dijkstra_visitor {
  public:
-  explicit StopAtGoal(const std::function<bool(const RouteState&)>* goal) : goal_(goal) {}
+  BestGoal(const std::function<bool(const RouteState&)>* goal, const std::function<double(const RouteState&)>* extra,
+           const std::vector<double>* distance, std::optional<Vertex>* best, double* bestCost)
+      : goal_(goal), extra_(extra), distance_(distance), best_(best), bestCost_(bestCost) {}
   template <class G>
   void examine_vertex(Vertex v, const G&) const {
-    if ((*goal_)(stateOf(v))) throw Reached{v};
+    const double d = (*distance_)[v];
+    if (*best_ && d >= *bestCost_) throw Done{};
+    if (!(*goal_)(stateOf(v))) return;
+    const double cost = d + (*extra_ ? (*extra_)(stateOf(v)) : 0.0);
+    if (!*best_ || cost < *bestCost_) {
+      *best_ = v;
+      *bestCost_ = cost;
+    }
   }
 
  private:
   const std::function<bool(const RouteState&)>* goal_;
+  const std::function<double(const RouteState&)>* extra_;
+  const std::vector<double>* distance_;
+  std::optional<Vertex>* best_;
+  double* bestCost_;
 };
 
 }  // namespace
@@ -78,27 +90,28 @@ RoutePlanner::RoutePlanner(const BarIndex& index, const HingeTiming& timing) : i
 RoutePlanner::~RoutePlanner() = default;
 
 std::optional<Route> RoutePlanner::shortest(std::span<const RouteState> sources,
-                                            const std::function<bool(std::size_t)>& usable,
-                                            const std::function<bool(const RouteState&)>& goal) const {
+                                            const std::function<bool(const RouteState&)>& usable,
+                                            const std::function<bool(const RouteState&)>& goal,
+                                            const std::function<double(const RouteState&)>& extra) const {
   const boost::filtered_graph<Graph, boost::keep_all, UsableVertex> view(impl_->graph, boost::keep_all(),
                                                                           UsableVertex{&usable});
   std::vector<Vertex> starts;
   for (const RouteState& s : sources) {
-    if (usable(s.bar)) starts.push_back(vertexOf(s));
+    if (usable(s)) starts.push_back(vertexOf(s));
   }
   if (starts.empty()) return std::nullopt;
   std::vector<Vertex>& pred = impl_->predecessor;
   std::vector<double>& dist = impl_->distance;
   const auto index = boost::get(boost::vertex_index, impl_->graph);
   std::optional<Vertex> found;
+  double cost = 0;
   try {
     boost::dijkstra_shortest_paths(
         view, starts.begin(), starts.end(), boost::make_iterator_property_map(pred.begin(), index),
         boost::make_iterator_property_map(dist.begin(), index), boost::get(boost::edge_weight, impl_->graph), index,
         std::less<double>(), boost::closed_plus<double>(), std::numeric_limits<double>::infinity(), 0.0,
-        StopAtGoal(&goal));
-  } catch (const Reached& reached) {
-    found = reached.vertex;
+        BestGoal(&goal, &extra, &dist, &found, &cost));
+  } catch (const Done&) {
   }
   if (!found) return std::nullopt;
   Route route;

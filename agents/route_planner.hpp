@@ -1,7 +1,7 @@
 // Shortest-time robot routes over the bars: Dijkstra (Boost.Graph) on (bar, end) states, where
 // moving to the other end of a bar is a translate and moving to another bar at the same node a step.
 //   RoutePlanner routes(index, timing);
-//   auto r = routes.shortest(sources, [&](std::size_t bar) { return usable(bar); }, isGoal);  // nullopt: none
+//   auto r = routes.shortest(sources, [&](const RouteState& s) { return usable(s.bar); }, isGoal);  // nullopt: none
 #pragma once
 
 #include <cstddef>
@@ -35,10 +35,12 @@ class RoutePlanner {
   RoutePlanner(const RoutePlanner&) = delete;
   RoutePlanner& operator=(const RoutePlanner&) = delete;
 
-  // The cheapest route from any of `sources` to the first state satisfying `goal`, over bars
-  // for which `usable` holds (unusable sources are skipped). The route starts at the source it used.
-  std::optional<Route> shortest(std::span<const RouteState> sources, const std::function<bool(std::size_t)>& usable,
-                                const std::function<bool(const RouteState&)>& goal) const;
+  // The cheapest route from any of `sources` to a state satisfying `goal`, over states for
+  // which `usable` holds (unusable sources are skipped); reaching a goal state g costs
+  // `extra(g)` seconds more when `extra` is given. The route starts at the source it used.
+  std::optional<Route> shortest(std::span<const RouteState> sources, const std::function<bool(const RouteState&)>& usable,
+                                const std::function<bool(const RouteState&)>& goal,
+                                const std::function<double(const RouteState&)>& extra = {}) const;
 
  private:
   struct Impl;

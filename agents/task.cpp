@@ -6,16 +6,11 @@ namespace trussmorph::agents {
 
 namespace {
 
-// The bar locations a task changes: the one it empties and the one it fills.
-std::vector<std::size_t> changedBars(const Task& t) {
-  std::vector<std::size_t> bars;
-  if (t.fromBar) bars.push_back(*t.fromBar);
-  if (t.toBar) bars.push_back(*t.toBar);
-  return bars;
-}
-
-std::optional<std::size_t> touchedBy(const Task& reader, const std::vector<std::size_t>& changed) {
-  for (std::size_t bar : changed) {
+// A bar location `changer` empties or fills that `reader` empties, fills or travels over.
+std::optional<std::size_t> touchedBy(const Task& reader, const Task& changer) {
+  for (const std::optional<std::size_t>& changed : {changer.fromBar, changer.toBar}) {
+    if (!changed) continue;
+    const std::size_t bar = *changed;
     const bool onPath = std::find(reader.pathBars.begin(), reader.pathBars.end(), bar) != reader.pathBars.end();
     if (onPath || reader.fromBar == bar || reader.toBar == bar) return bar;
   }
@@ -51,8 +46,8 @@ std::vector<Task> tasksFromPlan(const planning::Plan& plan, const BarIndex& inde
 
 std::optional<Dependency> dependency(const Task& first, const Task& second) {
   if (first.element == second.element) return Dependency{true, std::nullopt};
-  if (auto bar = touchedBy(second, changedBars(first))) return Dependency{false, bar};
-  if (auto bar = touchedBy(first, changedBars(second))) return Dependency{false, bar};
+  if (auto bar = touchedBy(second, first)) return Dependency{false, bar};
+  if (auto bar = touchedBy(first, second)) return Dependency{false, bar};
   return std::nullopt;
 }
 
