@@ -98,7 +98,8 @@ TEST_CASE("the baseline matcher gives the same plan summary as the default") {
 }
 
 TEST_CASE("the main job prints every built-in pair beside the paper, all checked") {
-  const CliRun demo = runTrussmorph({"demo"});
+  ScratchDir dir;
+  const CliRun demo = runTrussmorph({"demo", "--out", dir.file("results")});
   INFO(demo.out);
   REQUIRE(demo.status == 0);
   REQUIRE_THAT(demo.out, Catch::Contains("the paper") && Catch::Contains("reconstructed structures"));
