@@ -58,7 +58,7 @@ TEST_CASE("simulate SOURCE TARGET --json prints one JSON object", "[cli][agents]
   CHECK(doc.contains("wall_time_s"));
 }
 
-TEST_CASE("--print-timing prints the effective values, which read back", "[cli][agents]") {
+TEST_CASE("print-timing prints the effective values, which read back", "[cli][agents]") {
   ScratchDir dir;
   const CliRun printed = runTrussmorph({"simulate", "--timing", data("good.ini"), "--set", "detach_s=7", "--print-timing"});
   REQUIRE(printed.status == 0);
