@@ -4,7 +4,6 @@
 #include <charconv>
 #include <limits>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -34,17 +33,54 @@ std::string trimmed(const std::string& line) {
   return noComment.substr(first, last - first + 1);
 }
 
-std::optional<planning::Bar> parseBar(const std::string& text) {
-  static const std::regex pattern(R"(\(\s*(-?\d+)\s*,\s*(-?\d+)\s*,\s*(-?\d+)\s*\)\s*-\s*\(\s*(-?\d+)\s*,\s*(-?\d+)\s*,\s*(-?\d+)\s*\))");
-  std::smatch m;
-  if (!std::regex_match(text, m, pattern)) return std::nullopt;
-  int v[6];
-  for (int i = 0; i < 6; ++i) {
-    const std::string s = m[i + 1].str();
-    if (std::from_chars(s.data(), s.data() + s.size(), v[i]).ec != std::errc()) return std::nullopt;
+// Reads "(x,y,z)-(x,y,z)", blanks allowed around every token.
+class BarText {
+ public:
+  explicit BarText(const std::string& text) : at_(text.data()), end_(text.data() + text.size()) {}
+
+  std::optional<planning::Bar> parse() {
+    const auto a = node();
+    if (!a || !expect('-')) return std::nullopt;
+    const auto b = node();
+    skipBlanks();
+    if (!b || at_ != end_) return std::nullopt;
+    return planning::makeBar(*a, *b);
   }
-  return planning::makeBar({v[0], v[1], v[2]}, {v[3], v[4], v[5]});
-}
+
+ private:
+  void skipBlanks() {
+    while (at_ != end_ && (*at_ == ' ' || *at_ == '\t')) ++at_;
+  }
+  bool expect(char c) {
+    skipBlanks();
+    if (at_ == end_ || *at_ != c) return false;
+    ++at_;
+    return true;
+  }
+  std::optional<int> integer() {
+    skipBlanks();
+    int value = 0;
+    const auto [next, ec] = std::from_chars(at_, end_, value);
+    if (ec != std::errc()) return std::nullopt;
+    at_ = next;
+    return value;
+  }
+  std::optional<planning::Node> node() {
+    if (!expect('(')) return std::nullopt;
+    const auto x = integer();
+    if (!x || !expect(',')) return std::nullopt;
+    const auto y = integer();
+    if (!y || !expect(',')) return std::nullopt;
+    const auto z = integer();
+    if (!z || !expect(')')) return std::nullopt;
+    return planning::Node{*x, *y, *z};
+  }
+
+  const char* at_;
+  const char* end_;
+};
+
+std::optional<planning::Bar> parseBar(const std::string& text) { return BarText(text).parse(); }
 
 }  // namespace
 
