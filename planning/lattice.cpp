@@ -47,7 +47,10 @@ std::optional<Node> sharedNode(const Bar& first, const Bar& second) {
 }
 
 std::string toString(const Node& node) {
-  return "(" + std::to_string(node.x) + "," + std::to_string(node.y) + "," + std::to_string(node.z) + ")";
+  std::string text(1, '(');
+  text.append(std::to_string(node.x)).append(1, ',').append(std::to_string(node.y)).append(1, ',');
+  text.append(std::to_string(node.z)).append(1, ')');
+  return text;
 }
 
 std::string toString(const Bar& bar) { return toString(bar.a) + "-" + toString(bar.b); }
