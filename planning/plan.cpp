@@ -1,18 +1,16 @@
 #include "planning/plan.hpp"
 
-#include <algorithm>
+#include <unordered_set>
 
 namespace trussmorph::planning {
 
 std::vector<Bar> finalBars(const Plan& plan) {
-  std::vector<Bar> bars = plan.source.bars;
+  std::unordered_set<Bar, BarHash> bars(plan.source.bars.begin(), plan.source.bars.end());
   for (const Move& m : plan.moves) {
-    if (const Bar* from = std::get_if<Bar>(&m.from)) {
-      bars.erase(std::remove(bars.begin(), bars.end(), *from), bars.end());
-    }
-    if (const Bar* to = std::get_if<Bar>(&m.to)) bars.push_back(*to);
+    if (const Bar* from = std::get_if<Bar>(&m.from)) bars.erase(*from);
+    if (const Bar* to = std::get_if<Bar>(&m.to)) bars.insert(*to);
   }
-  return sortedBars(bars);
+  return sortedBars(std::vector<Bar>(bars.begin(), bars.end()));
 }
 
 }  // namespace trussmorph::planning
