@@ -10,6 +10,8 @@ add_library(trussmorph_planning
   atomic_file.cpp
   generate.cpp
   truss_graph.cpp
+  lattice_box.cpp
+  grid_graph.cpp
   assignment.cpp
   transport.cpp
   matcher.cpp
