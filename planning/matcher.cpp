@@ -2,13 +2,15 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cstdlib>
 #include <limits>
+#include <queue>
 #include <tuple>
-#include <unordered_map>
-#include <unordered_set>
 
 #include "planning/assignment.hpp"
+#include "planning/grid_graph.hpp"
+#include "planning/lattice_box.hpp"
 #include "planning/log.hpp"
 #include "planning/transport.hpp"
 #include "planning/truss_graph.hpp"
@@ -17,264 +19,517 @@ namespace trussmorph::planning {
 
 namespace {
 
-constexpr std::array<BarType, 3> kTypes{BarType::side, BarType::diagonal, BarType::body};
+constexpr std::size_t kTypeCount = 3;
 constexpr std::array<int, 4> kRotations{0, 90, 180, 270};
 
 std::size_t typeIndex(BarType t) { return static_cast<std::size_t>(t) - 1; }
-
-// One candidate placement with its split into kept, S (source-only) and T (target-only) per type.
-struct Candidate {
-  Placement placement;
-  std::vector<Bar> placedBars;
-  std::vector<std::size_t> kept;                  // source elements
-  std::array<std::vector<std::size_t>, 3> moving;  // source elements of S per type
-  std::array<std::vector<std::size_t>, 3> open;    // placed-bar indices of T per type
-  std::size_t pairs = 0;                          // sum over types of min(|S|, |T|)
-  long lowerBound = 0;
-};
+Node shifted(const Node& n, int dx, int dy) { return Node{n.x + dx, n.y + dy, n.z}; }
+Bar shifted(const Bar& b, int dx, int dy) { return Bar{shifted(b.a, dx, dy), shifted(b.b, dx, dy)}; }
 
 // Ordering of placements: cost, then fewer moving elements, then rotation, dx, dy.
 using Key = std::tuple<long, std::size_t, int, int, int>;
-Key keyOf(long cost, const Candidate& c) {
-  return {cost, c.pairs, c.placement.rotationDeg, c.placement.dx, c.placement.dy};
-}
 
-Candidate split(const Structure& source, const std::unordered_map<Bar, std::size_t, BarHash>& sourceIndex,
-                const Placement& placement, std::vector<Bar> placedBars) {
-  Candidate c{placement, std::move(placedBars), {}, {}, {}, 0, 0};
-  std::vector<char> isKept(source.bars.size(), 0);
-  for (std::size_t j = 0; j < c.placedBars.size(); ++j) {
-    const auto it = sourceIndex.find(c.placedBars[j]);
-    if (it != sourceIndex.end()) {
-      isKept[it->second] = 1;
-      c.kept.push_back(it->second);
-    } else {
-      c.open[typeIndex(typeOf(c.placedBars[j]))].push_back(j);
-    }
-  }
-  std::sort(c.kept.begin(), c.kept.end());
-  for (std::size_t i = 0; i < source.bars.size(); ++i) {
-    if (!isKept[i]) c.moving[typeIndex(typeOf(source.bars[i]))].push_back(i);
-  }
-  for (std::size_t t = 0; t < kTypes.size(); ++t) c.pairs += std::min(c.moving[t].size(), c.open[t].size());
-  return c;
-}
-
-// The bound search stops at this radius: farther elements count this much, still a lower bound.
-constexpr int kBoundRadius = 3;
-
-// Occupancy of lattice nodes in a box, for fast nearest-node searches.
-class NodeGrid {
+// Chebyshev distances from every node of a box (its unpadded part) to the nearest end of a set of
+// bars, by a BFS over all 26 neighbours. A bar changes each coordinate by at most one per hop, so
+// these distances never exceed hop distances.
+class DistanceField {
  public:
-  explicit NodeGrid(const std::vector<Node>& nodes) {
-    lo_ = hi_ = nodes.front();
-    for (const Node& n : nodes) {
-      lo_ = Node{std::min(lo_.x, n.x), std::min(lo_.y, n.y), std::min(lo_.z, n.z)};
-      hi_ = Node{std::max(hi_.x, n.x), std::max(hi_.y, n.y), std::max(hi_.z, n.z)};
-    }
-    size_ = Node{hi_.x - lo_.x + 1, hi_.y - lo_.y + 1, hi_.z - lo_.z + 1};
-    cells_.assign(static_cast<std::size_t>(size_.x) * size_.y * size_.z, 0);
-    for (const Node& n : nodes) cells_[index(n)] = 1;
-  }
-
-  bool contains(const Node& n) const {
-    if (n.x < lo_.x || n.y < lo_.y || n.z < lo_.z || n.x > hi_.x || n.y > hi_.y || n.z > hi_.z) return false;
-    return cells_[index(n)] != 0;
-  }
-
-  // Chebyshev distance to the nearest occupied node, searched in growing shells up to `cap`
-  // (returned when nothing is closer).
-  int nearest(const Node& from, int cap) const {
-    for (int r = 0; r < cap; ++r) {
-      for (int dx = -r; dx <= r; ++dx) {
-        for (int dy = -r; dy <= r; ++dy) {
-          const bool rim = std::abs(dx) == r || std::abs(dy) == r;
-          for (int dz = -r; dz <= r; dz += rim ? 1 : 2 * std::max(r, 1)) {
-            if (contains(Node{from.x + dx, from.y + dy, from.z + dz})) return r;
-          }
-        }
+  DistanceField(const LatticeBox& box, const std::vector<Bar>& bars, BarType type)
+      : box_(box), dist_(box.cells(), kPadding) {
+    const Node& o = box.origin();
+    const Node& size = box.size();
+    for (int z = o.z + 1; z < o.z + size.z - 1; ++z) {
+      for (int y = o.y + 1; y < o.y + size.y - 1; ++y) {
+        const std::size_t row = box.cell(Node{o.x + 1, y, z});
+        std::fill_n(dist_.begin() + static_cast<std::ptrdiff_t>(row), size.x - 2, kUnseen);
       }
     }
-    return cap;
+    std::vector<std::size_t> queue;
+    for (const Bar& b : bars) {
+      if (typeOf(b) != type) continue;
+      for (const Node& n : {b.a, b.b}) {
+        if (dist_[box.cell(n)] == kUnseen) dist_[box.cell(n)] = 0, queue.push_back(box.cell(n));
+      }
+    }
+    std::array<std::ptrdiff_t, 2 * kDirections> steps{};
+    for (std::size_t d = 0; d < kDirections; ++d) steps[2 * d] = box.offset(d), steps[2 * d + 1] = -box.offset(d);
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const std::size_t u = queue[head];
+      for (const std::ptrdiff_t step : steps) {
+        const auto v = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(u) + step);
+        if (dist_[v] != kUnseen) continue;
+        dist_[v] = dist_[u] + 1;
+        queue.push_back(v);
+      }
+    }
   }
+
+  // A lower bound on the distance from n (anywhere) to the set: exact inside the box; outside, the
+  // larger of the distance to the box and the nearest box node's distance less that.
+  long atLeast(const Node& n) const {
+    const Node& o = box_.origin();
+    const Node& s = box_.size();
+    const Node q{std::clamp(n.x, o.x + 1, o.x + s.x - 2), std::clamp(n.y, o.y + 1, o.y + s.y - 2),
+                 std::clamp(n.z, o.z + 1, o.z + s.z - 2)};
+    const int out = std::max({std::abs(n.x - q.x), std::abs(n.y - q.y), std::abs(n.z - q.z)});
+    const int inside = dist_[box_.cell(q)];
+    if (inside == kUnseen) return out;  // no bar of the type
+    return std::max(out, inside - out);
+  }
+  long atLeast(const Bar& b) const { return std::min(atLeast(b.a), atLeast(b.b)); }
 
  private:
-  std::size_t index(const Node& n) const {
-    return (static_cast<std::size_t>(n.z - lo_.z) * size_.y + (n.y - lo_.y)) * size_.x + (n.x - lo_.x);
-  }
-  Node lo_, hi_, size_;
-  std::vector<char> cells_;
+  static constexpr int kPadding = -2;
+  static constexpr int kUnseen = -1;
+  LatticeBox box_;
+  std::vector<int> dist_;
 };
 
-// Every element of the smaller side is assigned to a distinct partner at hop cost >= the Chebyshev
-// distance between the bars (a bar changes each coordinate by at most one), which is at least the
-// distance from one of its ends to the nearest end of any bar of the other side. The sum of those
-// minima therefore bounds the optimum from below.
-long lowerBound(const Structure& source, const Candidate& c) {
-  long bound = 0;
-  for (std::size_t t = 0; t < kTypes.size(); ++t) {
-    const auto& s = c.moving[t];
-    const auto& o = c.open[t];
-    if (s.empty() || o.empty()) continue;
-    const bool fromSource = s.size() <= o.size();
-    const auto& smaller = fromSource ? s : o;
-    const auto& larger = fromSource ? o : s;
-    auto barOf = [&](bool isSource, std::size_t i) -> const Bar& {
-      return isSource ? source.bars[i] : c.placedBars[i];
-    };
-    std::vector<Node> ends;
-    ends.reserve(larger.size() * 2);
-    for (std::size_t i : larger) {
-      ends.push_back(barOf(!fromSource, i).a);
-      ends.push_back(barOf(!fromSource, i).b);
-    }
-    const NodeGrid grid(ends);
-    for (std::size_t i : smaller) {
-      const Bar& bar = barOf(fromSource, i);
-      const int first = grid.nearest(bar.a, kBoundRadius);
-      bound += std::min(first, grid.nearest(bar.b, first));
-    }
-  }
-  return bound;
+// The sum of the k smallest values: a lower bound when k of them must be paired.
+long sumOfSmallest(std::vector<long>& values, std::size_t k) {
+  if (k < values.size()) std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+  long sum = 0;
+  for (std::size_t i = 0; i < k; ++i) sum += values[i];
+  return sum;
 }
 
+// The target in one orientation, with a dense index from bar location to bar.
+struct Orientation {
+  Placement base;  // the placement of these bars as they stand
+  std::vector<Bar> bars;
+  LatticeBox box;
+  Node lo{}, hi{};                  // the bars' bounding box
+  std::vector<std::int32_t> barAt;  // box cell * 13 + direction -> bar index, or -1
+  std::vector<std::size_t> type;       // per bar
+  std::vector<std::size_t> direction;  // per bar
+
+  Orientation(Placement placementOfBars, std::vector<Bar> placedBars)
+      : base(placementOfBars), bars(std::move(placedBars)), box(LatticeBox::around(bars)) {
+    lo = Node{box.origin().x + 1, box.origin().y + 1, box.origin().z + 1};
+    hi = Node{box.origin().x + box.size().x - 2, box.origin().y + box.size().y - 2, box.origin().z + box.size().z - 2};
+    barAt.assign(box.cells() * kDirections, -1);
+    for (std::size_t j = 0; j < bars.size(); ++j) {
+      direction.push_back(directionOf(bars[j]));
+      barAt[box.cell(bars[j].a) * kDirections + direction[j]] = static_cast<std::int32_t>(j);
+      type.push_back(typeIndex(typeOf(bars[j])));
+    }
+  }
+
+  Placement at(int dx, int dy) const { return Placement{base.rotationDeg, base.dx + dx, base.dy + dy}; }
+};
+
+// One placement's split into kept, S (source-only) and T (target-only) elements per type.
+struct Split {
+  std::vector<std::size_t> kept;                           // source elements
+  std::array<std::vector<std::size_t>, kTypeCount> moving;  // source elements of S per type
+  std::array<std::vector<std::size_t>, kTypeCount> open;    // placed-bar indices of T per type
+  std::size_t pairs = 0;                                   // sum over types of min(|S|, |T|)
+};
+
 struct Evaluation {
-  bool feasible = true;
+  TransportStatus status = TransportStatus::optimal;
   long cost = 0;
   std::vector<std::pair<std::size_t, std::size_t>> pairs;  // (source element, placed bar index)
 };
 
-// The baseline's per-type solve: the dense |S|x|T| matrix of hop distances (one BFS per element of
-// the smaller side) and the Hungarian method, as in the paper.
-bool denseAssignment(const TrussGraph& graph, const std::vector<std::array<std::size_t, 2>>& s,
-                     const std::vector<std::array<std::size_t, 2>>& o, Assignment& out) {
-  std::vector<long> costs(s.size() * o.size(), 0);
-  const bool fromSource = s.size() <= o.size();
-  const auto& smaller = fromSource ? s : o;
-  const auto& larger = fromSource ? o : s;
-  for (std::size_t i = 0; i < smaller.size(); ++i) {
-    const std::vector<int> dist = graph.distances(smaller[i]);
-    for (std::size_t j = 0; j < larger.size(); ++j) {
-      const int d0 = dist[larger[j][0]];
-      const int d1 = dist[larger[j][1]];
-      if (d0 == TrussGraph::unreachable && d1 == TrussGraph::unreachable) return false;
-      const int d = d0 == TrussGraph::unreachable ? d1 : (d1 == TrussGraph::unreachable ? d0 : std::min(d0, d1));
-      costs[fromSource ? i * o.size() + j : j * o.size() + i] = d;
+// Which shifts of each orientation are tried.
+enum class Shifts {
+  all,   // every (dx, dy) whose footprint touches or overlaps the source's bounding box
+  none,  // only the orientation as it stands
+};
+
+struct ShiftRange {
+  int x0, x1, y0, y1;
+};
+
+// Everything the placements of one pair share: a box holding the source and every placement of
+// the target, the source as a grid graph, and dense indexes from bar locations to bars.
+class Workspace {
+ public:
+  Workspace(const Structure& source, std::vector<Orientation> orientations, Shifts shifts)
+      : source_(source),
+        orientations_(std::move(orientations)),
+        ranges_(rangesOf(source, orientations_, shifts)),
+        box_(enclosing()),
+        sourceGraph_(box_, source.bars),
+        unionGraph_(box_),
+        solver_(box_) {
+    for (const Bar& b : source.bars) {
+      sourceDirection_.push_back(directionOf(b));
+      sourceType_.push_back(typeIndex(typeOf(b)));
+      sourceEnds_.push_back({box_.cell(b.a), box_.cell(b.b)});
     }
   }
-  out = solveAssignment(costs, s.size(), o.size());
-  return true;
-}
 
-// Exact per-type assignment over hop distances in the union graph (source ∪ placed target): the
-// baseline builds the dense matrix; the pruned matcher solves a min-cost flow over the graph.
-Evaluation evaluate(const Structure& source, const Candidate& c, MatcherKind kind) {
+  const Structure& source() const { return source_; }
+  const std::vector<Orientation>& orientations() const { return orientations_; }
+  const ShiftRange& shifts(std::size_t orientation) const { return ranges_[orientation]; }
+  const LatticeBox& box() const { return box_; }
+  TransportSolver& solver() { return solver_; }
+
+  const Split& split(const Orientation& o, int dx, int dy) {
+    split_.kept.clear();
+    split_.pairs = 0;
+    for (auto& v : split_.moving) v.clear();
+    for (auto& v : split_.open) v.clear();
+    targetKept_.assign(o.bars.size(), 0);
+    for (std::size_t i = 0; i < source_.bars.size(); ++i) {
+      const Node a = shifted(source_.bars[i].a, -dx, -dy);
+      const std::int32_t j =
+          o.box.contains(a) ? o.barAt[o.box.cell(a) * kDirections + sourceDirection_[i]] : std::int32_t{-1};
+      if (j >= 0) {
+        targetKept_[static_cast<std::size_t>(j)] = 1;
+        split_.kept.push_back(i);
+      } else {
+        split_.moving[sourceType_[i]].push_back(i);
+      }
+    }
+    for (std::size_t j = 0; j < o.bars.size(); ++j) {
+      if (!targetKept_[j]) split_.open[o.type[j]].push_back(j);
+    }
+    for (std::size_t t = 0; t < kTypeCount; ++t) split_.pairs += std::min(split_.moving[t].size(), split_.open[t].size());
+    return split_;
+  }
+
+  // The union of the source and the placed target, as a grid graph.
+  const GridGraph& unionGraph(const Orientation& o, int dx, int dy, const Split& s) {
+    unionGraph_ = sourceGraph_;
+    for (const auto& open : s.open) {
+      for (std::size_t j : open) unionGraph_.add(box_.cell(shifted(o.bars[j].a, dx, dy)), o.direction[j]);
+    }
+    return unionGraph_;
+  }
+
+  std::array<std::size_t, 2> sourceEnds(std::size_t i) const { return sourceEnds_[i]; }
+  std::array<std::size_t, 2> targetEnds(const Orientation& o, int dx, int dy, std::size_t j) const {
+    return {box_.cell(shifted(o.bars[j].a, dx, dy)), box_.cell(shifted(o.bars[j].b, dx, dy))};
+  }
+
+ private:
+  static std::vector<ShiftRange> rangesOf(const Structure& source, const std::vector<Orientation>& orientations,
+                                          Shifts shifts) {
+    const LatticeBox around = LatticeBox::around(source.bars);
+    const Node lo{around.origin().x + 1, around.origin().y + 1, 0};
+    const Node hi{around.origin().x + around.size().x - 2, around.origin().y + around.size().y - 2, 0};
+    std::vector<ShiftRange> ranges;
+    for (const Orientation& o : orientations) {
+      if (shifts == Shifts::none) {
+        ranges.push_back({0, 0, 0, 0});
+      } else {
+        ranges.push_back({lo.x - o.hi.x, hi.x - o.lo.x, lo.y - o.hi.y, hi.y - o.lo.y});
+      }
+    }
+    return ranges;
+  }
+
+  LatticeBox enclosing() const {
+    const LatticeBox around = LatticeBox::around(source_.bars);
+    Node lo{around.origin().x + 1, around.origin().y + 1, around.origin().z + 1};
+    Node hi{around.origin().x + around.size().x - 2, around.origin().y + around.size().y - 2,
+            around.origin().z + around.size().z - 2};
+    for (std::size_t k = 0; k < orientations_.size(); ++k) {
+      const Orientation& o = orientations_[k];
+      const ShiftRange& r = ranges_[k];
+      lo = Node{std::min(lo.x, o.lo.x + r.x0), std::min(lo.y, o.lo.y + r.y0), std::min(lo.z, o.lo.z)};
+      hi = Node{std::max(hi.x, o.hi.x + r.x1), std::max(hi.y, o.hi.y + r.y1), std::max(hi.z, o.hi.z)};
+    }
+    return LatticeBox(lo, hi);
+  }
+
+  const Structure& source_;
+  std::vector<Orientation> orientations_;
+  std::vector<ShiftRange> ranges_;
+  LatticeBox box_;
+  GridGraph sourceGraph_;
+  GridGraph unionGraph_;
+  TransportSolver solver_;
+  std::vector<std::size_t> sourceDirection_;
+  std::vector<std::size_t> sourceType_;
+  std::vector<std::array<std::size_t, 2>> sourceEnds_;
+  std::vector<char> targetKept_;
+  Split split_;
+};
+
+// The baseline's solve, as in the paper: per type, the dense |S|x|T| matrix of hop distances (one
+// BFS per element of the smaller side) and the Hungarian method.
+Evaluation evaluateDense(const Structure& source, const Orientation& o, int dx, int dy, const Split& s) {
   std::vector<Bar> unionBars = source.bars;
-  std::vector<std::size_t> openUnion(c.placedBars.size(), 0);
-  for (const auto& open : c.open) {
+  std::vector<std::size_t> openUnion(o.bars.size(), 0);
+  for (const auto& open : s.open) {
     for (std::size_t j : open) {
       openUnion[j] = unionBars.size();
-      unionBars.push_back(c.placedBars[j]);
+      unionBars.push_back(shifted(o.bars[j], dx, dy));
     }
   }
   const TrussGraph graph(unionBars);
-  auto ends = [&](std::size_t unionBar) {
-    const auto [a, b] = graph.ends(unionBar);
-    return std::array<std::size_t, 2>{a, b};
-  };
   Evaluation result;
-  for (std::size_t t = 0; t < kTypes.size(); ++t) {
-    const auto& s = c.moving[t];
-    const auto& o = c.open[t];
-    if (s.empty() || o.empty()) continue;
-    std::vector<std::array<std::size_t, 2>> supplies;
-    std::vector<std::array<std::size_t, 2>> demands;
-    for (std::size_t e : s) supplies.push_back(ends(e));
-    for (std::size_t j : o) demands.push_back(ends(openUnion[j]));
-    std::vector<std::pair<std::size_t, std::size_t>> pairs;
-    if (kind == MatcherKind::baseline) {
-      Assignment a;
-      if (!denseAssignment(graph, supplies, demands, a)) return Evaluation{false, 0, {}};
-      result.cost += a.cost;
-      pairs = std::move(a.pairs);
-    } else {
-      Transport flow = transport(graph, supplies, demands);
-      if (!flow.feasible) return Evaluation{false, 0, {}};
-      result.cost += flow.cost;
-      pairs = std::move(flow.pairs);
+  for (std::size_t t = 0; t < kTypeCount; ++t) {
+    const auto& moving = s.moving[t];
+    const auto& open = s.open[t];
+    if (moving.empty() || open.empty()) continue;
+    const bool fromSource = moving.size() <= open.size();
+    std::vector<long> costs(moving.size() * open.size(), 0);
+    const std::size_t smaller = fromSource ? moving.size() : open.size();
+    const std::size_t larger = fromSource ? open.size() : moving.size();
+    auto unionBar = [&](bool isSource, std::size_t k) { return isSource ? moving[k] : openUnion[open[k]]; };
+    for (std::size_t i = 0; i < smaller; ++i) {
+      const auto [p, q] = graph.ends(unionBar(fromSource, i));
+      const std::vector<int> dist = graph.distances(std::array{p, q});
+      for (std::size_t j = 0; j < larger; ++j) {
+        const auto [a, b] = graph.ends(unionBar(!fromSource, j));
+        const int d0 = dist[a];
+        const int d1 = dist[b];
+        if (d0 == TrussGraph::unreachable && d1 == TrussGraph::unreachable) return {TransportStatus::infeasible, 0, {}};
+        const int d = d0 == TrussGraph::unreachable ? d1 : (d1 == TrussGraph::unreachable ? d0 : std::min(d0, d1));
+        costs[fromSource ? i * open.size() + j : j * open.size() + i] = d;
+      }
     }
-    for (const auto& [row, col] : pairs) result.pairs.emplace_back(s[row], o[col]);
+    const Assignment a = solveAssignment(costs, moving.size(), open.size());
+    result.cost += a.cost;
+    for (const auto& [row, col] : a.pairs) result.pairs.emplace_back(moving[row], open[col]);
   }
   std::sort(result.pairs.begin(), result.pairs.end());
   return result;
 }
 
-std::unordered_map<Bar, std::size_t, BarHash> indexOf(const Structure& source) {
-  std::unordered_map<Bar, std::size_t, BarHash> sourceIndex;
-  sourceIndex.reserve(source.bars.size() * 2);
-  for (std::size_t i = 0; i < source.bars.size(); ++i) sourceIndex.emplace(source.bars[i], i);
-  return sourceIndex;
-}
-
-std::vector<Candidate> candidates(const Structure& source, const Structure& target) {
-  const auto sourceIndex = indexOf(source);
-  int minX = std::numeric_limits<int>::max();
-  int minY = minX;
-  int maxX = std::numeric_limits<int>::min();
-  int maxY = maxX;
-  for (const Bar& bar : source.bars) {
-    for (const Node& n : {bar.a, bar.b}) {
-      minX = std::min(minX, n.x);
-      maxX = std::max(maxX, n.x);
-      minY = std::min(minY, n.y);
-      maxY = std::max(maxY, n.y);
-    }
+// The default solve: per type, a min-cost flow over the union graph (transport.hpp). Gives up
+// once the cost is proven to exceed `budget`, counting `bounds` for the types not yet solved.
+Evaluation evaluateFlow(Workspace& w, const Orientation& o, int dx, int dy, const Split& s,
+                        const std::array<long, kTypeCount>& bounds, long budget) {
+  const GridGraph& graph = w.unionGraph(o, dx, dy, s);
+  Evaluation result;
+  std::vector<std::array<std::size_t, 2>> supplies;
+  std::vector<std::array<std::size_t, 2>> demands;
+  for (std::size_t t = 0; t < kTypeCount; ++t) {
+    const auto& moving = s.moving[t];
+    const auto& open = s.open[t];
+    if (moving.empty() || open.empty()) continue;
+    supplies.clear();
+    demands.clear();
+    for (std::size_t i : moving) supplies.push_back(w.sourceEnds(i));
+    for (std::size_t j : open) demands.push_back(w.targetEnds(o, dx, dy, j));
+    long later = 0;
+    for (std::size_t u = t + 1; u < kTypeCount; ++u) later += bounds[u];
+    const long typeBudget =
+        budget == std::numeric_limits<long>::max() ? budget : budget - result.cost - later;
+    Transport flow = w.solver().solve(graph, supplies, demands, typeBudget);
+    if (flow.status != TransportStatus::optimal) return {flow.status, 0, {}};
+    result.cost += flow.cost;
+    for (const auto& [row, col] : flow.pairs) result.pairs.emplace_back(moving[row], open[col]);
   }
-  std::vector<Candidate> result;
-  for (int rotation : kRotations) {
-    const Structure cornered = place(target, Placement{rotation, 0, 0});
-    int width = 0;
-    int depth = 0;
-    for (const Bar& b : cornered.bars) {
-      width = std::max({width, b.a.x, b.b.x});
-      depth = std::max({depth, b.a.y, b.b.y});
-    }
-    for (int dx = minX - width; dx <= maxX; ++dx) {
-      for (int dy = minY - depth; dy <= maxY; ++dy) {
-        std::vector<Bar> placed;
-        placed.reserve(cornered.bars.size());
-        for (const Bar& b : cornered.bars) {
-          placed.push_back(Bar{Node{b.a.x + dx, b.a.y + dy, b.a.z}, Node{b.b.x + dx, b.b.y + dy, b.b.z}});
-        }
-        result.push_back(split(source, sourceIndex, Placement{rotation, dx, dy}, std::move(placed)));
-      }
-    }
-  }
+  std::sort(result.pairs.begin(), result.pairs.end());
   return result;
 }
 
-Matching toMatching(const Structure& source, const Structure& target, Candidate c, Evaluation e, MatchStats stats) {
+// Every element that is paired is paired at least as far as the nearest element of the other side
+// in the union graph. Per type: one BFS from each side, and the larger of the two sums over the k
+// = min(|S|, |T|) nearest elements of the other. nullopt when fewer than k elements of a side
+// reach the other side at all (the placement is infeasible).
+std::optional<std::array<long, kTypeCount>> graphBounds(Workspace& w, const Orientation& o, int dx, int dy,
+                                                        const Split& s) {
+  constexpr long kNone = std::numeric_limits<long>::max() / 4;
+  const GridGraph& graph = w.unionGraph(o, dx, dy, s);
+  std::array<long, kTypeCount> bounds{};
+  std::vector<std::size_t> from;
+  std::vector<long> values;
+  for (std::size_t t = 0; t < kTypeCount; ++t) {
+    const std::size_t k = std::min(s.moving[t].size(), s.open[t].size());
+    if (k == 0) continue;
+    std::array<std::vector<std::array<std::size_t, 2>>, 2> ends;  // S, T
+    for (std::size_t i : s.moving[t]) ends[0].push_back(w.sourceEnds(i));
+    for (std::size_t j : s.open[t]) ends[1].push_back(w.targetEnds(o, dx, dy, j));
+    for (std::size_t side = 0; side < 2; ++side) {
+      from.clear();
+      for (const auto& e : ends[1 - side]) from.insert(from.end(), e.begin(), e.end());
+      const std::vector<int> dist = graph.distances(from);
+      values.clear();
+      for (const auto& [p, q] : ends[side]) {
+        const int d = dist[p] < 0 ? dist[q] : (dist[q] < 0 ? dist[p] : std::min(dist[p], dist[q]));
+        values.push_back(d < 0 ? kNone : d);
+      }
+      const long sum = sumOfSmallest(values, k);
+      if (sum >= kNone) return std::nullopt;
+      bounds[t] = std::max(bounds[t], sum);
+    }
+  }
+  return bounds;
+}
+
+// Per type, Chebyshev lower bounds from precomputed distance fields: from each S element to the
+// nearest target bar of its type, and from each T bar to the nearest source bar of its type.
+class FieldBounds {
+ public:
+  FieldBounds(const Workspace& w) {
+    std::vector<Bar> bars = w.source().bars;
+    for (std::size_t t = 0; t < kTypeCount; ++t) {
+      sourceFields_.emplace_back(w.box(), w.source().bars, static_cast<BarType>(t + 1));
+    }
+    for (const Orientation& o : w.orientations()) {
+      auto& fields = targetFields_.emplace_back();
+      for (std::size_t t = 0; t < kTypeCount; ++t) fields.emplace_back(o.box, o.bars, static_cast<BarType>(t + 1));
+    }
+  }
+
+  std::array<long, kTypeCount> operator()(const Workspace& w, std::size_t orientation, int dx, int dy,
+                                          const Split& s) {
+    const Orientation& o = w.orientations()[orientation];
+    std::array<long, kTypeCount> bounds{};
+    for (std::size_t t = 0; t < kTypeCount; ++t) {
+      const std::size_t k = std::min(s.moving[t].size(), s.open[t].size());
+      if (k == 0) continue;
+      fromSource_.clear();
+      fromTarget_.clear();
+      for (std::size_t i : s.moving[t]) {
+        fromSource_.push_back(targetFields_[orientation][t].atLeast(shifted(w.source().bars[i], -dx, -dy)));
+      }
+      for (std::size_t j : s.open[t]) fromTarget_.push_back(sourceFields_[t].atLeast(shifted(o.bars[j], dx, dy)));
+      bounds[t] = std::max(sumOfSmallest(fromSource_, k), sumOfSmallest(fromTarget_, k));
+    }
+    return bounds;
+  }
+
+ private:
+  std::vector<DistanceField> sourceFields_;
+  std::vector<std::vector<DistanceField>> targetFields_;
+  std::vector<long> fromSource_;
+  std::vector<long> fromTarget_;
+};
+
+long total(const std::array<long, kTypeCount>& bounds) { return bounds[0] + bounds[1] + bounds[2]; }
+
+Matching toMatching(const Structure& source, const std::string& targetName, const Orientation& o, int dx, int dy,
+                    const Split& s, Evaluation e, MatchStats stats) {
   Matching m;
-  m.placement = c.placement;
-  m.placed = Structure{target.name, std::move(c.placedBars)};
-  m.kept = std::move(c.kept);
+  m.placement = o.at(dx, dy);
+  m.placed.name = targetName;
+  for (const Bar& b : o.bars) m.placed.bars.push_back(shifted(b, dx, dy));
+  m.kept = s.kept;
   m.pairs = std::move(e.pairs);
   m.cost = e.cost;
   m.stats = stats;
   std::vector<char> assignedSource(source.bars.size(), 0);
   std::vector<char> assignedTarget(m.placed.bars.size(), 0);
-  for (const auto& [s, t] : m.pairs) assignedSource[s] = assignedTarget[t] = 1;
-  for (std::size_t t = 0; t < kTypes.size(); ++t) {
-    for (std::size_t s : c.moving[t]) {
-      if (!assignedSource[s]) m.leftovers.push_back(s);
+  for (const auto& [i, j] : m.pairs) assignedSource[i] = assignedTarget[j] = 1;
+  for (std::size_t t = 0; t < kTypeCount; ++t) {
+    for (std::size_t i : s.moving[t]) {
+      if (!assignedSource[i]) m.leftovers.push_back(i);
     }
-    for (std::size_t o : c.open[t]) {
-      if (!assignedTarget[o]) m.unbuilt.push_back(o);
+    for (std::size_t j : s.open[t]) {
+      if (!assignedTarget[j]) m.unbuilt.push_back(j);
     }
   }
   std::sort(m.leftovers.begin(), m.leftovers.end());
   std::sort(m.unbuilt.begin(), m.unbuilt.end());
   return m;
+}
+
+struct Best {
+  std::size_t orientation = 0;
+  int dx = 0;
+  int dy = 0;
+  Key key{};
+  Evaluation evaluation;
+};
+
+Key keyOf(long cost, std::size_t pairs, const Orientation& o, int dx, int dy) {
+  const Placement p = o.at(dx, dy);
+  return {cost, pairs, p.rotationDeg, p.dx, p.dy};
+}
+
+std::optional<Best> matchBaseline(Workspace& w, MatchStats& stats) {
+  std::optional<Best> best;
+  for (std::size_t k = 0; k < w.orientations().size(); ++k) {
+    const Orientation& o = w.orientations()[k];
+    const ShiftRange& r = w.shifts(k);
+    for (int dx = r.x0; dx <= r.x1; ++dx) {
+      for (int dy = r.y0; dy <= r.y1; ++dy) {
+        const Split& s = w.split(o, dx, dy);
+        Evaluation e = evaluateDense(w.source(), o, dx, dy, s);
+        ++stats.evaluated;
+        if (e.status != TransportStatus::optimal) {
+          ++stats.infeasible;
+          continue;
+        }
+        const Key key = keyOf(e.cost, s.pairs, o, dx, dy);
+        if (!best || key < best->key) best = Best{k, dx, dy, key, std::move(e)};
+      }
+    }
+  }
+  return best;
+}
+
+// Best-first over lower bounds that tighten lazily: every placement starts with its distance-field
+// bound; when it comes first it gets the (stronger, dearer) graph bound; when it comes first again
+// it is solved exactly, and the solve gives up once it cannot beat the best found. The search
+// stops when the first pending bound is above the best exact key.
+std::optional<Best> matchPruned(Workspace& w, MatchStats& stats) {
+  struct Pending {
+    Key key;
+    int level = 0;  // 0: field bound, 1: graph bound
+    std::array<long, kTypeCount> bounds{};
+    std::size_t orientation = 0;
+    int dx = 0;
+    int dy = 0;
+    bool operator>(const Pending& other) const { return key > other.key; }
+  };
+  FieldBounds fieldBounds(w);
+  std::priority_queue<Pending, std::vector<Pending>, std::greater<>> queue;
+  for (std::size_t k = 0; k < w.orientations().size(); ++k) {
+    const Orientation& o = w.orientations()[k];
+    const ShiftRange& r = w.shifts(k);
+    for (int dx = r.x0; dx <= r.x1; ++dx) {
+      for (int dy = r.y0; dy <= r.y1; ++dy) {
+        const Split& s = w.split(o, dx, dy);
+        const auto bounds = fieldBounds(w, k, dx, dy, s);
+        queue.push({keyOf(total(bounds), s.pairs, o, dx, dy), 0, bounds, k, dx, dy});
+      }
+    }
+  }
+  std::optional<Best> best;
+  while (!queue.empty()) {
+    Pending p = queue.top();
+    if (best && p.key > best->key) break;
+    queue.pop();
+    const Orientation& o = w.orientations()[p.orientation];
+    const Split& s = w.split(o, p.dx, p.dy);
+    if (p.level == 0) {
+      const auto graph = graphBounds(w, o, p.dx, p.dy, s);
+      if (!graph) {
+        ++stats.evaluated;
+        ++stats.infeasible;
+        continue;
+      }
+      for (std::size_t t = 0; t < kTypeCount; ++t) p.bounds[t] = std::max(p.bounds[t], (*graph)[t]);
+      p.level = 1;
+      std::get<0>(p.key) = total(p.bounds);
+      queue.push(p);
+      continue;
+    }
+    ++stats.evaluated;
+    // The placement can only win with a total up to the best's cost, or one less when the best's
+    // tie-break fields (moving count, rotation, dx, dy) come first.
+    long budget = std::numeric_limits<long>::max();
+    if (best) {
+      const Key tieAtBest = keyOf(std::get<0>(best->key), s.pairs, o, p.dx, p.dy);
+      budget = std::get<0>(best->key) - (tieAtBest < best->key ? 0 : 1);
+    }
+    Evaluation e = evaluateFlow(w, o, p.dx, p.dy, s, p.bounds, budget);
+    if (e.status == TransportStatus::infeasible) ++stats.infeasible;
+    if (e.status != TransportStatus::optimal) continue;
+    const Key key = keyOf(e.cost, s.pairs, o, p.dx, p.dy);
+    if (!best || key < best->key) best = Best{p.orientation, p.dx, p.dy, key, std::move(e)};
+  }
+  stats.pruned = stats.placements - stats.evaluated;
+  return best;
+}
+
+std::size_t placementCount(const Workspace& w) {
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < w.orientations().size(); ++k) {
+    const ShiftRange& r = w.shifts(k);
+    count += static_cast<std::size_t>(r.x1 - r.x0 + 1) * static_cast<std::size_t>(r.y1 - r.y0 + 1);
+  }
+  return count;
 }
 
 }  // namespace
@@ -288,51 +543,34 @@ std::optional<MatcherKind> matcherFromString(std::string_view name) {
 std::string_view toString(MatcherKind kind) { return kind == MatcherKind::baseline ? "baseline" : "pruned"; }
 
 Matching reassign(const Structure& source, const Matching& matching, const std::vector<std::size_t>& leftovers) {
-  Candidate c = split(source, indexOf(source), matching.placement, matching.placed.bars);
-  for (auto& moving : c.moving) {
+  std::vector<Orientation> asPlaced;
+  asPlaced.emplace_back(matching.placement, matching.placed.bars);
+  Workspace w(source, std::move(asPlaced), Shifts::none);
+  const Orientation& o = w.orientations().front();
+  Split s = w.split(o, 0, 0);
+  for (auto& moving : s.moving) {
     std::erase_if(moving, [&](std::size_t e) { return std::find(leftovers.begin(), leftovers.end(), e) != leftovers.end(); });
   }
-  Evaluation e = evaluate(source, c, MatcherKind::pruned);
-  Matching result = toMatching(source, matching.placed, std::move(c), std::move(e), matching.stats);
+  Evaluation e = evaluateFlow(w, o, 0, 0, s, {}, std::numeric_limits<long>::max());
+  Matching result = toMatching(source, matching.placed.name, o, 0, 0, s, std::move(e), matching.stats);
   result.leftovers.insert(result.leftovers.end(), leftovers.begin(), leftovers.end());
   std::sort(result.leftovers.begin(), result.leftovers.end());
   return result;
 }
 
 std::optional<Matching> match(const Structure& source, const Structure& target, MatcherKind kind) {
-  std::vector<Candidate> all = candidates(source, target);
+  std::vector<Orientation> orientations;
+  for (int rotation : kRotations) orientations.emplace_back(Placement{rotation, 0, 0}, place(target, {rotation, 0, 0}).bars);
+  Workspace w(source, std::move(orientations), Shifts::all);
   MatchStats stats;
-  stats.placements = all.size();
-  if (kind == MatcherKind::pruned) {
-    for (Candidate& c : all) c.lowerBound = lowerBound(source, c);
-    std::sort(all.begin(), all.end(),
-              [](const Candidate& a, const Candidate& b) { return keyOf(a.lowerBound, a) < keyOf(b.lowerBound, b); });
-  }
-  std::optional<std::size_t> best;
-  Evaluation bestEvaluation;
-  Key bestKey{};
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    if (kind == MatcherKind::pruned && best && keyOf(all[i].lowerBound, all[i]) > bestKey) {
-      stats.pruned += all.size() - i;
-      break;
-    }
-    Evaluation e = evaluate(source, all[i], kind);
-    ++stats.evaluated;
-    if (!e.feasible) {
-      ++stats.infeasible;
-      continue;
-    }
-    const Key key = keyOf(e.cost, all[i]);
-    if (!best || key < bestKey) {
-      best = i;
-      bestKey = key;
-      bestEvaluation = std::move(e);
-    }
-  }
+  stats.placements = placementCount(w);
+  std::optional<Best> best = kind == MatcherKind::baseline ? matchBaseline(w, stats) : matchPruned(w, stats);
   planningLog().debug("matcher {}: {} placements, {} evaluated, {} pruned, {} infeasible", toString(kind),
                       stats.placements, stats.evaluated, stats.pruned, stats.infeasible);
   if (!best) return std::nullopt;
-  return toMatching(source, target, std::move(all[*best]), std::move(bestEvaluation), stats);
+  const Orientation& o = w.orientations()[best->orientation];
+  const Split s = w.split(o, best->dx, best->dy);
+  return toMatching(source, target.name, o, best->dx, best->dy, s, std::move(best->evaluation), stats);
 }
 
 }  // namespace trussmorph::planning

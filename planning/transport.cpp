@@ -1,202 +1,318 @@
 #include "planning/transport.hpp"
 
 #include <algorithm>
-#include <functional>
-#include <limits>
-#include <queue>
 #include <stdexcept>
 
 namespace trussmorph::planning {
 
 namespace {
 
-// A residual network: arc i and arc i^1 are each other's reverse.
-class FlowNetwork {
- public:
-  explicit FlowNetwork(std::size_t nodes) : out_(nodes) {}
-
-  void addArc(std::size_t from, std::size_t to, long capacity, long cost) {
-    out_[from].push_back(arcs_.size());
-    arcs_.push_back({to, capacity, cost, capacity});
-    out_[to].push_back(arcs_.size());
-    arcs_.push_back({from, 0, -cost, 0});
-  }
-
-  // Sends up to `limit` units from s to t at minimum cost; returns (units sent, total cost).
-  std::pair<long, long> minCostFlow(std::size_t s, std::size_t t, long limit) {
-    const long inf = std::numeric_limits<long>::max() / 4;
-    std::vector<long> potential(out_.size(), 0);
-    long sent = 0;
-    long cost = 0;
-    while (sent < limit) {
-      std::vector<long> dist(out_.size(), inf);
-      using Item = std::pair<long, std::size_t>;
-      std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-      dist[s] = 0;
-      queue.push({0, s});
-      while (!queue.empty()) {
-        const auto [d, u] = queue.top();
-        queue.pop();
-        if (d != dist[u]) continue;
-        for (std::size_t a : out_[u]) {
-          const Arc& arc = arcs_[a];
-          if (arc.residual == 0) continue;
-          const long nd = d + arc.cost + potential[u] - potential[arc.to];
-          if (nd < dist[arc.to]) {
-            dist[arc.to] = nd;
-            queue.push({nd, arc.to});
-          }
-        }
-      }
-      if (dist[t] >= inf) break;
-      for (std::size_t v = 0; v < out_.size(); ++v) potential[v] += std::min(dist[v], dist[t]);
-      const long pushed = blockingFlows(s, t, potential, limit - sent);
-      sent += pushed;
-      cost += pushed * (potential[t] - potential[s]);
-    }
-    return {sent, cost};
-  }
-
-  long flowOn(std::size_t arc) const { return arcs_[arc].capacity - arcs_[arc].residual; }
-  std::size_t arcCount() const { return arcs_.size(); }
-  std::size_t head(std::size_t arc) const { return arcs_[arc].to; }
-  std::span<const std::size_t> arcsFrom(std::size_t node) const { return out_[node]; }
-  void take(std::size_t arc, long units) { arcs_[arc].residual += units, arcs_[arc ^ 1].residual -= units; }
-
- private:
-  struct Arc {
-    std::size_t to;
-    long residual;
-    long cost;
-    long capacity;
-  };
-
-  bool admissible(const Arc& arc, std::size_t from, const std::vector<long>& potential) const {
-    return arc.residual > 0 && arc.cost + potential[from] - potential[arc.to] == 0;
-  }
-
-  // Dinic's algorithm restricted to arcs of zero reduced cost: all shortest paths at once.
-  long blockingFlows(std::size_t s, std::size_t t, const std::vector<long>& potential, long limit) {
-    long total = 0;
-    std::vector<int> level(out_.size());
-    std::vector<std::size_t> next(out_.size());
-    while (total < limit) {
-      std::fill(level.begin(), level.end(), -1);
-      std::queue<std::size_t> queue;
-      level[s] = 0;
-      queue.push(s);
-      while (!queue.empty()) {
-        const std::size_t u = queue.front();
-        queue.pop();
-        for (std::size_t a : out_[u]) {
-          if (level[arcs_[a].to] < 0 && admissible(arcs_[a], u, potential)) {
-            level[arcs_[a].to] = level[u] + 1;
-            queue.push(arcs_[a].to);
-          }
-        }
-      }
-      if (level[t] < 0) break;
-      std::fill(next.begin(), next.end(), 0);
-      while (total < limit) {
-        const long pushed = augment(s, t, limit - total, level, next, potential);
-        if (pushed == 0) break;
-        total += pushed;
-      }
-    }
-    return total;
-  }
-
-  // One augmenting path in the level graph, found iteratively (paths can be long).
-  long augment(std::size_t s, std::size_t t, long limit, const std::vector<int>& level, std::vector<std::size_t>& next,
-               const std::vector<long>& potential) {
-    std::vector<std::size_t> path;  // arcs
-    std::size_t u = s;
-    while (true) {
-      if (u == t) {
-        long pushed = limit;
-        for (std::size_t a : path) pushed = std::min(pushed, arcs_[a].residual);
-        for (std::size_t a : path) take(a, -pushed);
-        return pushed;
-      }
-      bool advanced = false;
-      for (; next[u] < out_[u].size(); ++next[u]) {
-        const std::size_t a = out_[u][next[u]];
-        if (level[arcs_[a].to] == level[u] + 1 && admissible(arcs_[a], u, potential)) {
-          path.push_back(a);
-          u = arcs_[a].to;
-          advanced = true;
-          break;
-        }
-      }
-      if (advanced) continue;
-      if (path.empty()) return 0;
-      const std::size_t back = path.back();
-      path.pop_back();
-      u = arcs_[back ^ 1].to;
-      ++next[u];
-    }
-  }
-
-  std::vector<Arc> arcs_;
-  std::vector<std::vector<std::size_t>> out_;
-};
+constexpr long kUnset = std::numeric_limits<long>::max();
+constexpr std::uint32_t kEnd = std::numeric_limits<std::uint32_t>::max();
+constexpr std::uint32_t kGridArcs = 2 * kDirections;  // cursor positions of a cell's grid steps
 
 }  // namespace
 
-Transport transport(const TrussGraph& graph, std::span<const std::array<std::size_t, 2>> supplies,
-                    std::span<const std::array<std::size_t, 2>> demands) {
+// Node ids: cells [0, C), supply bars [C, C+S), demand bars [C+S, C+S+D), then source, sink.
+// A cell's arcs are its present grid steps (cursors 0..12 forward, 13..25 backward, as in
+// GridGraph::steps) and then its incident
+// supply and demand bars (cursor 26 + entry in items_). A supply bar's arcs go to its two ends; a
+// demand bar's go to the sink (cursor 0) and back to its two ends (1, 2); the source's go to each
+// supply bar. Flow state: net flow per grid bar, and which end carries each supply's and each
+// demand's unit. Bars have unbounded capacity, so a step is always open; it costs -1 while it
+// cancels flow in the other direction, +1 otherwise.
+
+TransportSolver::TransportSolver(const LatticeBox& box)
+    : cells_(box.cells()), barFlow_(box.cells() * kDirections, 0), itemHead_(box.cells(), -1) {}
+
+std::uint32_t TransportSolver::itemCursor(std::int32_t entry) {
+  return entry < 0 ? kEnd : kGridArcs + static_cast<std::uint32_t>(entry);
+}
+
+std::uint32_t TransportSolver::first(std::size_t u) const {
+  if (u < cells_) {
+    const std::uint32_t steps = graph_->steps(u);
+    return steps != 0 ? static_cast<std::uint32_t>(__builtin_ctz(steps)) : itemCursor(itemHead_[u]);
+  }
+  if (u == sink_ || (u == source_ && supplies_.empty())) return kEnd;
+  return 0;
+}
+
+std::uint32_t TransportSolver::after(std::size_t u, std::uint32_t cursor) const {
+  if (u < cells_) {
+    if (cursor < kGridArcs) {
+      const std::uint32_t rest = graph_->steps(u) & (~0U << (cursor + 1));
+      return rest != 0 ? static_cast<std::uint32_t>(__builtin_ctz(rest)) : itemCursor(itemHead_[u]);
+    }
+    return itemCursor(items_[cursor - kGridArcs].second);
+  }
+  std::size_t count = supplies_.size();
+  if (u < cells_ + supplies_.size()) {
+    count = 2;
+  } else if (u < source_) {
+    count = 3;
+  }
+  return cursor + 1 < count ? cursor + 1 : kEnd;
+}
+
+TransportSolver::Arc TransportSolver::arc(std::size_t u, std::uint32_t k) const {
+  if (u < cells_) {
+    if (k < kDirections) return {graph_->neighbour(u, k), barFlow_[u * kDirections + k] < 0 ? -1 : 1, true};
+    if (k < kGridArcs) {
+      const std::size_t b = graph_->neighbour(u, k);
+      return {b, barFlow_[b * kDirections + (k - kDirections)] > 0 ? -1 : 1, true};
+    }
+    const std::size_t item = items_[k - kGridArcs].first;
+    if (item < cells_ + supplies_.size()) {
+      const std::size_t i = item - cells_;
+      return {item, 0, supplyEnd_[i] == (supplies_[i][0] == u ? 0 : 1)};
+    }
+    const std::size_t j = item - cells_ - supplies_.size();
+    return {item, 0, demandEnd_[j] != (demands_[j][0] == u ? 0 : 1)};
+  }
+  if (u < cells_ + supplies_.size()) {
+    const std::size_t i = u - cells_;
+    return {supplies_[i][k], 0, supplyEnd_[i] != static_cast<int>(k)};
+  }
+  if (u < source_) {
+    const std::size_t j = u - cells_ - supplies_.size();
+    if (k == 0) return {sink_, 0, demandEnd_[j] == -1};
+    return {demands_[j][k - 1], 0, demandEnd_[j] == static_cast<int>(k - 1)};
+  }
+  return {cells_ + k, 0, supplyEnd_[k] == -1};
+}
+
+// Flow entering a supply or a demand bar is recorded by the arc that leaves the supply bar, or
+// the one that enters the demand bar; the other arcs of those bars follow from it.
+void TransportSolver::push(std::size_t u, std::uint32_t k) {
+  if (u < cells_) {
+    if (k < kDirections) {
+      barFlow_[u * kDirections + k] += 1;
+      touchedBars_.push_back(u * kDirections + k);
+    } else if (k < kGridArcs) {
+      const std::size_t bar = graph_->neighbour(u, k) * kDirections + (k - kDirections);
+      barFlow_[bar] -= 1;
+      touchedBars_.push_back(bar);
+    } else if (const std::size_t item = items_[k - kGridArcs].first; item >= cells_ + supplies_.size()) {
+      const std::size_t j = item - cells_ - supplies_.size();
+      demandEnd_[j] = static_cast<std::int8_t>(demands_[j][0] == u ? 0 : 1);
+    }
+  } else if (u < cells_ + supplies_.size()) {
+    supplyEnd_[u - cells_] = static_cast<std::int8_t>(k);
+  }
+}
+
+void TransportSolver::relax(std::size_t v, long distance) {
+  if (distance >= dist_[v]) return;
+  if (dist_[v] == kUnset) distTouched_.push_back(v);
+  dist_[v] = distance;
+  const auto bucket = static_cast<std::size_t>(distance);
+  if (bucket >= buckets_.size()) buckets_.resize(bucket + 1);
+  buckets_[bucket].push_back(v);
+}
+
+bool TransportSolver::shortestPaths() {
+  relax(source_, 0);
+  bool found = false;
+  for (std::size_t b = 0; b < buckets_.size() && !found; ++b) {
+    for (std::size_t idx = 0; idx < buckets_[b].size(); ++idx) {
+      const std::size_t u = buckets_[b][idx];
+      if (dist_[u] != static_cast<long>(b)) continue;
+      if (u == sink_) {
+        found = true;
+        break;
+      }
+      for (std::uint32_t k = first(u); k != kEnd; k = after(u, k)) {
+        const Arc a = arc(u, k);
+        if (!a.open) continue;
+        const long r = reduced(u, a);
+        if (r < 0) throw std::logic_error("transport: negative reduced cost");
+        relax(a.to, static_cast<long>(b) + r);
+      }
+    }
+  }
+  for (auto& bucket : buckets_) bucket.clear();
+  // New potentials: + min(distance, distance of the sink), stored relative to a shift of that
+  // distance for every node, so only the nodes closer than the sink change.
+  const long reach = dist_[sink_];
+  for (std::size_t v : distTouched_) {
+    if (found && dist_[v] < reach) {
+      if (!potentialDirty_[v]) potentialDirty_[v] = 1, potentialTouched_.push_back(v);
+      potential_[v] += dist_[v] - reach;
+    }
+    dist_[v] = kUnset;
+  }
+  distTouched_.clear();
+  return found;
+}
+
+// A lower bound on the cost of sending `remaining` more units: every further augmenting path starts
+// at an unused supply bar i and ends at an unused demand bar j, and with non-negative reduced
+// costs it costs at least potential(j) - potential(i); the bars differ between paths.
+long TransportSolver::remainingBound(long remaining) {
+  bestSupplies_.clear();
+  bestDemands_.clear();
+  for (std::size_t i = 0; i < supplies_.size(); ++i) {
+    if (supplyEnd_[i] < 0) bestSupplies_.push_back(-potential_[cells_ + i]);
+  }
+  for (std::size_t j = 0; j < demands_.size(); ++j) {
+    if (demandEnd_[j] < 0) bestDemands_.push_back(potential_[cells_ + supplies_.size() + j]);
+  }
+  const auto r = static_cast<std::size_t>(remaining);
+  long bound = 0;
+  for (auto* values : {&bestSupplies_, &bestDemands_}) {
+    std::nth_element(values->begin(), values->begin() + static_cast<std::ptrdiff_t>(r - 1), values->end());
+    for (std::size_t k = 0; k < r; ++k) bound += (*values)[k];
+  }
+  return bound;
+}
+
+// Augmenting paths along arcs of zero reduced cost (all of them shortest paths), found by one
+// depth-first search with current-arc cursors: a node whose arcs are used up is dead for the rest of
+// the search, and the nodes of an augmented path become free again. Each path carries one unit
+// (the source's arcs have capacity one). Paths this search misses are found in the next phase.
+long TransportSolver::blockingFlows(long limit) {
+  long total = 0;
+  auto enter = [&](std::size_t v) {
+    if (state_[v] == kFresh) next_[v] = first(v), stateTouched_.push_back(v);
+    state_[v] = kOnPath;
+    path_.push_back(v);
+  };
+  path_.clear();
+  enter(source_);
+  while (!path_.empty() && total < limit) {
+    const std::size_t u = path_.back();
+    if (u == sink_) {
+      for (std::size_t i = 0; i + 1 < path_.size(); ++i) push(path_[i], next_[path_[i]]);
+      for (std::size_t v : path_) state_[v] = kFree;
+      ++total;
+      path_.clear();
+      enter(source_);
+      continue;
+    }
+    std::uint32_t& k = next_[u];
+    std::size_t to = 0;
+    for (; k != kEnd; k = after(u, k)) {
+      const Arc a = arc(u, k);
+      if (a.open && state_[a.to] != kOnPath && state_[a.to] != kDead && reduced(u, a) == 0) {
+        to = a.to;
+        break;
+      }
+    }
+    if (k != kEnd) {
+      enter(to);
+      continue;
+    }
+    state_[u] = kDead;
+    path_.pop_back();
+    if (!path_.empty()) next_[path_.back()] = after(path_.back(), next_[path_.back()]);
+  }
+  for (std::size_t v : stateTouched_) state_[v] = kFresh;
+  stateTouched_.clear();
+  return total;
+}
+
+// Walks every supply's unit along bars with positive flow to the first demand bar that takes it;
+// any such decomposition pairs each supply with a demand at exactly their distance.
+void TransportSolver::extractPairs(Transport& result) {
+  std::vector<char> taken(demands_.size(), 0);
+  long hops = 0;
+  for (std::size_t i = 0; i < supplies_.size(); ++i) {
+    if (supplyEnd_[i] < 0) continue;
+    std::size_t c = supplies_[i][static_cast<std::size_t>(supplyEnd_[i])];
+    while (true) {
+      std::int32_t e = itemHead_[c];
+      for (; e >= 0; e = items_[static_cast<std::size_t>(e)].second) {
+        const std::size_t item = items_[static_cast<std::size_t>(e)].first;
+        if (item < cells_ + supplies_.size()) continue;
+        const std::size_t j = item - cells_ - supplies_.size();
+        if (!taken[j] && demandEnd_[j] >= 0 && demands_[j][static_cast<std::size_t>(demandEnd_[j])] == c) break;
+      }
+      if (e >= 0) {
+        const std::size_t j = items_[static_cast<std::size_t>(e)].first - cells_ - supplies_.size();
+        taken[j] = 1;
+        result.pairs.emplace_back(i, j);
+        break;
+      }
+      bool moved = false;
+      for (std::size_t d = 0; d < kDirections && !moved; ++d) {
+        if (barFlow_[c * kDirections + d] > 0) {
+          barFlow_[c * kDirections + d] -= 1;
+          c = graph_->neighbour(c, d);
+          moved = true;
+        } else if (const std::size_t b = graph_->neighbour(c, kDirections + d); barFlow_[b * kDirections + d] < 0) {
+          barFlow_[b * kDirections + d] += 1;
+          c = b;
+          moved = true;
+        }
+      }
+      if (!moved) throw std::logic_error("transport: flow is not conserved");
+      ++hops;
+    }
+  }
+  if (hops != result.cost) throw std::logic_error("transport: path lengths differ from the flow's cost");
+  std::sort(result.pairs.begin(), result.pairs.end());
+}
+
+void TransportSolver::reset() {
+  for (std::size_t bar : touchedBars_) barFlow_[bar] = 0;
+  touchedBars_.clear();
+  for (const auto& ends : {supplies_, demands_}) {
+    for (const auto& e : ends) itemHead_[e[0]] = itemHead_[e[1]] = -1;
+  }
+  items_.clear();
+  for (std::size_t v : potentialTouched_) potential_[v] = 0, potentialDirty_[v] = 0;
+  potentialTouched_.clear();
+}
+
+Transport TransportSolver::solve(const GridGraph& graph, std::span<const std::array<std::size_t, 2>> supplies,
+                                 std::span<const std::array<std::size_t, 2>> demands, long budget) {
+  if (graph.box().cells() != cells_) throw std::invalid_argument("TransportSolver: graph of another box");
   Transport result;
   const long need = static_cast<long>(std::min(supplies.size(), demands.size()));
   if (need == 0) return result;
-  const std::size_t v = graph.nodeCount();
-  const std::size_t firstSupply = v;
-  const std::size_t firstDemand = v + supplies.size();
-  const std::size_t source = firstDemand + demands.size();
-  const std::size_t sink = source + 1;
-  FlowNetwork net(sink + 1);
-  std::vector<std::size_t> supplyArc(supplies.size());
-  for (std::size_t i = 0; i < supplies.size(); ++i) {
-    supplyArc[i] = net.arcCount();
-    net.addArc(source, firstSupply + i, 1, 0);
-    net.addArc(firstSupply + i, supplies[i][0], 1, 0);
-    net.addArc(firstSupply + i, supplies[i][1], 1, 0);
+  graph_ = &graph;
+  supplies_ = supplies;
+  demands_ = demands;
+  source_ = cells_ + supplies.size() + demands.size();
+  sink_ = source_ + 1;
+  const std::size_t nodes = sink_ + 1;
+  if (potential_.size() < nodes) {
+    potential_.resize(nodes, 0);
+    potentialDirty_.resize(nodes, 0);
+    dist_.resize(nodes, kUnset);
+    state_.resize(nodes, kFresh);
+    next_.resize(nodes, kEnd);
   }
-  const std::size_t firstGraphArc = net.arcCount();
-  for (std::size_t b = 0; b < graph.barCount(); ++b) {
-    const auto [p, q] = graph.ends(b);
-    net.addArc(p, q, need, 1);
-    net.addArc(q, p, need, 1);
-  }
-  const std::size_t endGraphArcs = net.arcCount();
-  for (std::size_t j = 0; j < demands.size(); ++j) {
-    net.addArc(demands[j][0], firstDemand + j, 1, 0);
-    net.addArc(demands[j][1], firstDemand + j, 1, 0);
-    net.addArc(firstDemand + j, sink, 1, 0);
-  }
-  const auto [sent, cost] = net.minCostFlow(source, sink, need);
-  if (sent < need) {
-    result.feasible = false;
-    return result;
-  }
-  result.cost = cost;
-  // Cancel opposite flows on each bar, then walk every supply's unit of flow to its demand.
-  for (std::size_t a = firstGraphArc; a < endGraphArcs; a += 4) {
-    const long both = std::min(net.flowOn(a), net.flowOn(a + 2));
-    if (both > 0) net.take(a, both), net.take(a + 2, both);
-  }
-  for (std::size_t i = 0; i < supplies.size(); ++i) {
-    if (net.flowOn(supplyArc[i]) == 0) continue;
-    std::size_t u = firstSupply + i;
-    while (u < firstDemand) {
-      const auto arcs = net.arcsFrom(u);
-      const auto used = std::find_if(arcs.begin(), arcs.end(), [&](std::size_t a) { return net.flowOn(a) > 0; });
-      if (used == arcs.end()) throw std::logic_error("transport: flow is not conserved");
-      net.take(*used, 1);
-      u = net.head(*used);
+  supplyEnd_.assign(supplies.size(), -1);
+  demandEnd_.assign(demands.size(), -1);
+  auto attach = [&](std::size_t node, const std::array<std::size_t, 2>& ends) {
+    for (std::size_t c : ends) {
+      items_.emplace_back(node, itemHead_[c]);
+      itemHead_[c] = static_cast<std::int32_t>(items_.size() - 1);
     }
-    result.pairs.emplace_back(i, u - firstDemand);
+  };
+  for (std::size_t i = 0; i < supplies.size(); ++i) attach(cells_ + i, supplies[i]);
+  for (std::size_t j = 0; j < demands.size(); ++j) attach(cells_ + supplies.size() + j, demands[j]);
+  long sent = 0;
+  while (sent < need) {
+    if (!shortestPaths()) {
+      result.status = TransportStatus::infeasible;
+      break;
+    }
+    const long pathCost = potential_[sink_] - potential_[source_];
+    if (budget != std::numeric_limits<long>::max() && result.cost + remainingBound(need - sent) > budget) {
+      result.status = TransportStatus::abandoned;
+      break;
+    }
+    const long pushed = blockingFlows(need - sent);
+    if (pushed == 0) throw std::logic_error("transport: no flow along a shortest path");
+    sent += pushed;
+    result.cost += pushed * pathCost;
   }
-  std::sort(result.pairs.begin(), result.pairs.end());
+  if (result.status == TransportStatus::optimal) extractPairs(result);
+  if (result.status != TransportStatus::optimal) result.cost = 0;
+  reset();
   return result;
 }
 

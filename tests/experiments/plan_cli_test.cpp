@@ -88,13 +88,22 @@ TEST_CASE("plan usage errors exit 64 with a message") {
   REQUIRE_THAT(command.err, Catch::Contains("unknown command 'replan'"));
 }
 
-TEST_CASE("the baseline matcher gives the same plan summary as the default") {
+TEST_CASE("the baseline matcher gives the same placement, split and matching optimum as the default") {
   const CliRun pruned = runTrussmorph({"plan", "G3", "G6"});
   const CliRun baseline = runTrussmorph({"plan", "G3", "G6", "--matcher", "baseline"});
   REQUIRE(pruned.status == 0);
   REQUIRE(baseline.status == 0);
-  auto tail = [](const std::string& out) { return out.substr(out.find("elements")); };
-  REQUIRE(tail(pruned.out) == tail(baseline.out));
+  // The pairs may differ between equal optima, and with them the move order; these may not.
+  const std::vector<std::pair<std::string, char>> fields{{"placement ", '\n'}, {"kept ", ','}, {"(matching optimum ", ')'}};
+  for (const auto& [field, end] : fields) {
+    auto line = [&](const std::string& out) {
+      const std::size_t at = out.find(field);
+      REQUIRE(at != std::string::npos);
+      return out.substr(at, out.find(end, at) - at);
+    };
+    INFO(field);
+    REQUIRE(line(pruned.out) == line(baseline.out));
+  }
 }
 
 TEST_CASE("the main job prints every built-in pair beside the paper, all checked") {
