@@ -102,7 +102,7 @@ void TransportSolver::push(std::size_t u, std::uint32_t k) {
   }
 }
 
-void TransportSolver::relax(std::size_t v, long distance) {
+inline void TransportSolver::relax(std::size_t v, long distance) {
   if (distance >= dist_[v]) return;
   if (dist_[v] == kUnset) distTouched_.push_back(v);
   dist_[v] = distance;
