@@ -327,7 +327,6 @@ Evaluation evaluateFlow(Workspace& w, const Orientation& o, int dx, int dy, cons
 // reach the other side at all (the placement is infeasible).
 std::optional<std::array<long, kTypeCount>> graphBounds(Workspace& w, const Orientation& o, int dx, int dy,
                                                         const Split& s) {
-  constexpr long kNone = std::numeric_limits<long>::max() / 4;
   const GridGraph& graph = w.unionGraph(o, dx, dy, s);
   std::array<long, kTypeCount> bounds{};
   std::vector<std::size_t> from;
@@ -345,11 +344,10 @@ std::optional<std::array<long, kTypeCount>> graphBounds(Workspace& w, const Orie
       values.clear();
       for (const auto& [p, q] : ends[side]) {
         const int d = dist[p] < 0 ? dist[q] : (dist[q] < 0 ? dist[p] : std::min(dist[p], dist[q]));
-        values.push_back(d < 0 ? kNone : d);
+        if (d >= 0) values.push_back(d);
       }
-      const long sum = sumOfSmallest(values, k);
-      if (sum >= kNone) return std::nullopt;
-      bounds[t] = std::max(bounds[t], sum);
+      if (values.size() < k) return std::nullopt;
+      bounds[t] = std::max(bounds[t], sumOfSmallest(values, k));
     }
   }
   return bounds;
