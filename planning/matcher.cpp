@@ -357,8 +357,7 @@ std::optional<std::array<long, kTypeCount>> graphBounds(Workspace& w, const Orie
 // nearest target bar of its type, and from each T bar to the nearest source bar of its type.
 class FieldBounds {
  public:
-  FieldBounds(const Workspace& w) {
-    std::vector<Bar> bars = w.source().bars;
+  explicit FieldBounds(const Workspace& w) {
     for (std::size_t t = 0; t < kTypeCount; ++t) {
       sourceFields_.emplace_back(w.box(), w.source().bars, static_cast<BarType>(t + 1));
     }
@@ -396,7 +395,7 @@ class FieldBounds {
 long total(const std::array<long, kTypeCount>& bounds) { return bounds[0] + bounds[1] + bounds[2]; }
 
 Matching toMatching(const Structure& source, const std::string& targetName, const Orientation& o, int dx, int dy,
-                    const Split& s, Evaluation e, MatchStats stats) {
+                    const Split& s, Evaluation e, const MatchStats& stats) {
   Matching m;
   m.placement = o.at(dx, dy);
   m.placed.name = targetName;
