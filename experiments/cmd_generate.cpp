@@ -1,11 +1,10 @@
 #include <algorithm>
-#include <charconv>
 #include <cstdint>
 #include <string>
-#include <type_traits>
 
 #include "experiments/commands.hpp"
 #include "experiments/options.hpp"
+#include "experiments/parse_integer.hpp"
 #include "planning/errors.hpp"
 #include "planning/generate.hpp"
 #include "planning/structure_io.hpp"
@@ -19,20 +18,6 @@ using planning::Structure;
 const std::string kSynopsis =
     "generate (box WxDxH | tower H | random --cubes N [--seed S]) [-o FILE]";
 
-// The whole of `text` as a T, or UsageError naming `what`.
-template <typename T>
-T parseNumber(const std::string& text, const std::string& what) {
-  T value{};
-  const char* end = text.data() + text.size();
-  const auto [stop, error] = std::from_chars(text.data(), end, value);
-  if (error == std::errc::result_out_of_range) throw UsageError(what + ": '" + text + "' is out of range");
-  if (error != std::errc() || stop != end) {
-    const std::string expected = std::is_signed_v<T> ? "an integer" : "a non-negative integer";
-    throw UsageError(what + ": expected " + expected + ", got '" + text + "'");
-  }
-  return value;
-}
-
 Structure generateBoxFrom(const std::string& size) {
   const std::size_t first = size.find('x');
   const std::size_t second = first == std::string::npos ? first : size.find('x', first + 1);
@@ -40,7 +25,7 @@ Structure generateBoxFrom(const std::string& size) {
     throw UsageError("box size: expected WxDxH, e.g. 3x2x2, got '" + size + "'");
   }
   const auto side = [&](std::size_t from, std::size_t to) {
-    return parseNumber<int>(size.substr(from, to - from), "box size '" + size + "'");
+    return parseInteger<int>(size.substr(from, to - from), "box size '" + size + "'");
   };
   return planning::generateBox(side(0, first), side(first + 1, second), side(second + 1, size.size()));
 }
@@ -51,11 +36,11 @@ Structure generateFrom(const po::variables_map& vm) {
   if (random && vm.count("size")) throw UsageError("random takes --cubes N, not a size");
   if (!random && (vm.count("cubes") || !vm["seed"].defaulted())) throw UsageError("--cubes and --seed apply to random only");
   if (kind == "box") return generateBoxFrom(requiredArg(vm, "size", kSynopsis));
-  if (kind == "tower") return planning::generateTower(parseNumber<int>(requiredArg(vm, "size", kSynopsis), "tower height"));
+  if (kind == "tower") return planning::generateTower(parseInteger<int>(requiredArg(vm, "size", kSynopsis), "tower height"));
   if (random) {
     if (!vm.count("cubes")) throw UsageError("random needs --cubes N (usage: trussmorph " + kSynopsis + ")");
-    const int cubes = parseNumber<int>(vm["cubes"].as<std::string>(), "--cubes");
-    const std::uint64_t seed = parseNumber<std::uint64_t>(vm["seed"].as<std::string>(), "--seed");
+    const int cubes = parseInteger<int>(vm["cubes"].as<std::string>(), "--cubes");
+    const std::uint64_t seed = parseInteger<std::uint64_t>(vm["seed"].as<std::string>(), "--seed");
     return planning::generateRandomPolycube(cubes, seed);
   }
   throw UsageError("unknown structure kind '" + kind + "' (expected box, tower or random)");

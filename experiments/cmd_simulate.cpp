@@ -1,4 +1,3 @@
-#include <charconv>
 #include <chrono>
 #include <iostream>
 #include <sstream>
@@ -7,6 +6,7 @@
 #include "agents/summary.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/options.hpp"
+#include "experiments/parse_integer.hpp"
 #include "planning/atomic_file.hpp"
 #include "planning/errors.hpp"
 #include "planning/plan_io.hpp"
@@ -23,12 +23,7 @@ const std::string kSynopsis =
 
 template <typename T>
 T integerOption(const po::variables_map& vm, const std::string& name) {
-  const std::string text = vm[name].as<std::string>();
-  T value{};
-  const char* end = text.data() + text.size();
-  const auto [stop, error] = std::from_chars(text.data(), end, value);
-  if (error != std::errc() || stop != end) throw UsageError("--" + name + ": expected an integer, got '" + text + "'");
-  return value;
+  return parseInteger<T>(vm[name].as<std::string>(), "--" + name);
 }
 
 agents::HingeTiming timingFrom(const po::variables_map& vm) {

@@ -1,10 +1,10 @@
 #include <algorithm>
-#include <charconv>
 #include <cstdlib>
 #include <filesystem>
 
 #include "experiments/commands.hpp"
 #include "experiments/options.hpp"
+#include "experiments/parse_integer.hpp"
 #include "experiments/sweep_execute.hpp"
 #include "experiments/sweep_grid.hpp"
 #include "experiments/sweep_spec.hpp"
@@ -23,13 +23,7 @@ const std::string kSynopsis =
     "[-o runs.csv] [-j N] [--resume|--overwrite] [--shard I/N] [--traces DIR] [--list] [--quiet]";
 
 std::uint64_t unsignedFlag(const std::string& text, const std::string& flag) {
-  std::uint64_t value = 0;
-  const char* end = text.data() + text.size();
-  const auto [stop, error] = std::from_chars(text.data(), end, value);
-  if (text.empty() || error != std::errc() || stop != end) {
-    throw UsageError("--" + flag + ": expected a non-negative integer, got '" + text + "'");
-  }
-  return value;
+  return parseInteger<std::uint64_t>(text, "--" + flag);
 }
 
 std::vector<std::string> commaList(const std::string& text) {

@@ -1,23 +1,15 @@
 #include "experiments/sweep_shard.hpp"
 
-#include <charconv>
 #include <filesystem>
 
+#include "experiments/parse_integer.hpp"
 #include "planning/errors.hpp"
 
 namespace trussmorph::experiments {
 
 namespace {
 
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t value = 0;
-  const char* end = text.data() + text.size();
-  const auto [stop, error] = std::from_chars(text.data(), end, value);
-  if (text.empty() || error != std::errc() || stop != end) {
-    throw UsageError(what + ": expected a non-negative integer, got '" + text + "'");
-  }
-  return value;
-}
+std::size_t count(const std::string& text, const std::string& what) { return parseInteger<std::size_t>(text, what); }
 
 Shard checked(std::size_t index, std::size_t total, const std::string& what) {
   if (total < 1 || index >= total) {

@@ -1,10 +1,10 @@
 #include "experiments/sweep_structures.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <map>
 #include <string_view>
 
+#include "experiments/parse_integer.hpp"
 #include "planning/errors.hpp"
 #include "planning/generate.hpp"
 #include "planning/structure_io.hpp"
@@ -21,13 +21,7 @@ bool startsWith(const std::string& text, std::string_view prefix) { return text.
 
 template <typename T>
 T number(std::string_view text, const std::string& ref, const std::string& origin) {
-  T value{};
-  const char* end = text.data() + text.size();
-  const auto [stop, error] = std::from_chars(text.data(), end, value);
-  if (error != std::errc() || stop != end || text.empty()) {
-    throw DataError(origin + ": '" + ref + "': expected a non-negative integer, got '" + std::string(text) + "'");
-  }
-  return value;
+  return parseInteger<T, DataError>(text, origin + ": '" + ref + "'");
 }
 
 std::vector<std::string_view> split(std::string_view text, char separator) {
