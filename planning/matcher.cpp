@@ -353,8 +353,41 @@ std::optional<std::array<long, kTypeCount>> graphBounds(Workspace& w, const Orie
   return bounds;
 }
 
-// Per type, Chebyshev lower bounds from precomputed distance fields: from each S element to the
-// nearest target bar of its type, and from each T bar to the nearest source bar of its type.
+// The bound of one axis's projection. A pair's hop cost is at least the gap between the two bars'
+// extents on the axis, and with c = the sum of a bar's two end coordinates, gap >= (|c_s - c_t| - 2)
+// / 2. Between neighbouring values of c, the pairs must carry the difference of the matched S and
+// T elements below: the S count minus the T count, less the unmatched elements, which number at
+// most |S| - k of one side and |T| - k of the other. So the sum over the cuts of that difference's
+// distance to [-(|T| - k), |S| - k] is at most the sum of |c_s - c_t| over the pairs.
+class ProjectionBound {
+ public:
+  long operator()(const std::vector<int>& source, const std::vector<int>& target, std::size_t k) {
+    const auto [sLo, sHi] = std::minmax_element(source.begin(), source.end());
+    const auto [tLo, tHi] = std::minmax_element(target.begin(), target.end());
+    const int lo = std::min(*sLo, *tLo);
+    const int hi = std::max(*sHi, *tHi);
+    counts_.assign(static_cast<std::size_t>(hi - lo + 1), 0);
+    for (int c : source) ++counts_[static_cast<std::size_t>(c - lo)];
+    for (int c : target) --counts_[static_cast<std::size_t>(c - lo)];
+    const long sourceSpare = static_cast<long>(source.size() - k);
+    const long targetSpare = static_cast<long>(target.size() - k);
+    long below = 0;
+    long crossings = 0;
+    for (std::size_t c = 0; c + 1 < counts_.size(); ++c) {
+      below += counts_[c];
+      crossings += std::max({0L, below - sourceSpare, -targetSpare - below});
+    }
+    const long doubled = crossings - 2 * static_cast<long>(k);
+    return doubled > 0 ? (doubled + 1) / 2 : 0;
+  }
+
+ private:
+  std::vector<long> counts_;
+};
+
+// Per type, cheap lower bounds for every placement: from precomputed Chebyshev distance fields
+// (each S element to the nearest target bar of its type, each T bar to the nearest source bar),
+// and from the projections on x, y and z.
 class FieldBounds {
  public:
   explicit FieldBounds(const Workspace& w) {
@@ -376,11 +409,26 @@ class FieldBounds {
       if (k == 0) continue;
       fromSource_.clear();
       fromTarget_.clear();
+      for (auto& c : sourceSums_) c.clear();
+      for (auto& c : targetSums_) c.clear();
       for (std::size_t i : s.moving[t]) {
-        fromSource_.push_back(targetFields_[orientation][t].atLeast(shifted(w.source().bars[i], -dx, -dy)));
+        const Bar& b = w.source().bars[i];
+        fromSource_.push_back(targetFields_[orientation][t].atLeast(shifted(b, -dx, -dy)));
+        sourceSums_[0].push_back(b.a.x + b.b.x);
+        sourceSums_[1].push_back(b.a.y + b.b.y);
+        sourceSums_[2].push_back(b.a.z + b.b.z);
       }
-      for (std::size_t j : s.open[t]) fromTarget_.push_back(sourceFields_[t].atLeast(shifted(o.bars[j], dx, dy)));
+      for (std::size_t j : s.open[t]) {
+        const Bar b = shifted(o.bars[j], dx, dy);
+        fromTarget_.push_back(sourceFields_[t].atLeast(b));
+        targetSums_[0].push_back(b.a.x + b.b.x);
+        targetSums_[1].push_back(b.a.y + b.b.y);
+        targetSums_[2].push_back(b.a.z + b.b.z);
+      }
       bounds[t] = std::max(sumOfSmallest(fromSource_, k), sumOfSmallest(fromTarget_, k));
+      for (std::size_t axis = 0; axis < 3; ++axis) {
+        bounds[t] = std::max(bounds[t], projection_(sourceSums_[axis], targetSums_[axis], k));
+      }
     }
     return bounds;
   }
@@ -390,6 +438,9 @@ class FieldBounds {
   std::vector<std::vector<DistanceField>> targetFields_;
   std::vector<long> fromSource_;
   std::vector<long> fromTarget_;
+  std::array<std::vector<int>, 3> sourceSums_;  // per axis, the sum of each S element's two ends
+  std::array<std::vector<int>, 3> targetSums_;
+  ProjectionBound projection_;
 };
 
 long total(const std::array<long, kTypeCount>& bounds) { return bounds[0] + bounds[1] + bounds[2]; }
