@@ -41,8 +41,10 @@ class LatticeBox {
   Node node(std::size_t cell) const;
   // Cell difference of one step along direction d (add it for +d, subtract it for -d).
   std::ptrdiff_t offset(std::size_t direction) const { return offsets_[direction]; }
-  const Node& origin() const { return origin_; }
-  const Node& size() const { return size_; }
+  const Node& origin() const { return origin_; }  // the padded corner
+  const Node& size() const { return size_; }      // padded
+  Node lo() const { return Node{origin_.x + 1, origin_.y + 1, origin_.z + 1}; }  // unpadded corners
+  Node hi() const { return Node{origin_.x + size_.x - 2, origin_.y + size_.y - 2, origin_.z + size_.z - 2}; }
 
  private:
   Node origin_{};  // lo minus the padding

@@ -36,12 +36,12 @@ class DistanceField {
  public:
   DistanceField(const LatticeBox& box, const std::vector<Bar>& bars, BarType type)
       : box_(box), dist_(box.cells(), kPadding) {
-    const Node& o = box.origin();
-    const Node& size = box.size();
-    for (int z = o.z + 1; z < o.z + size.z - 1; ++z) {
-      for (int y = o.y + 1; y < o.y + size.y - 1; ++y) {
-        const std::size_t row = box.cell(Node{o.x + 1, y, z});
-        std::fill_n(dist_.begin() + static_cast<std::ptrdiff_t>(row), size.x - 2, kUnseen);
+    const Node lo = box.lo();
+    const Node hi = box.hi();
+    for (int z = lo.z; z <= hi.z; ++z) {
+      for (int y = lo.y; y <= hi.y; ++y) {
+        const std::size_t row = box.cell(Node{lo.x, y, z});
+        std::fill_n(dist_.begin() + static_cast<std::ptrdiff_t>(row), hi.x - lo.x + 1, kUnseen);
       }
     }
     std::vector<std::size_t> queue;
@@ -67,10 +67,9 @@ class DistanceField {
   // A lower bound on the distance from n (anywhere) to the set: exact inside the box; outside, the
   // larger of the distance to the box and the nearest box node's distance less that.
   long atLeast(const Node& n) const {
-    const Node& o = box_.origin();
-    const Node& s = box_.size();
-    const Node q{std::clamp(n.x, o.x + 1, o.x + s.x - 2), std::clamp(n.y, o.y + 1, o.y + s.y - 2),
-                 std::clamp(n.z, o.z + 1, o.z + s.z - 2)};
+    const Node lo = box_.lo();
+    const Node hi = box_.hi();
+    const Node q{std::clamp(n.x, lo.x, hi.x), std::clamp(n.y, lo.y, hi.y), std::clamp(n.z, lo.z, hi.z)};
     const int out = std::max({std::abs(n.x - q.x), std::abs(n.y - q.y), std::abs(n.z - q.z)});
     const int inside = dist_[box_.cell(q)];
     if (inside == kUnseen) return out;  // no bar of the type
@@ -97,16 +96,13 @@ long sumOfSmallest(std::vector<long>& values, std::size_t k) {
 struct Orientation {
   Placement base;  // the placement of these bars as they stand
   std::vector<Bar> bars;
-  LatticeBox box;
-  Node lo{}, hi{};                  // the bars' bounding box
-  std::vector<std::int32_t> barAt;  // box cell * 13 + direction -> bar index, or -1
+  LatticeBox box;                      // around the bars
+  std::vector<std::int32_t> barAt;     // box cell * 13 + direction -> bar index, or -1
   std::vector<std::size_t> type;       // per bar
   std::vector<std::size_t> direction;  // per bar
 
   Orientation(Placement placementOfBars, std::vector<Bar> placedBars)
       : base(placementOfBars), bars(std::move(placedBars)), box(LatticeBox::around(bars)) {
-    lo = Node{box.origin().x + 1, box.origin().y + 1, box.origin().z + 1};
-    hi = Node{box.origin().x + box.size().x - 2, box.origin().y + box.size().y - 2, box.origin().z + box.size().z - 2};
     barAt.assign(box.cells() * kDirections, -1);
     for (std::size_t j = 0; j < bars.size(); ++j) {
       direction.push_back(directionOf(bars[j]));
@@ -209,14 +205,14 @@ class Workspace {
   static std::vector<ShiftRange> rangesOf(const Structure& source, const std::vector<Orientation>& orientations,
                                           Shifts shifts) {
     const LatticeBox around = LatticeBox::around(source.bars);
-    const Node lo{around.origin().x + 1, around.origin().y + 1, 0};
-    const Node hi{around.origin().x + around.size().x - 2, around.origin().y + around.size().y - 2, 0};
+    const Node lo = around.lo();
+    const Node hi = around.hi();
     std::vector<ShiftRange> ranges;
     for (const Orientation& o : orientations) {
       if (shifts == Shifts::none) {
         ranges.push_back({0, 0, 0, 0});
       } else {
-        ranges.push_back({lo.x - o.hi.x, hi.x - o.lo.x, lo.y - o.hi.y, hi.y - o.lo.y});
+        ranges.push_back({lo.x - o.box.hi().x, hi.x - o.box.lo().x, lo.y - o.box.hi().y, hi.y - o.box.lo().y});
       }
     }
     return ranges;
@@ -224,14 +220,14 @@ class Workspace {
 
   LatticeBox enclosing() const {
     const LatticeBox around = LatticeBox::around(source_.bars);
-    Node lo{around.origin().x + 1, around.origin().y + 1, around.origin().z + 1};
-    Node hi{around.origin().x + around.size().x - 2, around.origin().y + around.size().y - 2,
-            around.origin().z + around.size().z - 2};
+    Node lo = around.lo();
+    Node hi = around.hi();
     for (std::size_t k = 0; k < orientations_.size(); ++k) {
-      const Orientation& o = orientations_[k];
+      const Node olo = orientations_[k].box.lo();
+      const Node ohi = orientations_[k].box.hi();
       const ShiftRange& r = ranges_[k];
-      lo = Node{std::min(lo.x, o.lo.x + r.x0), std::min(lo.y, o.lo.y + r.y0), std::min(lo.z, o.lo.z)};
-      hi = Node{std::max(hi.x, o.hi.x + r.x1), std::max(hi.y, o.hi.y + r.y1), std::max(hi.z, o.hi.z)};
+      lo = Node{std::min(lo.x, olo.x + r.x0), std::min(lo.y, olo.y + r.y0), std::min(lo.z, olo.z)};
+      hi = Node{std::max(hi.x, ohi.x + r.x1), std::max(hi.y, ohi.y + r.y1), std::max(hi.z, ohi.z)};
     }
     return LatticeBox(lo, hi);
   }

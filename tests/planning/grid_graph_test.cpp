@@ -41,6 +41,8 @@ TEST_CASE("a lattice box numbers its cells one to one, with a padding cell round
     }
   }
   REQUIRE(cells.size() == box.cells());
+  REQUIRE(box.lo() == Node{-2, 1, 0});
+  REQUIRE(box.hi() == Node{3, 4, 2});
   REQUIRE_FALSE(box.contains(Node{5, 0, 0}));
 }
 
