@@ -159,7 +159,16 @@ class Workspace {
 
   const Structure& source() const { return source_; }
   const std::vector<Orientation>& orientations() const { return orientations_; }
-  const ShiftRange& shifts(std::size_t orientation) const { return ranges_[orientation]; }
+  // Calls f(orientation index, orientation, dx, dy) for every placement, in a fixed order.
+  template <class F>
+  void forEachPlacement(F&& f) const {
+    for (std::size_t k = 0; k < orientations_.size(); ++k) {
+      const ShiftRange& r = ranges_[k];
+      for (int dx = r.x0; dx <= r.x1; ++dx) {
+        for (int dy = r.y0; dy <= r.y1; ++dy) f(k, orientations_[k], dx, dy);
+      }
+    }
+  }
   const LatticeBox& box() const { return box_; }
   TransportSolver& solver() { return solver_; }
 
@@ -482,23 +491,17 @@ Key keyOf(long cost, std::size_t pairs, const Orientation& o, int dx, int dy) {
 
 std::optional<Best> matchBaseline(Workspace& w, MatchStats& stats) {
   std::optional<Best> best;
-  for (std::size_t k = 0; k < w.orientations().size(); ++k) {
-    const Orientation& o = w.orientations()[k];
-    const ShiftRange& r = w.shifts(k);
-    for (int dx = r.x0; dx <= r.x1; ++dx) {
-      for (int dy = r.y0; dy <= r.y1; ++dy) {
-        const Split& s = w.split(o, dx, dy);
-        Evaluation e = evaluateDense(w.source(), o, dx, dy, s);
-        ++stats.evaluated;
-        if (e.status != TransportStatus::optimal) {
-          ++stats.infeasible;
-          continue;
-        }
-        const Key key = keyOf(e.cost, s.pairs, o, dx, dy);
-        if (!best || key < best->key) best = Best{k, dx, dy, key, std::move(e)};
-      }
+  w.forEachPlacement([&](std::size_t k, const Orientation& o, int dx, int dy) {
+    const Split& s = w.split(o, dx, dy);
+    Evaluation e = evaluateDense(w.source(), o, dx, dy, s);
+    ++stats.evaluated;
+    if (e.status != TransportStatus::optimal) {
+      ++stats.infeasible;
+      return;
     }
-  }
+    const Key key = keyOf(e.cost, s.pairs, o, dx, dy);
+    if (!best || key < best->key) best = Best{k, dx, dy, key, std::move(e)};
+  });
   return best;
 }
 
@@ -518,17 +521,11 @@ std::optional<Best> matchPruned(Workspace& w, MatchStats& stats) {
   };
   FieldBounds fieldBounds(w);
   std::priority_queue<Pending, std::vector<Pending>, std::greater<>> queue;
-  for (std::size_t k = 0; k < w.orientations().size(); ++k) {
-    const Orientation& o = w.orientations()[k];
-    const ShiftRange& r = w.shifts(k);
-    for (int dx = r.x0; dx <= r.x1; ++dx) {
-      for (int dy = r.y0; dy <= r.y1; ++dy) {
-        const Split& s = w.split(o, dx, dy);
-        const auto bounds = fieldBounds(w, k, dx, dy, s);
-        queue.push({keyOf(total(bounds), s.pairs, o, dx, dy), 0, bounds, k, dx, dy});
-      }
-    }
-  }
+  w.forEachPlacement([&](std::size_t k, const Orientation& o, int dx, int dy) {
+    const Split& s = w.split(o, dx, dy);
+    const auto bounds = fieldBounds(w, k, dx, dy, s);
+    queue.push({keyOf(total(bounds), s.pairs, o, dx, dy), 0, bounds, k, dx, dy});
+  });
   std::optional<Best> best;
   while (!queue.empty()) {
     Pending p = queue.top();
@@ -569,10 +566,7 @@ std::optional<Best> matchPruned(Workspace& w, MatchStats& stats) {
 
 std::size_t placementCount(const Workspace& w) {
   std::size_t count = 0;
-  for (std::size_t k = 0; k < w.orientations().size(); ++k) {
-    const ShiftRange& r = w.shifts(k);
-    count += static_cast<std::size_t>(r.x1 - r.x0 + 1) * static_cast<std::size_t>(r.y1 - r.y0 + 1);
-  }
+  w.forEachPlacement([&](std::size_t, const Orientation&, int, int) { ++count; });
   return count;
 }
 
