@@ -1,147 +1,63 @@
 #include "planning/truss_graph.hpp"
 
 #include <algorithm>
-#include <unordered_map>
-
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/breadth_first_search.hpp>
-#include <boost/graph/filtered_graph.hpp>
-#include <boost/graph/visitors.hpp>
-#include <boost/pending/queue.hpp>
 
 namespace trussmorph::planning {
 
-namespace {
-
-using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
-                                    boost::property<boost::edge_index_t, std::size_t>>;
-using Vertex = boost::graph_traits<Graph>::vertex_descriptor;
-using Edge = boost::graph_traits<Graph>::edge_descriptor;
-
-// Keeps the edges whose bar is present; an empty mask keeps all.
-struct PresentEdges {
-  const Graph* graph = nullptr;
-  std::span<const char> present;
-  bool operator()(const Edge& e) const {
-    return present.empty() || present[boost::get(boost::edge_index, *graph, e)] != 0;
-  }
-};
-
-}  // namespace
-
-struct TrussGraph::Impl {
-  std::vector<Bar> bars;
-  std::vector<Node> nodes;
-  std::unordered_map<Node, std::size_t, NodeHash> ids;
-  std::vector<std::pair<std::size_t, std::size_t>> ends;
-  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> incident;
-  Graph graph;
-
-  // Multi-source BFS over present bars; fills hop distances and, if asked, BFS-tree parents.
-  void bfs(std::span<const std::size_t> from, std::span<const char> present, std::vector<int>& dist,
-           std::vector<Vertex>* parent) const {
-    dist.assign(nodes.size(), unreachable);
-    if (from.empty()) return;
-    const PresentEdges filter{&graph, present};
-    const boost::filtered_graph<Graph, PresentEdges> view(graph, filter);
-    std::vector<boost::default_color_type> colour(nodes.size(), boost::white_color);
-    auto colourMap = boost::make_iterator_property_map(colour.begin(), boost::get(boost::vertex_index, graph));
-    std::vector<Vertex> sources(from.begin(), from.end());
-    std::sort(sources.begin(), sources.end());
-    sources.erase(std::unique(sources.begin(), sources.end()), sources.end());
-    for (Vertex s : sources) dist[s] = 0;
-    auto distMap = boost::make_iterator_property_map(dist.begin(), boost::get(boost::vertex_index, graph));
-    boost::queue<Vertex> queue;
-    if (parent) {
-      parent->assign(nodes.size(), boost::graph_traits<Graph>::null_vertex());
-      auto parentMap = boost::make_iterator_property_map(parent->begin(), boost::get(boost::vertex_index, graph));
-      boost::breadth_first_search(
-          view, sources.begin(), sources.end(), queue,
-          boost::make_bfs_visitor(std::make_pair(boost::record_distances(distMap, boost::on_tree_edge()),
-                                                 boost::record_predecessors(parentMap, boost::on_tree_edge()))),
-          colourMap);
-    } else {
-      boost::breadth_first_search(
-          view, sources.begin(), sources.end(), queue,
-          boost::make_bfs_visitor(boost::record_distances(distMap, boost::on_tree_edge())), colourMap);
-    }
-  }
-};
-
-TrussGraph::TrussGraph(std::span<const Bar> bars) : impl_(std::make_unique<Impl>()) {
-  Impl& g = *impl_;
-  g.bars.assign(bars.begin(), bars.end());
-  g.ids.reserve(bars.size() * 2);
+TrussGraph::TrussGraph(std::span<const Bar> bars) : bars_(bars.begin(), bars.end()) {
+  ids_.reserve(bars.size() * 2);
   auto id = [&](const Node& n) {
-    const auto [it, inserted] = g.ids.try_emplace(n, g.nodes.size());
-    if (inserted) g.nodes.push_back(n);
+    const auto [it, inserted] = ids_.try_emplace(n, nodes_.size());
+    if (inserted) nodes_.push_back(n);
     return it->second;
   };
-  g.ends.reserve(bars.size());
+  ends_.reserve(bars.size());
   for (const Bar& b : bars) {
     const std::size_t a = id(b.a);
     const std::size_t c = id(b.b);
-    g.ends.emplace_back(a, c);
+    ends_.emplace_back(a, c);
   }
-  g.graph = Graph(g.nodes.size());
-  g.incident.resize(g.nodes.size());
-  for (std::size_t i = 0; i < g.ends.size(); ++i) {
-    const auto [a, c] = g.ends[i];
-    boost::add_edge(a, c, i, g.graph);
-    g.incident[a].emplace_back(c, i);
-    g.incident[c].emplace_back(a, i);
+  offsets_.assign(nodes_.size() + 1, 0);
+  for (const auto& [a, c] : ends_) {
+    ++offsets_[a + 1];
+    ++offsets_[c + 1];
+  }
+  for (std::size_t n = 0; n < nodes_.size(); ++n) offsets_[n + 1] += offsets_[n];
+  adjacency_.resize(2 * ends_.size());
+  std::vector<std::size_t> next(offsets_.begin(), offsets_.end() - 1);
+  for (std::size_t i = 0; i < ends_.size(); ++i) {
+    const auto [a, c] = ends_[i];
+    adjacency_[next[a]++] = {c, i};
+    adjacency_[next[c]++] = {a, i};
   }
 }
 
-TrussGraph::~TrussGraph() = default;
-TrussGraph::TrussGraph(TrussGraph&&) noexcept = default;
-TrussGraph& TrussGraph::operator=(TrussGraph&&) noexcept = default;
-
-std::size_t TrussGraph::nodeCount() const { return impl_->nodes.size(); }
-std::size_t TrussGraph::barCount() const { return impl_->bars.size(); }
-
 std::optional<std::size_t> TrussGraph::nodeId(const Node& node) const {
-  const auto it = impl_->ids.find(node);
-  if (it == impl_->ids.end()) return std::nullopt;
+  const auto it = ids_.find(node);
+  if (it == ids_.end()) return std::nullopt;
   return it->second;
 }
 
-const Node& TrussGraph::node(std::size_t id) const { return impl_->nodes[id]; }
-const Bar& TrussGraph::bar(std::size_t id) const { return impl_->bars[id]; }
-std::pair<std::size_t, std::size_t> TrussGraph::ends(std::size_t bar) const { return impl_->ends[bar]; }
-
-std::span<const std::pair<std::size_t, std::size_t>> TrussGraph::incident(std::size_t node) const {
-  return impl_->incident[node];
-}
-
 std::vector<int> TrussGraph::distances(std::span<const std::size_t> from, std::span<const char> present) const {
-  std::vector<int> dist;
-  impl_->bfs(from, present, dist, nullptr);
+  TrussSearch search(*this);
+  search.run(from, present);
+  std::vector<int> dist(nodeCount());
+  for (std::size_t n = 0; n < dist.size(); ++n) dist[n] = search.distance(n);
   return dist;
 }
 
 std::optional<std::vector<std::size_t>> TrussGraph::shortestPath(std::span<const std::size_t> from,
                                                                   std::span<const std::size_t> to,
                                                                   std::span<const char> present) const {
-  std::vector<int> dist;
-  std::vector<Vertex> parent;
-  impl_->bfs(from, present, dist, &parent);
-  std::optional<std::size_t> best;
-  for (std::size_t t : to) {
-    if (dist[t] == unreachable) continue;
-    if (!best || dist[t] < dist[*best] || (dist[t] == dist[*best] && t < *best)) best = t;
-  }
-  if (!best) return std::nullopt;
-  std::vector<std::size_t> path{*best};
-  while (dist[path.back()] > 0) path.push_back(parent[path.back()]);
-  std::reverse(path.begin(), path.end());
-  return path;
+  TrussSearch search(*this);
+  search.run(from, present, to);
+  if (!search.nearest()) return std::nullopt;
+  return search.pathTo(*search.nearest());
 }
 
 std::vector<char> TrussGraph::bridges(std::span<const char> present) const {
-  const Impl& g = *impl_;
-  const std::size_t n = g.nodes.size();
-  std::vector<char> isBridge(g.bars.size(), 0);
+  const std::size_t n = nodes_.size();
+  std::vector<char> isBridge(bars_.size(), 0);
   std::vector<int> order(n, -1);
   std::vector<int> low(n, 0);
   int counter = 0;
@@ -155,15 +71,15 @@ std::vector<char> TrussGraph::bridges(std::span<const char> present) const {
   for (std::size_t root = 0; root < n; ++root) {
     if (order[root] != -1) continue;
     order[root] = low[root] = counter++;
-    stack.push_back({root, g.bars.size(), 0});
+    stack.push_back({root, bars_.size(), offsets_[root]});
     while (!stack.empty()) {
       Frame& f = stack.back();
-      if (f.next < g.incident[f.node].size()) {
-        const auto [other, bar] = g.incident[f.node][f.next++];
+      if (f.next < offsets_[f.node + 1]) {
+        const auto [other, bar] = adjacency_[f.next++];
         if (!isPresent(bar) || bar == f.viaBar) continue;
         if (order[other] == -1) {
           order[other] = low[other] = counter++;
-          stack.push_back({other, bar, 0});
+          stack.push_back({other, bar, offsets_[other]});
         } else {
           low[f.node] = std::min(low[f.node], order[other]);
         }
@@ -179,6 +95,52 @@ std::vector<char> TrussGraph::bridges(std::span<const char> present) const {
     }
   }
   return isBridge;
+}
+
+TrussSearch::TrussSearch(const TrussGraph& graph)
+    : graph_(&graph),
+      dist_(graph.nodeCount(), TrussGraph::unreachable),
+      parent_(graph.nodeCount(), 0),
+      goal_(graph.nodeCount(), 0) {}
+
+void TrussSearch::run(std::span<const std::size_t> from, std::span<const char> present,
+                      std::span<const std::size_t> to, int maxHops) {
+  for (std::size_t n : queue_) dist_[n] = TrussGraph::unreachable;
+  queue_.assign(from.begin(), from.end());
+  std::sort(queue_.begin(), queue_.end());
+  queue_.erase(std::unique(queue_.begin(), queue_.end()), queue_.end());
+  nearest_.reset();
+  for (std::size_t t : to) goal_[t] = 1;
+  // The nearest goal so far: once one is reached at distance d, the nodes at distance d are all
+  // reached when the first node at distance d is taken off the queue.
+  int stop = maxHops;
+  auto reach = [&](std::size_t n, int d) {
+    dist_[n] = d;
+    if (goal_[n] && (!nearest_ || d < stop || n < *nearest_)) {
+      nearest_ = n;
+      stop = d;
+    }
+  };
+  for (std::size_t s : queue_) reach(s, 0);
+  for (std::size_t head = 0; head < queue_.size(); ++head) {
+    const std::size_t u = queue_[head];
+    const int d = dist_[u];
+    if (d >= stop) break;
+    for (const auto& [v, bar] : graph_->incident(u)) {
+      if (dist_[v] != TrussGraph::unreachable || (!present.empty() && present[bar] == 0)) continue;
+      parent_[v] = u;
+      queue_.push_back(v);
+      reach(v, d + 1);
+    }
+  }
+  for (std::size_t t : to) goal_[t] = 0;
+}
+
+std::vector<std::size_t> TrussSearch::pathTo(std::size_t node) const {
+  std::vector<std::size_t> path{node};
+  while (dist_[path.back()] > 0) path.push_back(parent_[path.back()]);
+  std::reverse(path.begin(), path.end());
+  return path;
 }
 
 }  // namespace trussmorph::planning
