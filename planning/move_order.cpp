@@ -24,6 +24,21 @@ constexpr std::size_t kWideLimit = 2000;
 constexpr std::size_t kDirectWidth[2] = {std::numeric_limits<std::size_t>::max(), 32};
 constexpr std::size_t kExchangeWidth[2] = {64, 16};
 
+// The first `limit` of `items` in the order of their keys, each computed once. The keys end with
+// the item itself, so they are distinct and the order is total.
+template <class KeyOf>
+std::vector<std::size_t> firstBy(const std::vector<std::size_t>& items, std::size_t limit, KeyOf keyOf) {
+  std::vector<std::pair<decltype(keyOf(std::size_t{})), std::size_t>> keyed;
+  keyed.reserve(items.size());
+  for (std::size_t item : items) keyed.emplace_back(keyOf(item), item);
+  const auto end = keyed.begin() + static_cast<std::ptrdiff_t>(std::min(limit, keyed.size()));
+  std::partial_sort(keyed.begin(), end, keyed.end());
+  std::vector<std::size_t> first;
+  first.reserve(static_cast<std::size_t>(end - keyed.begin()));
+  for (auto it = keyed.begin(); it != end; ++it) first.push_back(it->second);
+  return first;
+}
+
 // The state of the reconfiguration while moves are chosen. Bars are the union of the source bars
 // (ids 0..m-1, element i starts at bar i) and the open target bars (ids m..).
 class Orderer {
@@ -41,6 +56,8 @@ class Orderer {
     storedAt_.assign(graph_.nodeCount(), {});
     location_.assign(m, Place{});
     target_.assign(m, kNone);
+    ownDistance_.assign(m, OwnDistance{});
+    targetDistances_.resize(bars);
     for (std::size_t i = 0; i < m; ++i) {
       location_[i] = Place{i, false};
       occupant_[i] = i;
@@ -87,6 +104,14 @@ class Orderer {
   struct Place {
     std::size_t id = kNone;  // bar id, or node id when stored
     bool stored = false;
+  };
+
+  // An element's union-graph distance to its target, for the place and target it was measured at.
+  struct OwnDistance {
+    std::size_t place = kNone;
+    bool stored = false;
+    std::size_t target = kNone;
+    int hops = TrussGraph::unreachable;
   };
 
   // Source bars first (bar i holds element i), then the placed target bars not in the source.
@@ -172,41 +197,68 @@ class Orderer {
     return liveEnds(location_[e].id, location_[e].id);
   }
 
-  // Hop distance in the full union graph from an element's current place to a bar: the lower bound
-  // any path through present bars can reach.
+  // Hop distance in the full union graph from an element's current place (both ends of its bar, or
+  // its storage node) to the nearer end of a bar: the lower bound any path through present bars can
+  // reach. An element's distance to its own target is measured once per (place, target) and kept;
+  // others are read off the bar's distance field (the graph is undirected).
   int unionDistance(std::size_t e, std::size_t bar) {
-    const std::vector<int>& d = unionDistances(e);
-    const auto [a, b] = graph_.ends(bar);
-    return std::min(d[a], d[b]);
-  }
-
-  const std::vector<int>& unionDistances(std::size_t e) {
     const Place& p = location_[e];
-    const std::size_t key = p.stored ? graph_.barCount() + p.id : p.id;
-    auto it = distanceCache_.find(key);
-    if (it == distanceCache_.end()) {
-      std::vector<std::size_t> from;
-      if (p.stored) {
-        from.push_back(p.id);
-      } else {
-        const auto [a, b] = graph_.ends(p.id);
-        from = {a, b};
-      }
-      it = distanceCache_.emplace(key, graph_.distances(from)).first;
+    if (bar != target_[e]) {
+      const std::vector<int>& d = targetDistances(bar);
+      if (p.stored) return d[p.id];
+      const auto [a, b] = graph_.ends(p.id);
+      return std::min(d[a], d[b]);
     }
-    return it->second;
+    OwnDistance& own = ownDistance_[e];
+    if (own.place != p.id || own.stored != p.stored || own.target != bar) {
+      const auto [a, b] = graph_.ends(bar);
+      const std::size_t to[] = {a, b};
+      if (p.stored) {
+        const std::size_t from[] = {p.id};
+        unionSearch_.run(from, {}, to);
+      } else {
+        const auto [c, d] = graph_.ends(p.id);
+        const std::size_t from[] = {c, d};
+        unionSearch_.run(from, {}, to);
+      }
+      const auto nearest = unionSearch_.nearest();
+      own = OwnDistance{p.id, p.stored, bar, nearest ? unionSearch_.distance(*nearest) : TrussGraph::unreachable};
+    }
+    return own.hops;
   }
 
-  std::vector<char> presentWithout(std::size_t leaving) const {
-    std::vector<char> mask = present_;
-    if (leaving != kNone) mask[leaving] = 0;
-    return mask;
+  // Union-graph hops from every node to the nearer end of a bar, computed once per bar.
+  const std::vector<int>& targetDistances(std::size_t bar) {
+    std::vector<int>& d = targetDistances_[bar];
+    if (d.empty()) {
+      const auto [a, b] = graph_.ends(bar);
+      const std::size_t from[] = {a, b};
+      d = graph_.distances(from);
+    }
+    return d;
   }
 
-  std::optional<std::vector<std::size_t>> pathTo(std::size_t e, std::span<const std::size_t> to) const {
+  // Runs search_ from e's start nodes through the present bars other than e's own (see
+  // TrussSearch::run for `to` and `maxHops`).
+  void searchFrom(std::size_t e, std::span<const std::size_t> to = {}, int maxHops = TrussSearch::unlimited) {
     const std::size_t leaving = leavingBar(e);
-    const std::vector<char> mask = presentWithout(leaving);
-    return graph_.shortestPath(startNodes(e), to, mask);
+    if (leaving == kNone) {
+      search_.run(startNodes(e), present_, to, maxHops);
+      return;
+    }
+    const char was = present_[leaving];
+    present_[leaving] = 0;
+    search_.run(startNodes(e), present_, to, maxHops);
+    present_[leaving] = was;
+  }
+
+  // A shortest path for e to the nearest of `to`, as searchFrom finds it; nullopt when none is
+  // within maxHops.
+  std::optional<std::vector<std::size_t>> pathTo(std::size_t e, std::span<const std::size_t> to,
+                                                 int maxHops = TrussSearch::unlimited) {
+    searchFrom(e, to, maxHops);
+    if (!search_.nearest()) return std::nullopt;
+    return search_.pathTo(*search_.nearest());
   }
 
   // Dismantle from the top: stored elements first, then the highest source bars, then element order.
@@ -274,13 +326,14 @@ class Orderer {
       if (!canLeave(e, bridge) || !attachable(t, leavingBar(e))) continue;
       ready.push_back(e);
     }
-    std::sort(ready.begin(), ready.end(),
-              [&](std::size_t a, std::size_t b) { return preference(a, target_[a]) < preference(b, target_[b]); });
-    if (ready.size() > kDirectWidth[narrow()]) ready.resize(kDirectWidth[narrow()]);
-    for (std::size_t e : ready) {
+    for (std::size_t e : firstBy(ready, kDirectWidth[narrow()], [&](std::size_t e) { return preference(e, target_[e]); })) {
       const std::size_t t = target_[e];
-      const auto path = pathTo(e, liveEnds(t, leavingBar(e)));
-      if (path && static_cast<int>(path->size() - 1) == unionDistance(e, t)) {
+      // A path through present bars is never shorter than the union-graph distance, so one within
+      // that many hops has no excess.
+      const int least = unionDistance(e, t);
+      if (least == TrussGraph::unreachable) continue;
+      const auto path = pathTo(e, liveEnds(t, leavingBar(e)), least);
+      if (path) {
         attach(e, t, *path);
         return true;
       }
@@ -311,19 +364,19 @@ class Orderer {
   // (hops travelled now + union-graph distances still to travel) over the current assignment.
   bool exchange(const std::vector<char>& bridge) {
     const std::vector<std::size_t> open = openTargets();
-    std::vector<std::size_t> elements = movable(bridge);
-    std::sort(elements.begin(), elements.end(),
-              [&](std::size_t a, std::size_t b) { return fromPreference(a) < fromPreference(b); });
-    if (elements.size() > kExchangeWidth[narrow()]) elements.resize(kExchangeWidth[narrow()]);
+    const std::vector<std::size_t> elements =
+        firstBy(movable(bridge), kExchangeWidth[narrow()], [&](std::size_t e) { return fromPreference(e); });
     std::optional<std::tuple<long, std::tuple<int, std::tuple<int, int, std::size_t>>, std::size_t, std::size_t>> best;
     for (std::size_t e : elements) {
       const std::size_t leaving = leavingBar(e);
-      const std::vector<int> reach = graph_.distances(startNodes(e), presentWithout(leaving));
+      searchFrom(e);
       for (std::size_t u : open) {
         if (typeOf(graph_.bar(u)) != typeOfElement(e)) continue;
         int hops = std::numeric_limits<int>::max();
-        for (std::size_t n : liveEnds(u, leaving)) {
-          if (reach[n] != TrussGraph::unreachable) hops = std::min(hops, reach[n]);
+        const auto [a, b] = graph_.ends(u);
+        for (std::size_t n : {a, b}) {
+          const int d = search_.distance(n);
+          if (d != TrussGraph::unreachable && degreeWithout(n, leaving) > 0) hops = std::min(hops, d);
         }
         if (hops == std::numeric_limits<int>::max()) continue;
         const std::size_t other = owner_[u];
@@ -362,9 +415,8 @@ class Orderer {
       if (!location_[e].stored && !atTarget(e) && !detachBlocker(location_[e].id, bridge)) candidates.push_back(e);
     }
     if (candidates.empty()) return false;
-    std::sort(candidates.begin(), candidates.end(), [&](std::size_t a, std::size_t b) {
-      return std::make_tuple(target_[a] == kNone, fromPreference(a)) < std::make_tuple(target_[b] == kNone, fromPreference(b));
-    });
+    candidates = firstBy(candidates, candidates.size(),
+                         [&](std::size_t e) { return std::make_tuple(target_[e] == kNone, fromPreference(e)); });
     std::size_t chosen = candidates.front();
     for (std::size_t e : candidates) {
       if (unblocks(e)) {
@@ -373,32 +425,19 @@ class Orderer {
       }
     }
     const std::size_t leaving = location_[chosen].id;
-    const std::vector<char> mask = presentWithout(leaving);
-    const std::vector<int> reach = graph_.distances(startNodes(chosen), mask);
+    searchFrom(chosen);
     std::optional<std::tuple<int, int, int, std::size_t>> bestNode;
     for (std::size_t n = 0; n < graph_.nodeCount(); ++n) {
-      if (reach[n] == TrussGraph::unreachable || degreeWithout(n, leaving) == 0) continue;
-      const int toGoal = target_[chosen] == kNone ? 0 : goalDistance(chosen, n);
-      const auto key = std::make_tuple(permanent_[n] ? 0 : 1, toGoal, reach[n], n);
+      const int hops = search_.distance(n);
+      if (hops == TrussGraph::unreachable || degreeWithout(n, leaving) == 0) continue;
+      const int toGoal = target_[chosen] == kNone ? 0 : targetDistances(target_[chosen])[n];
+      const auto key = std::make_tuple(permanent_[n] ? 0 : 1, toGoal, hops, n);
       if (!bestNode || key < *bestNode) bestNode = key;
     }
     const std::size_t node = std::get<3>(*bestNode);
-    const std::size_t nodes[] = {node};
-    const auto path = graph_.shortestPath(startNodes(chosen), nodes, mask);
     planningLog().debug("buffer: element {} stored at {}", chosen, toString(graph_.node(node)));
-    store(chosen, node, *path);
+    store(chosen, node, search_.pathTo(node));
     return true;
-  }
-
-  // Union-graph hops from a node to an element's target bar.
-  int goalDistance(std::size_t e, std::size_t node) {
-    const auto [a, b] = graph_.ends(target_[e]);
-    auto it = nodeDistanceCache_.find(target_[e]);
-    if (it == nodeDistanceCache_.end()) {
-      const std::size_t from[] = {a, b};
-      it = nodeDistanceCache_.emplace(target_[e], graph_.distances(from)).first;
-    }
-    return it->second[node];
   }
 
   // Whether detaching e would let some element of a needed type reach a reachable open target.
@@ -438,6 +477,8 @@ class Orderer {
 
   const Structure& source_;
   TrussGraph graph_;
+  TrussSearch search_{graph_};       // through present bars
+  TrussSearch unionSearch_{graph_};  // through all bars
   std::vector<char> present_;
   std::vector<std::size_t> occupant_;  // element at each bar
   std::vector<std::size_t> owner_;     // element assigned to each target bar
@@ -449,8 +490,8 @@ class Orderer {
   std::vector<std::size_t> target_;    // destination bar of each element, kNone for leftovers
   long presentCount_ = 0;
   long groundCount_ = 0;
-  std::map<std::size_t, std::vector<int>> distanceCache_;
-  std::map<std::size_t, std::vector<int>> nodeDistanceCache_;
+  std::vector<OwnDistance> ownDistance_;       // per element, see unionDistance
+  std::vector<std::vector<int>> targetDistances_;  // per bar, empty until asked for
   std::vector<Move> moves_;
 };
 
