@@ -1,5 +1,6 @@
 #include "planning/check_plan.hpp"
 
+#include <deque>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -14,12 +15,14 @@ std::string describe(const Location& where) {
   return "node " + toString(std::get<Node>(where));
 }
 
-// The replayed world: which element is at which bar, which are stored where.
+// The replayed world: which element is at which bar, which are stored where. The structure is
+// whole (connected, grounded, stored elements on it) before every move, so each detach and attach
+// is checked locally: degrees, a ground count, and a search between the detached bar's ends.
 class World {
  public:
   explicit World(const Plan& plan) : plan_(plan) {
     for (std::size_t i = 0; i < plan.source.bars.size(); ++i) {
-      occupant_.emplace(plan.source.bars[i], i);
+      addBar(plan.source.bars[i], i);
       where_.push_back(plan.source.bars[i]);
     }
     targets_.insert(plan.target.bars.begin(), plan.target.bars.end());
@@ -40,10 +43,8 @@ class World {
     if (m.path.empty()) return "the path is empty";
     if (const Bar* from = std::get_if<Bar>(&m.from)) {
       if (!touches(*from, m.path.front())) return "the path does not start at an end of " + toString(*from);
-      occupant_.erase(*from);
-      if (auto broken = structureBroken("after detaching element " + std::to_string(m.element)); !broken.empty()) {
-        return broken;
-      }
+      removeBar(*from);
+      if (!stillWhole(*from)) return structureBroken("after detaching element " + std::to_string(m.element));
     } else {
       const Node& node = std::get<Node>(m.from);
       if (m.path.front() != node) return "the path does not start at the storage node " + toString(node);
@@ -55,9 +56,10 @@ class World {
       if (!targets_.count(*to)) return "destination " + toString(*to) + " is not a target bar";
       if (typeOf(*to) != type) return "destination " + toString(*to) + " is not a " + std::string(toString(type)) + " location";
       if (occupant_.count(*to)) return "destination " + toString(*to) + " already holds element " + std::to_string(occupant_[*to]);
-      occupant_.emplace(*to, m.element);
-      if (auto broken = structureBroken("after attaching element " + std::to_string(m.element)); !broken.empty()) {
-        return broken;
+      addBar(*to, m.element);
+      // The structure was whole, and a bar that touches it keeps it so.
+      if (degree_[to->a] == 1 && degree_[to->b] == 1) {
+        return structureBroken("after attaching element " + std::to_string(m.element));
       }
     } else {
       const Node& node = std::get<Node>(m.to);
@@ -106,9 +108,59 @@ class World {
     return {};
   }
 
-  bool nodeTouched(const Node& n) const {
-    for (const auto& [bar, element] : occupant_) {
-      if (touches(bar, n)) return true;
+  bool nodeTouched(const Node& n) const { return degree_.count(n) != 0; }
+
+  void addBar(const Bar& bar, std::size_t element) {
+    occupant_.emplace(bar, element);
+    ++degree_[bar.a];
+    ++degree_[bar.b];
+    groundBars_ += touchesGround(bar) ? 1 : 0;
+  }
+
+  void removeBar(const Bar& bar) {
+    occupant_.erase(bar);
+    for (const Node& n : {bar.a, bar.b}) {
+      const auto it = degree_.find(n);
+      if (--it->second == 0) degree_.erase(it);
+    }
+    groundBars_ -= touchesGround(bar) ? 1 : 0;
+  }
+
+  // Whether the structure, whole before `gone` was detached, still is: not empty, connected,
+  // grounded, and no stored element lost its node. Exactly when structureBroken finds nothing.
+  bool stillWhole(const Bar& gone) const {
+    if (occupant_.empty() || groundBars_ == 0) return false;
+    for (const Node& n : {gone.a, gone.b}) {
+      if (!nodeTouched(n) && stored_.count(n)) return false;
+    }
+    // A bar with a loose end took nothing else with it; otherwise its ends must still be linked.
+    return !nodeTouched(gone.a) || !nodeTouched(gone.b) || linked(gone.a, gone.b);
+  }
+
+  // Whether present bars join p and q: breadth-first from both sides in turn, so the search ends
+  // after about twice the smaller side when they are apart, and near p and q when a short cycle
+  // joins them.
+  bool linked(const Node& p, const Node& q) const {
+    std::unordered_map<Node, int, NodeHash> side{{p, 0}, {q, 1}};
+    std::deque<Node> frontier[2] = {{p}, {q}};
+    while (!frontier[0].empty() && !frontier[1].empty()) {
+      for (int s = 0; s < 2; ++s) {
+        const Node n = frontier[s].front();
+        frontier[s].pop_front();
+        for (int dx = -1; dx <= 1; ++dx) {
+          for (int dy = -1; dy <= 1; ++dy) {
+            for (int dz = -1; dz <= 1; ++dz) {
+              const Node next{n.x + dx, n.y + dy, n.z + dz};
+              const auto bar = makeBar(n, next);
+              if (!bar || !occupant_.count(*bar)) continue;
+              const auto [it, added] = side.try_emplace(next, s);
+              if (!added && it->second != s) return true;
+              if (added) frontier[s].push_back(next);
+            }
+          }
+        }
+        if (frontier[s].empty()) return false;
+      }
     }
     return false;
   }
@@ -119,6 +171,8 @@ class World {
     if (it->second.empty()) stored_.erase(it);
   }
 
+  // The full check, over every present bar: the rules broken after a detach or attach, worded.
+  // apply() runs it only once the cheap tests above found a break (and finish() once at the end).
   std::string structureBroken(const std::string& when) const {
     std::vector<Bar> bars;
     bars.reserve(occupant_.size());
@@ -147,6 +201,8 @@ class World {
   const Plan& plan_;
   std::unordered_map<Bar, std::size_t, BarHash> occupant_;
   std::vector<Location> where_;
+  std::unordered_map<Node, int, NodeHash> degree_;  // present bars at each touched node
+  long groundBars_ = 0;                             // present bars touching the ground
   std::map<Node, std::set<std::size_t>> stored_;
   std::unordered_set<Bar, BarHash> targets_;
 };

@@ -1,8 +1,15 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <optional>
+#include <random>
+#include <set>
+#include <utility>
+
 #include "planning/builtin.hpp"
 #include "planning/check_plan.hpp"
 #include "planning/planner.hpp"
+#include "random_structures.hpp"
 
 using namespace trussmorph::planning;
 
@@ -167,4 +174,156 @@ TEST_CASE("the checker rejects an element stored on a node that later leaves the
   REQUIRE_FALSE(c.ok);
   REQUIRE(c.move == 1u);
   REQUIRE_THAT(c.violation, Catch::Contains("stored at (2,0,0) is no longer on the structure"));
+}
+
+TEST_CASE("the checker rejects a detach that cuts off a part far from the detached bar") {
+  // Two cubes joined by one ground bar: its ends both keep bars, and the far cube floats off.
+  const Node cubes[] = {{0, 0, 0}, {2, 0, 0}};
+  Plan p;
+  p.source = fromCubes("dumbbell", cubes);
+  const Bar link = bar({1, 0, 0}, {2, 0, 0});
+  p.source.bars.push_back(link);
+  p.target = p.source;
+  p.target.bars.back() = bar({1, 0, 1}, {2, 0, 1});
+  const std::size_t element = p.source.bars.size() - 1;
+  p.moves = {Move{element, BarType::side, link, p.target.bars.back(), {Node{1, 0, 0}, Node{1, 0, 1}}}};
+  const PlanCheck c = replayPlan(p);
+  REQUIRE_FALSE(c.ok);
+  REQUIRE(c.move == 0u);
+  REQUIRE_THAT(c.violation, Catch::Contains("falls apart after detaching element " + std::to_string(element)));
+}
+
+TEST_CASE("the checker follows a long cycle around a detached bar, and sees the next cut") {
+  // A ring of eight ground bars: one may go (the rest is a path), a second splits it.
+  std::vector<Node> ring;
+  for (int x = 0; x <= 2; ++x) ring.push_back({x, 0, 0});
+  for (int y = 1; y <= 2; ++y) ring.push_back({2, y, 0});
+  for (int x = 1; x >= 0; --x) ring.push_back({x, 2, 0});
+  ring.push_back({0, 1, 0});
+  Plan p;
+  p.source.name = "ring";
+  for (std::size_t i = 0; i < ring.size(); ++i) p.source.bars.push_back(bar(ring[i], ring[(i + 1) % ring.size()]));
+  p.target = p.source;
+  p.moves = {Move{0, BarType::side, p.source.bars[0], Node{0, 0, 0}, {Node{0, 0, 0}}}};
+  REQUIRE(replayPlan(p).move == std::nullopt);
+  p.moves.push_back(Move{4, BarType::side, p.source.bars[4], Node{2, 2, 0}, {Node{2, 2, 0}}});
+  const PlanCheck c = replayPlan(p);
+  REQUIRE(c.move == 1u);
+  REQUIRE_THAT(c.violation, Catch::Contains("falls apart after detaching element 4 (2 components"));
+}
+
+namespace {
+
+// Structure rules the slow way, independent of the checker: analyse() the present bars after
+// every detach and attach, and look at every stored node and every single-node path. Returns the
+// first move that breaks one, and whether it broke the structure (else a node off the structure).
+std::optional<std::pair<std::size_t, bool>> firstBrokenMove(const Plan& p) {
+  std::set<Bar> present(p.source.bars.begin(), p.source.bars.end());
+  std::multiset<Node> stored;
+  auto touched = [&](const Node& n) {
+    return std::any_of(present.begin(), present.end(), [&](const Bar& b) { return touches(b, n); });
+  };
+  auto whole = [&] {
+    const std::vector<Bar> bars(present.begin(), present.end());
+    return analyse(bars).connectedAndGrounded() && std::all_of(stored.begin(), stored.end(), touched);
+  };
+  for (std::size_t i = 0; i < p.moves.size(); ++i) {
+    const Move& m = p.moves[i];
+    if (const Bar* from = std::get_if<Bar>(&m.from)) {
+      present.erase(*from);
+      if (!whole()) return std::make_pair(i, true);
+    } else {
+      stored.erase(stored.find(std::get<Node>(m.from)));
+    }
+    if (m.path.size() == 1 && !touched(m.path.front())) return std::make_pair(i, false);
+    if (const Bar* to = std::get_if<Bar>(&m.to)) {
+      present.insert(*to);
+      if (!whole()) return std::make_pair(i, true);
+    } else {
+      stored.insert(std::get<Node>(m.to));
+      if (!touched(std::get<Node>(m.to))) return std::make_pair(i, false);
+    }
+  }
+  return std::nullopt;
+}
+
+// Random moves on a small structure that obey every rule but the structural ones: each element is
+// parked at an end of its bar, retrieved, or attached at a free target bar of its type through a
+// shared node. The target is the source plus every bar touching it.
+Plan randomMoves(std::mt19937_64& rng, const Structure& source, std::size_t count) {
+  Plan p;
+  p.source = source;
+  std::set<Bar> target(source.bars.begin(), source.bars.end());
+  for (const Bar& b : source.bars) {
+    for (const Node& n : {b.a, b.b}) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dz = -1; dz <= 1; ++dz) {
+            const auto near = makeBar(n, Node{n.x + dx, n.y + dy, n.z + dz});
+            if (near && near->a.z >= 0 && near->b.z >= 0) target.insert(*near);
+          }
+        }
+      }
+    }
+  }
+  p.target = Structure{"around", {target.begin(), target.end()}};
+  std::vector<Location> where(source.bars.begin(), source.bars.end());
+  std::set<Bar> taken(source.bars.begin(), source.bars.end());
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t e = rng() % where.size();
+    const BarType type = typeOf(source.bars[e]);
+    std::vector<Node> ends;
+    if (const Bar* b = std::get_if<Bar>(&where[e])) {
+      ends = {b->a, b->b};
+    } else {
+      ends = {std::get<Node>(where[e])};
+    }
+    const Node via = ends[rng() % ends.size()];
+    std::vector<Location> choices;
+    if (std::holds_alternative<Bar>(where[e])) choices.emplace_back(via);
+    for (const Bar& t : target) {
+      if (!taken.count(t) && typeOf(t) == type && touches(t, via)) choices.emplace_back(t);
+    }
+    if (choices.empty()) continue;
+    const Location to = choices[rng() % choices.size()];
+    if (const Bar* b = std::get_if<Bar>(&where[e])) taken.erase(*b);
+    if (const Bar* t = std::get_if<Bar>(&to)) taken.insert(*t);
+    p.moves.push_back(Move{e, type, where[e], to, {via}});
+    where[e] = to;
+  }
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("the checker finds the first broken structure rule exactly where a full analysis does") {
+  std::mt19937_64 rng(2024);
+  std::size_t broken = 0;
+  std::size_t offNode = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    const Structure source = trial % 2 == 0 ? testing::randomBarStructure(rng, testing::pick(rng, 3, 14), 2)
+                                            : testing::randomDiagonalPolycube(rng, testing::pick(rng, 1, 5), 2);
+    const Plan p = randomMoves(rng, source, static_cast<std::size_t>(testing::pick(rng, 1, 30)));
+    const auto expected = firstBrokenMove(p);
+    const PlanCheck c = replayPlan(p);
+    INFO("trial " << trial << ": " << c.violation);
+    if (!expected) {
+      REQUIRE(c.move == std::nullopt);
+      continue;
+    }
+    REQUIRE(c.move == expected->first);
+    if (expected->second) {
+      ++broken;
+      const bool structural = c.violation.find("falls apart") != std::string::npos ||
+                              c.violation.find("leaves the ground") != std::string::npos ||
+                              c.violation.find("is empty") != std::string::npos ||
+                              c.violation.find("is no longer on the structure") != std::string::npos;
+      REQUIRE(structural);
+    } else {
+      ++offNode;
+      REQUIRE_THAT(c.violation, Catch::Contains("is not on the structure"));
+    }
+  }
+  REQUIRE(broken > 100);
+  REQUIRE(offNode > 10);
 }
