@@ -1,6 +1,7 @@
 trussmorph_add_test(planning_tests
   SOURCES
     assignment_test.cpp
+    truss_graph_test.cpp
     transport_test.cpp
     matcher_test.cpp
     planner_test.cpp
