@@ -1,7 +1,6 @@
 trussmorph_add_test(planning_tests
   SOURCES
     assignment_test.cpp
-    truss_graph_test.cpp
     transport_test.cpp
     matcher_test.cpp
     planner_test.cpp
@@ -9,4 +8,5 @@ trussmorph_add_test(planning_tests
     plan_io_test.cpp
     structure_io_test.cpp
     generate_test.cpp
+    truss_graph_test.cpp
   LIBS trussmorph_planning)
