@@ -9,4 +9,5 @@ trussmorph_add_test(planning_tests
     plan_io_test.cpp
     structure_io_test.cpp
     generate_test.cpp
+    truss_graph_test.cpp
   LIBS trussmorph_planning)
