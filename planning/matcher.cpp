@@ -100,6 +100,9 @@ struct Orientation {
   std::vector<std::int32_t> barAt;     // box cell * 13 + direction -> bar index, or -1
   std::vector<std::size_t> type;       // per bar
   std::vector<std::size_t> direction;  // per bar
+  // The same bars as an orientation of smaller rotation (a symmetric target): each of its
+  // placements ties that one's on cost and moving count, and loses on rotation.
+  bool repeatsEarlier = false;
 
   Orientation(Placement placementOfBars, std::vector<Bar> placedBars)
       : base(placementOfBars), bars(std::move(placedBars)), box(LatticeBox::around(bars)) {
@@ -505,10 +508,11 @@ std::optional<Best> matchBaseline(Workspace& w, MatchStats& stats) {
   return best;
 }
 
-// Best-first over lower bounds that tighten lazily: every placement starts with its distance-field
-// bound; when it comes first it gets the (stronger, dearer) graph bound; when it comes first again
-// it is solved exactly, and the solve gives up once it cannot beat the best found. The search
-// stops when the first pending bound is above the best exact key.
+// Best-first over lower bounds that tighten lazily: every placement starts with its field and
+// projection bounds; when it comes first it gets the (stronger, dearer) graph bound; when it comes
+// first again it is solved exactly, and the solve gives up once it cannot beat the best found. The
+// search stops when the first pending bound is above the best exact key. Orientations that repeat
+// an earlier one are skipped (counted as pruned).
 std::optional<Best> matchPruned(Workspace& w, MatchStats& stats) {
   struct Pending {
     Key key;
@@ -522,6 +526,7 @@ std::optional<Best> matchPruned(Workspace& w, MatchStats& stats) {
   FieldBounds fieldBounds(w);
   std::priority_queue<Pending, std::vector<Pending>, std::greater<>> queue;
   w.forEachPlacement([&](std::size_t k, const Orientation& o, int dx, int dy) {
+    if (o.repeatsEarlier) return;
     const Split& s = w.split(o, dx, dy);
     const auto bounds = fieldBounds(w, k, dx, dy, s);
     queue.push({keyOf(total(bounds), s.pairs, o, dx, dy), 0, bounds, k, dx, dy});
@@ -598,7 +603,14 @@ Matching reassign(const Structure& source, const Matching& matching, const std::
 
 std::optional<Matching> match(const Structure& source, const Structure& target, MatcherKind kind) {
   std::vector<Orientation> orientations;
-  for (int rotation : kRotations) orientations.emplace_back(Placement{rotation, 0, 0}, place(target, {rotation, 0, 0}).bars);
+  std::vector<std::vector<Bar>> barSets;
+  for (int rotation : kRotations) {
+    Orientation& o = orientations.emplace_back(Placement{rotation, 0, 0}, place(target, {rotation, 0, 0}).bars);
+    std::vector<Bar> sorted = o.bars;
+    std::sort(sorted.begin(), sorted.end());
+    o.repeatsEarlier = std::find(barSets.begin(), barSets.end(), sorted) != barSets.end();
+    barSets.push_back(std::move(sorted));
+  }
   Workspace w(source, std::move(orientations), Shifts::all);
   MatchStats stats;
   stats.placements = placementCount(w);

@@ -4,6 +4,7 @@
 
 #include "brute_force_matcher.hpp"
 #include "planning/builtin.hpp"
+#include "planning/generate.hpp"
 #include "planning/matcher.hpp"
 #include "random_structures.hpp"
 
@@ -107,4 +108,16 @@ TEST_CASE("leftovers and unbuilt bars account for the size difference per type")
   REQUIRE(up);
   REQUIRE(up->kept.size() + up->pairs.size() + up->unbuilt.size() == g1.bars.size());
   REQUIRE(up->unbuilt.size() == 8);
+}
+
+TEST_CASE("a target with fourfold symmetry is solved in one orientation, with the baseline's answer") {
+  const Structure tower = generateTower(12);
+  const Structure column = generateBox(2, 2, 3);
+  const auto pruned = match(tower, column, MatcherKind::pruned);
+  const auto baseline = match(tower, column, MatcherKind::baseline);
+  REQUIRE(pruned);
+  REQUIRE(baseline);
+  requireSameMatching(*pruned, *baseline);
+  REQUIRE(pruned->stats.placements == baseline->stats.placements);
+  REQUIRE(pruned->stats.evaluated <= pruned->stats.placements / 4);
 }
