@@ -20,8 +20,19 @@ std::size_t lookahead(DispatchPolicy policy, std::size_t robots) {
   return policy == DispatchPolicy::sequential ? 1 : std::min<std::size_t>(4 * robots, 64);
 }
 
+std::vector<std::size_t> pendingDetaches(std::span<const Pending> pending, std::span<const Task* const> offered) {
+  std::vector<std::size_t> bars;
+  for (const Pending& p : pending) {
+    if (p.task->fromBar && !p.detached) bars.push_back(*p.task->fromBar);
+  }
+  for (const Task* t : offered) {
+    if (t->fromBar) bars.push_back(*t->fromBar);
+  }
+  return bars;
+}
+
 std::string admission(DispatchPolicy policy, const Task& next, std::span<const Pending> pending,
-                      const StructureState& structure, std::span<const std::size_t> storage) {
+                      RemovalSeries& structure, std::span<const std::size_t> storage) {
   if (policy == DispatchPolicy::sequential) {
     for (const Pending& p : pending) {
       if (p.started) return "waits for move " + std::to_string(p.task->move) + " (sequential)";

@@ -37,10 +37,16 @@ struct Pending {
 // How many not-yet-started moves, from the first one on, the executor offers.
 std::size_t lookahead(DispatchPolicy policy, std::size_t robots);
 
+// The bars whose removal admission() asks about for the moves of one dispatch attempt, in the
+// order it asks: the source bars of `pending` moves whose element is still there, then those of
+// the `offered` moves (each is asked about with the ones before it pending).
+std::vector<std::size_t> pendingDetaches(std::span<const Pending> pending, std::span<const Task* const> offered);
+
 // Empty when `move` may start now; otherwise why not, naming the move it waits for.
 // `pending` holds every move in flight and every unstarted move before `move`; `storage` the
-// node ids where elements are stored now.
+// node ids where elements are stored now; `structure` the present bars, prepared for
+// pendingDetaches() of the attempt.
 std::string admission(DispatchPolicy policy, const Task& move, std::span<const Pending> pending,
-                      const StructureState& structure, std::span<const std::size_t> storage);
+                      RemovalSeries& structure, std::span<const std::size_t> storage);
 
 }  // namespace trussmorph::agents

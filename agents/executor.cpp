@@ -395,6 +395,15 @@ class Executor {
     return nodes;
   }
 
+  // The first `window` unstarted moves, the ones dispatch() may offer.
+  std::vector<const Task*> offerable(std::size_t window) const {
+    std::vector<const Task*> moves;
+    for (std::size_t m = nextMove_; m < tasks_.size() && moves.size() < window; ++m) {
+      if (!started_[m]) moves.push_back(&tasks_[m]);
+    }
+    return moves;
+  }
+
   bool robotAvailable() const {
     return std::any_of(robots_.begin(), robots_.end(), [](const Robot& r) { return r.mode == Mode::idle; });
   }
@@ -410,12 +419,14 @@ class Executor {
     for (const InFlight& f : inFlight_) pending.push_back(Pending{f.task, true, f.detached});
     const std::size_t window = lookahead(options_.policy, robots_.size());
     const std::vector<std::size_t> storage = storageNodes();
-    for (std::size_t m = nextMove_, offered = 0; m < tasks_.size() && offered < window && robotAvailable(); ++m) {
-      if (started_[m]) continue;
-      ++offered;
-      const Task& t = tasks_[m];
+    const std::vector<const Task*> offer = offerable(window);
+    RemovalSeries structure(structure_, pendingDetaches(pending, offer));
+    for (const Task* move : offer) {
+      if (!robotAvailable()) break;
+      const Task& t = *move;
+      const std::size_t m = t.move;
       const bool open = taskOpen(t, false);
-      std::string why = open ? admission(options_.policy, t, pending, structure_, storage)
+      std::string why = open ? admission(options_.policy, t, pending, structure, storage)
                              : "waits: its element or a bar of its path is held";
       if (!open && m == nextMove_) evictFor(t);
       if (why.empty()) {

@@ -1,8 +1,35 @@
 #include "agents/structure_state.hpp"
 
+#include <algorithm>
 #include <numeric>
 
 namespace trussmorph::agents {
+
+namespace {
+
+std::string problemWithCounts(std::size_t remaining, bool grounded) {
+  if (remaining == 0) return "no bar would remain";
+  if (!grounded) return "the structure would leave the ground";
+  return {};
+}
+
+// The first bar in `touching` none of whose ends is on the remaining structure, or node in
+// `nodes` that is not on it.
+template <class OnRemaining>
+std::string problemTouching(const BarIndex& index, std::span<const std::size_t> touching,
+                            std::span<const std::size_t> nodes, OnRemaining onRemaining) {
+  for (std::size_t bar : touching) {
+    if (!onRemaining(index.endNode(bar, 0)) && !onRemaining(index.endNode(bar, 1))) {
+      return "bar " + planning::toString(index.bar(bar)) + " would not touch the remaining structure";
+    }
+  }
+  for (std::size_t node : nodes) {
+    if (!onRemaining(node)) return "node " + planning::toString(index.node(node)) + " would not be on the structure";
+  }
+  return {};
+}
+
+}  // namespace
 
 StructureState::StructureState(const BarIndex& index, const std::vector<planning::Bar>& present)
     : index_(index), present_(index.size(), 0), degree_(index.nodeCount(), 0) {
@@ -74,18 +101,98 @@ std::string StructureState::problemWithout(std::span<const std::size_t> without,
   }
   for (std::size_t bar : without) removed_[bar] = 0;
   if (!why.empty()) return why;
-  if (remaining == 0) return "no bar would remain";
-  if (!grounded) return "the structure would leave the ground";
-  auto onRemaining = [&](std::size_t node) { return remainingDegree_[node] > 0; };
-  for (std::size_t bar : touching) {
-    if (!onRemaining(index_.endNode(bar, 0)) && !onRemaining(index_.endNode(bar, 1))) {
-      return "bar " + planning::toString(index_.bar(bar)) + " would not touch the remaining structure";
+  if (why = problemWithCounts(remaining, grounded); !why.empty()) return why;
+  return problemTouching(index_, touching, nodes, [&](std::size_t node) { return remainingDegree_[node] > 0; });
+}
+
+RemovalSeries::RemovalSeries(const StructureState& structure, std::vector<std::size_t> order)
+    : structure_(structure), order_(std::move(order)) {}
+
+void RemovalSeries::prepare() {
+  prepared_ = true;
+  const BarIndex& index = structure_.index_;
+  const std::size_t n = order_.size();
+  std::vector<char> removed(index.size(), 0);
+  first_.assign(n, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t bar = order_[k];
+    if (!structure_.present(bar) || removed[bar]) continue;
+    removed[bar] = 1;
+    first_[k] = 1;
+  }
+  // Components over the nodes the bars left touch: a bar joins its two nodes.
+  std::vector<std::size_t> parent(index.nodeCount());
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  std::vector<char> active(index.nodeCount(), 0);
+  auto find = [&](std::size_t node) {
+    while (parent[node] != node) {
+      parent[node] = parent[parent[node]];
+      node = parent[node];
     }
+    return node;
+  };
+  std::size_t components = 0;
+  std::size_t remaining = 0;
+  std::size_t grounded = 0;
+  auto addBack = [&](std::size_t bar) {
+    const std::size_t a = index.endNode(bar, 0);
+    const std::size_t b = index.endNode(bar, 1);
+    for (std::size_t node : {a, b}) {
+      if (active[node]) continue;
+      active[node] = 1;
+      ++components;
+    }
+    const std::size_t ra = find(a);
+    const std::size_t rb = find(b);
+    if (ra != rb) {
+      parent[ra] = rb;
+      --components;
+    }
+    ++remaining;
+    if (planning::touchesGround(index.bar(bar))) ++grounded;
+  };
+  for (std::size_t bar = 0; bar < index.size(); ++bar) {
+    if (structure_.present(bar) && !removed[bar]) addBack(bar);
   }
-  for (std::size_t node : nodes) {
-    if (!onRemaining(node)) return "node " + planning::toString(index_.node(node)) + " would not be on the structure";
+  connected_.assign(n + 1, 0);
+  remaining_.assign(n + 1, 0);
+  grounded_.assign(n + 1, 0);
+  for (std::size_t count = n + 1; count-- > 0;) {
+    if (count < n && first_[count]) addBack(order_[count]);
+    connected_[count] = components <= 1;
+    remaining_[count] = remaining;
+    grounded_[count] = grounded;
   }
-  return {};
+  cut_.assign(index.nodeCount(), 0);
+  cursor_ = 0;
+}
+
+void RemovalSeries::moveCursor(std::size_t count) {
+  const BarIndex& index = structure_.index_;
+  for (; cursor_ < count; ++cursor_) {
+    if (!first_[cursor_]) continue;
+    ++cut_[index.endNode(order_[cursor_], 0)];
+    ++cut_[index.endNode(order_[cursor_], 1)];
+  }
+  for (; cursor_ > count; --cursor_) {
+    if (!first_[cursor_ - 1]) continue;
+    --cut_[index.endNode(order_[cursor_ - 1], 0)];
+    --cut_[index.endNode(order_[cursor_ - 1], 1)];
+  }
+}
+
+std::string RemovalSeries::problemWithout(std::span<const std::size_t> without, std::span<const std::size_t> touching,
+                                          std::span<const std::size_t> nodes) {
+  const std::size_t count = without.size();
+  if (count > order_.size() || !std::equal(without.begin(), without.end(), order_.begin())) {
+    return structure_.problemWithout(without, touching, nodes);
+  }
+  if (!prepared_) prepare();
+  if (!connected_[count]) return structure_.problemWithout(without, touching, nodes);
+  if (std::string why = problemWithCounts(remaining_[count], grounded_[count] > 0); !why.empty()) return why;
+  moveCursor(count);
+  return problemTouching(structure_.index_, touching, nodes,
+                         [&](std::size_t node) { return structure_.degree_[node] > cut_[node]; });
 }
 
 }  // namespace trussmorph::agents

@@ -3,6 +3,7 @@
 // bars and nodes still touch it?"
 //   StructureState s(index, plan.source.bars);   s.remove(id);
 //   std::string why = s.problemWithout(pendingDetaches, pendingAttaches, storageNodes);  // "" when safe
+//   RemovalSeries series(s, order);   series.problemWithout(first k of order, ...)   // the same, fast
 #pragma once
 
 #include <cstddef>
@@ -33,6 +34,7 @@ class StructureState {
   std::string problem() const { return problemWithout({}, {}, {}); }
 
  private:
+  friend class RemovalSeries;
   std::size_t find(std::size_t node) const;
 
   const BarIndex& index_;
@@ -43,6 +45,36 @@ class StructureState {
   mutable std::vector<std::size_t> parent_;
   mutable std::vector<std::size_t> remainingDegree_;
   mutable std::vector<char> removed_;
+};
+
+// StructureState::problemWithout for `without` lists that are prefixes of one removal order, as
+// one dispatch attempt asks it for move after move. The first question runs one union-find pass
+// over the bars left without the whole order and adds the order's bars back from its end, which
+// gives the connectivity of every prefix; each question then costs O(its lists) and, when the
+// bars left fall apart, the full pass that names the bar cut off. A `without` that is not a
+// prefix of the order gets the full pass. The structure must not change meanwhile.
+class RemovalSeries {
+ public:
+  RemovalSeries(const StructureState& structure, std::vector<std::size_t> order);
+
+  // Exactly structure.problemWithout(without, touching, nodes).
+  std::string problemWithout(std::span<const std::size_t> without, std::span<const std::size_t> touching,
+                             std::span<const std::size_t> nodes);
+
+ private:
+  void prepare();
+  void moveCursor(std::size_t count);
+
+  const StructureState& structure_;
+  std::vector<std::size_t> order_;
+  bool prepared_ = false;
+  std::vector<char> first_;            // order_[k] is present and not earlier in the order
+  // per prefix length: the bars left form at most one component; how many are left, on the ground
+  std::vector<char> connected_;
+  std::vector<std::size_t> remaining_;
+  std::vector<std::size_t> grounded_;
+  std::vector<std::size_t> cut_;       // per node: bars of order_[0, cursor_) removed there
+  std::size_t cursor_ = 0;
 };
 
 }  // namespace trussmorph::agents
