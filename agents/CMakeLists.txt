@@ -16,4 +16,4 @@ add_library(trussmorph_agents
 )
 target_include_directories(trussmorph_agents PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(trussmorph_agents
-  PUBLIC trussmorph_planning trussmorph_engine Eigen3::Eigen Boost::graph Boost::program_options spdlog::spdlog)
+  PUBLIC trussmorph_planning trussmorph_engine Eigen3::Eigen Boost::program_options spdlog::spdlog)

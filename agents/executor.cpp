@@ -76,7 +76,8 @@ class Executor {
         routes_(index_, timing_),
         tasks_(tasksFromPlan(plan, index_)),
         reservations_(index_.size()),
-        started_(tasks_.size(), 0) {
+        started_(tasks_.size(), 0),
+        idleOn_(index_.size()) {
     robots_.resize(starts.size());
     for (std::size_t r = 0; r < robots_.size(); ++r) {
       Robot& robot = robots_[r];
@@ -323,41 +324,41 @@ class Executor {
   // to task t, found by one search outwards from where the task starts; the route ends there.
   std::optional<std::pair<std::optional<std::size_t>, Route>> nearestApproach(const Task& t) const {
     if (!taskOpen(t, false)) return std::nullopt;
-    std::vector<std::optional<std::size_t>> idleOn(index_.size());
     for (const Robot& r : robots_) {
-      if (idle(r.id)) idleOn[index_.id(r.pose->bar)] = r.id;
+      if (idle(r.id)) idleOn_[index_.id(r.pose->bar)] = r.id;
     }
     const bool depot = firstInDepot().has_value();
     // An idle robot's bar is a goal, never a way through.
-    const std::function<bool(const RouteState&)> usable = [&](const RouteState& s) {
-      return s.bar != t.fromBar && (idleOn[s.bar] || open(s.bar, std::nullopt, false));
+    const auto usable = [&](const RouteState& s) {
+      return s.bar != t.fromBar && (idleOn_[s.bar] || open(s.bar, std::nullopt, false));
     };
-    const std::function<bool(const RouteState&)> goal = [&](const RouteState& s) {
-      return idleOn[s.bar] || (depot && isEntry(s));
-    };
+    const auto goal = [&](const RouteState& s) { return idleOn_[s.bar] || (depot && isEntry(s)); };
     // Reaching an idle robot's bar at its far end costs the translate to that end.
-    const std::function<double(const RouteState&)> extra = [&](const RouteState& s) {
-      if (!idleOn[s.bar] || stateOf(*robots_[*idleOn[s.bar]].pose) == s) return 0.0;
+    const auto extra = [&](const RouteState& s) {
+      if (!idleOn_[s.bar] || stateOf(*robots_[*idleOn_[s.bar]].pose) == s) return 0.0;
       return timing_.translateSeconds(index_.bar(s.bar));
     };
-    auto found = routes_.shortest(workStates(t), usable, goal, extra);
-    if (!found) return std::nullopt;
-    std::reverse(found->begin(), found->end());
-    const std::optional<std::size_t> robot = idleOn[found->front().bar];
-    if (robot) {
-      const RouteState at = stateOf(*robots_[*robot].pose);
-      if (at != found->front()) found->insert(found->begin(), at);
+    std::optional<std::pair<std::optional<std::size_t>, Route>> approach;
+    if (auto found = routes_.shortest(workStates(t), usable, goal, extra)) {
+      std::reverse(found->begin(), found->end());
+      const std::optional<std::size_t> robot = idleOn_[found->front().bar];
+      if (robot) {
+        const RouteState at = stateOf(*robots_[*robot].pose);
+        if (at != found->front()) found->insert(found->begin(), at);
+      }
+      approach.emplace(robot, std::move(*found));
     }
-    return std::make_pair(robot, std::move(*found));
+    for (const Robot& r : robots_) {
+      if (idle(r.id)) idleOn_[index_.id(r.pose->bar)].reset();
+    }
+    return approach;
   }
 
   // The way from the depot to task t counting idle robots as gone: who would have to leave.
   std::optional<Route> approachIgnoringIdle(const Task& t) const {
     if (!taskOpen(t, true)) return std::nullopt;
-    const std::function<bool(const RouteState&)> usable = [&](const RouteState& s) {
-      return s.bar != t.fromBar && open(s.bar, std::nullopt, true);
-    };
-    const std::function<bool(const RouteState&)> entry = [&](const RouteState& s) { return isEntry(s); };
+    const auto usable = [&](const RouteState& s) { return s.bar != t.fromBar && open(s.bar, std::nullopt, true); };
+    const auto entry = [&](const RouteState& s) { return isEntry(s); };
     return routes_.shortest(workStates(t), usable, entry);
   }
 
@@ -494,10 +495,8 @@ class Executor {
   }
 
   std::optional<Route> homeRoute(const Robot& r, bool ignoreIdle) const {
-    const std::function<bool(const RouteState&)> usable = [&](const RouteState& s) {
-      return open(s.bar, r.id, ignoreIdle);
-    };
-    const std::function<bool(const RouteState&)> exit = [&](const RouteState& s) { return isEntry(s); };
+    const auto usable = [&](const RouteState& s) { return open(s.bar, r.id, ignoreIdle); };
+    const auto exit = [&](const RouteState& s) { return isEntry(s); };
     const RouteState from[] = {stateOf(*r.pose)};
     return routes_.shortest(from, usable, exit);
   }
@@ -677,6 +676,8 @@ class Executor {
   std::map<std::size_t, std::size_t> storage_;  // node id -> stored elements
   std::vector<InFlight> inFlight_;
   std::vector<char> started_;
+  // scratch for nearestApproach: the idle robot on each bar, empty between calls
+  mutable std::vector<std::optional<std::size_t>> idleOn_;
   engine::Simulation sim_;
   Trace trace_;
   std::size_t nextMove_ = 0;

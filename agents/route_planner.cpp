@@ -1,11 +1,6 @@
 #include "agents/route_planner.hpp"
 
 #include <algorithm>
-#include <limits>
-
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/dijkstra_shortest_paths.hpp>
-#include <boost/graph/filtered_graph.hpp>
 
 #include "agents/robot.hpp"
 
@@ -13,61 +8,20 @@ namespace trussmorph::agents {
 
 namespace {
 
-using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
-                                    boost::property<boost::edge_weight_t, double>>;
-using Vertex = boost::graph_traits<Graph>::vertex_descriptor;
-
-std::size_t vertexOf(const RouteState& s) { return 2 * s.bar + static_cast<std::size_t>(s.end); }
-RouteState stateOf(std::size_t v) { return RouteState{v / 2, static_cast<int>(v % 2)}; }
-
-struct UsableVertex {
-  const std::function<bool(const RouteState&)>* usable = nullptr;
-  bool operator()(Vertex v) const { return (*usable)(stateOf(v)); }
+struct Edge {
+  std::size_t u = 0;
+  std::size_t v = 0;
+  double seconds = 0;
 };
 
-struct Done {};
-
-// Records the cheapest goal (its distance plus its extra cost) and stops the search once no
-// state left in the queue can beat it.
-class BestGoal : public boost::default_dijkstra_visitor {
- public:
-  BestGoal(const std::function<bool(const RouteState&)>* goal, const std::function<double(const RouteState&)>* extra,
-           const std::vector<double>* distance, std::optional<Vertex>* best, double* bestCost)
-      : goal_(goal), extra_(extra), distance_(distance), best_(best), bestCost_(bestCost) {}
-  template <class G>
-  void examine_vertex(Vertex v, const G&) const {
-    const double d = (*distance_)[v];
-    if (*best_ && d >= *bestCost_) throw Done{};
-    if (!(*goal_)(stateOf(v))) return;
-    const double cost = d + (*extra_ ? (*extra_)(stateOf(v)) : 0.0);
-    if (!*best_ || cost < *bestCost_) {
-      *best_ = v;
-      *bestCost_ = cost;
-    }
-  }
-
- private:
-  const std::function<bool(const RouteState&)>* goal_;
-  const std::function<double(const RouteState&)>* extra_;
-  const std::vector<double>* distance_;
-  std::optional<Vertex>* best_;
-  double* bestCost_;
-};
+constexpr std::size_t kArity = 4;
+constexpr std::size_t kNotInHeap = static_cast<std::size_t>(-1);
 
 }  // namespace
 
-struct RoutePlanner::Impl {
-  Graph graph;
-  mutable std::vector<Vertex> predecessor;
-  mutable std::vector<double> distance;
-};
-
-RoutePlanner::RoutePlanner(const BarIndex& index, const HingeTiming& timing) : impl_(std::make_unique<Impl>()) {
-  Graph& g = impl_->graph;
-  g = Graph(2 * index.size());
-  for (std::size_t b = 0; b < index.size(); ++b) {
-    boost::add_edge(2 * b, 2 * b + 1, timing.translateSeconds(index.bar(b)), g);
-  }
+RoutePlanner::RoutePlanner(const BarIndex& index, const HingeTiming& timing) {
+  std::vector<Edge> edges;
+  for (std::size_t b = 0; b < index.size(); ++b) edges.push_back(Edge{2 * b, 2 * b + 1, timing.translateSeconds(index.bar(b))});
   for (std::size_t n = 0; n < index.nodeCount(); ++n) {
     const planning::Node& node = index.node(n);
     const std::vector<std::size_t>& bars = index.barsAt(n);
@@ -78,48 +32,113 @@ RoutePlanner::RoutePlanner(const BarIndex& index, const HingeTiming& timing) : i
         if (!hingeReaches(first, second, node)) continue;
         const double weight = timing.grip_s + timing.release_s +
                               timing.swingSeconds(kMaxHingeDeg - angleAtNodeDeg(first, second, node));
-        boost::add_edge(vertexOf({bars[i], index.endOf(bars[i], node)}), vertexOf({bars[j], index.endOf(bars[j], node)}),
-                        weight, g);
+        edges.push_back(Edge{vertexOf({bars[i], index.endOf(bars[i], node)}),
+                             vertexOf({bars[j], index.endOf(bars[j], node)}), weight});
       }
     }
   }
-  impl_->predecessor.resize(boost::num_vertices(g));
-  impl_->distance.resize(boost::num_vertices(g));
+  // Each vertex's arcs in the order its edges were made, as an adjacency list would keep them.
+  const std::size_t vertices = 2 * index.size();
+  first_.assign(vertices + 1, 0);
+  for (const Edge& e : edges) {
+    ++first_[e.u + 1];
+    ++first_[e.v + 1];
+  }
+  for (std::size_t v = 0; v < vertices; ++v) first_[v + 1] += first_[v];
+  arcs_.resize(first_.back());
+  std::vector<std::size_t> next(first_.begin(), first_.end() - 1);
+  for (const Edge& e : edges) {
+    arcs_[next[e.u]++] = Arc{static_cast<std::uint32_t>(e.v), e.seconds};
+    arcs_[next[e.v]++] = Arc{static_cast<std::uint32_t>(e.u), e.seconds};
+  }
+  distance_.assign(vertices, std::numeric_limits<double>::infinity());
+  predecessor_.assign(vertices, 0);
+  colour_.assign(vertices, white);
+  position_.assign(vertices, kNotInHeap);
 }
 
-RoutePlanner::~RoutePlanner() = default;
+void RoutePlanner::discover(std::size_t v, double distance, std::size_t predecessor) const {
+  distance_[v] = distance;
+  predecessor_[v] = predecessor;
+  colour_[v] = grey;
+  touched_.push_back(v);
+}
 
-std::optional<Route> RoutePlanner::shortest(std::span<const RouteState> sources,
-                                            const std::function<bool(const RouteState&)>& usable,
-                                            const std::function<bool(const RouteState&)>& goal,
-                                            const std::function<double(const RouteState&)>& extra) const {
-  const boost::filtered_graph<Graph, boost::keep_all, UsableVertex> view(impl_->graph, boost::keep_all(),
-                                                                          UsableVertex{&usable});
-  std::vector<Vertex> starts;
-  for (const RouteState& s : sources) {
-    if (usable(s)) starts.push_back(vertexOf(s));
+void RoutePlanner::push(std::size_t v) const {
+  position_[v] = heap_.size();
+  heap_.push_back(v);
+  siftUp(heap_.size() - 1);
+}
+
+std::size_t RoutePlanner::pop() const {
+  const std::size_t top = heap_.front();
+  position_[top] = kNotInHeap;
+  if (heap_.size() == 1) {
+    heap_.pop_back();
+    return top;
   }
-  if (starts.empty()) return std::nullopt;
-  std::vector<Vertex>& pred = impl_->predecessor;
-  std::vector<double>& dist = impl_->distance;
-  const auto index = boost::get(boost::vertex_index, impl_->graph);
-  std::optional<Vertex> found;
-  double cost = 0;
-  try {
-    boost::dijkstra_shortest_paths(
-        view, starts.begin(), starts.end(), boost::make_iterator_property_map(pred.begin(), index),
-        boost::make_iterator_property_map(dist.begin(), index), boost::get(boost::edge_weight, impl_->graph), index,
-        std::less<double>(), boost::closed_plus<double>(), std::numeric_limits<double>::infinity(), 0.0,
-        BestGoal(&goal, &extra, &dist, &found, &cost));
-  } catch (const Done&) {
+  heap_.front() = heap_.back();
+  position_[heap_.front()] = 0;
+  heap_.pop_back();
+  siftDown();
+  return top;
+}
+
+// Moves heap_[position] up past every parent with a strictly larger distance.
+void RoutePlanner::siftUp(std::size_t position) const {
+  const std::size_t moving = heap_[position];
+  const double key = distance_[moving];
+  while (position > 0) {
+    const std::size_t parent = (position - 1) / kArity;
+    if (!(key < distance_[heap_[parent]])) break;
+    heap_[position] = heap_[parent];
+    position_[heap_[position]] = position;
+    position = parent;
   }
-  if (!found) return std::nullopt;
-  Route route;
-  for (Vertex v = *found;; v = pred[v]) {
-    route.push_back(stateOf(v));
-    if (pred[v] == v) break;
+  heap_[position] = moving;
+  position_[moving] = position;
+}
+
+// Moves the root down, each time swapping with its first smallest child while that child's
+// distance is strictly smaller.
+void RoutePlanner::siftDown() const {
+  const std::size_t size = heap_.size();
+  const std::size_t moving = heap_.front();
+  const double key = distance_[moving];
+  std::size_t position = 0;
+  for (;;) {
+    const std::size_t child = position * kArity + 1;
+    if (child >= size) break;
+    std::size_t smallest = child;
+    for (std::size_t c = child + 1; c < std::min(child + kArity, size); ++c) {
+      if (distance_[heap_[c]] < distance_[heap_[smallest]]) smallest = c;
+    }
+    if (!(distance_[heap_[smallest]] < key)) break;
+    heap_[position] = heap_[smallest];
+    position_[heap_[position]] = position;
+    position = smallest;
   }
-  std::reverse(route.begin(), route.end());
+  heap_[position] = moving;
+  position_[moving] = position;
+}
+
+std::optional<Route> RoutePlanner::finish(std::optional<std::size_t> v) const {
+  std::optional<Route> route;
+  if (v) {
+    route.emplace();
+    for (std::size_t at = *v;; at = predecessor_[at]) {
+      route->push_back(stateOf(at));
+      if (predecessor_[at] == at) break;
+    }
+    std::reverse(route->begin(), route->end());
+  }
+  for (std::size_t t : touched_) {
+    distance_[t] = std::numeric_limits<double>::infinity();
+    colour_[t] = white;
+    position_[t] = kNotInHeap;
+  }
+  touched_.clear();
+  heap_.clear();
   return route;
 }
 
