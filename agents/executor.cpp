@@ -330,7 +330,7 @@ class Executor {
     const bool depot = firstInDepot().has_value();
     // An idle robot's bar is a goal, never a way through.
     const auto usable = [&](const RouteState& s) {
-      return s.bar != t.fromBar && (idleOn_[s.bar] || open(s.bar, std::nullopt, false));
+      return s.bar != t.fromBar && (open(s.bar, std::nullopt, false) || idleOn_[s.bar]);
     };
     const auto goal = [&](const RouteState& s) { return idleOn_[s.bar] || (depot && isEntry(s)); };
     // Reaching an idle robot's bar at its far end costs the translate to that end.

@@ -7,11 +7,14 @@ namespace trussmorph::agents {
 
 void Reservations::add(std::size_t bar, std::size_t robot, double from, double to) {
   table_[bar].push_back(Interval{robot, from, to});
+  if (to == kForever) ++forever_[bar];
 }
 
 void Reservations::close(std::size_t bar, std::size_t robot, double to) {
   for (Interval& i : table_[bar]) {
-    if (i.robot == robot && i.to == kForever) i.to = to;
+    if (i.robot != robot || i.to != kForever) continue;
+    i.to = to;
+    if (to != kForever) --forever_[bar];
   }
 }
 
@@ -20,7 +23,7 @@ void Reservations::prune(std::size_t bar, double now) {
   list.erase(std::remove_if(list.begin(), list.end(), [&](const Interval& i) { return i.to < now; }), list.end());
 }
 
-std::optional<std::size_t> Reservations::holderForever(std::size_t bar, std::optional<std::size_t> except) const {
+std::optional<std::size_t> Reservations::findHolderForever(std::size_t bar, std::optional<std::size_t> except) const {
   for (const Interval& i : table_[bar]) {
     if (i.to == kForever && i.robot != except) return i.robot;
   }

@@ -29,17 +29,23 @@ class Reservations {
   // durations can never make two robots' holds overlap.
   static constexpr double kMargin = 1e-6;
 
-  explicit Reservations(std::size_t bars) : table_(bars) {}
+  explicit Reservations(std::size_t bars) : table_(bars), forever_(bars, 0) {}
 
   void add(std::size_t bar, std::size_t robot, double from, double to);
   // Ends `robot`'s open-ended hold of `bar` at `to`.
   void close(std::size_t bar, std::size_t robot, double to);
-  void clear(std::size_t bar) { table_[bar].clear(); }
+  void clear(std::size_t bar) {
+    table_[bar].clear();
+    forever_[bar] = 0;
+  }
   // Drops intervals that ended before `now`.
   void prune(std::size_t bar, double now);
 
   // The robot (other than `except`) holding `bar` open-endedly, if any.
-  std::optional<std::size_t> holderForever(std::size_t bar, std::optional<std::size_t> except) const;
+  std::optional<std::size_t> holderForever(std::size_t bar, std::optional<std::size_t> except) const {
+    if (forever_[bar] == 0) return std::nullopt;
+    return findHolderForever(bar, except);
+  }
   bool heldBy(std::size_t bar, std::size_t robot, double t) const;
 
   // The earliest t0 >= now at which every occupancy, shifted by t0, misses the intervals of
@@ -48,12 +54,15 @@ class Reservations {
                                       double now) const;
 
  private:
+  std::optional<std::size_t> findHolderForever(std::size_t bar, std::optional<std::size_t> except) const;
+
   struct Interval {
     std::size_t robot = 0;
     double from = 0;
     double to = 0;
   };
   std::vector<std::vector<Interval>> table_;
+  std::vector<std::size_t> forever_;  // per bar: how many of its intervals are open-ended
 };
 
 }  // namespace trussmorph::agents

@@ -15,7 +15,6 @@ struct Edge {
 };
 
 constexpr std::size_t kArity = 4;
-constexpr std::size_t kNotInHeap = static_cast<std::size_t>(-1);
 
 }  // namespace
 
@@ -51,92 +50,86 @@ RoutePlanner::RoutePlanner(const BarIndex& index, const HingeTiming& timing) {
     arcs_[next[e.u]++] = Arc{static_cast<std::uint32_t>(e.v), e.seconds};
     arcs_[next[e.v]++] = Arc{static_cast<std::uint32_t>(e.u), e.seconds};
   }
-  distance_.assign(vertices, std::numeric_limits<double>::infinity());
-  predecessor_.assign(vertices, 0);
-  colour_.assign(vertices, white);
-  position_.assign(vertices, kNotInHeap);
+  visits_.assign(vertices, Visit{});
 }
 
 void RoutePlanner::discover(std::size_t v, double distance, std::size_t predecessor) const {
-  distance_[v] = distance;
-  predecessor_[v] = predecessor;
-  colour_[v] = grey;
+  Visit& visit = visits_[v];
+  visit.distance = distance;
+  visit.predecessor = static_cast<std::uint32_t>(predecessor);
+  visit.colour = grey;
   touched_.push_back(v);
 }
 
 void RoutePlanner::push(std::size_t v) const {
-  position_[v] = heap_.size();
-  heap_.push_back(v);
+  heap_.push_back(HeapEntry{visits_[v].distance, static_cast<std::uint32_t>(v)});
   siftUp(heap_.size() - 1);
 }
 
+void RoutePlanner::decrease(std::size_t v, double distance, std::size_t predecessor) const {
+  Visit& visit = visits_[v];
+  visit.distance = distance;
+  visit.predecessor = static_cast<std::uint32_t>(predecessor);
+  heap_[visit.position].distance = distance;
+  siftUp(visit.position);
+}
+
 std::size_t RoutePlanner::pop() const {
-  const std::size_t top = heap_.front();
-  position_[top] = kNotInHeap;
-  if (heap_.size() == 1) {
-    heap_.pop_back();
-    return top;
-  }
+  const std::size_t top = heap_.front().vertex;
+  visits_[top].position = kNotInHeap;
   heap_.front() = heap_.back();
-  position_[heap_.front()] = 0;
   heap_.pop_back();
-  siftDown();
+  if (!heap_.empty()) siftDown();
   return top;
 }
 
 // Moves heap_[position] up past every parent with a strictly larger distance.
 void RoutePlanner::siftUp(std::size_t position) const {
-  const std::size_t moving = heap_[position];
-  const double key = distance_[moving];
+  const HeapEntry moving = heap_[position];
   while (position > 0) {
     const std::size_t parent = (position - 1) / kArity;
-    if (!(key < distance_[heap_[parent]])) break;
+    if (!(moving.distance < heap_[parent].distance)) break;
     heap_[position] = heap_[parent];
-    position_[heap_[position]] = position;
+    visits_[heap_[position].vertex].position = static_cast<std::uint32_t>(position);
     position = parent;
   }
   heap_[position] = moving;
-  position_[moving] = position;
+  visits_[moving.vertex].position = static_cast<std::uint32_t>(position);
 }
 
 // Moves the root down, each time swapping with its first smallest child while that child's
 // distance is strictly smaller.
 void RoutePlanner::siftDown() const {
   const std::size_t size = heap_.size();
-  const std::size_t moving = heap_.front();
-  const double key = distance_[moving];
+  const HeapEntry moving = heap_.front();
   std::size_t position = 0;
   for (;;) {
     const std::size_t child = position * kArity + 1;
     if (child >= size) break;
     std::size_t smallest = child;
     for (std::size_t c = child + 1; c < std::min(child + kArity, size); ++c) {
-      if (distance_[heap_[c]] < distance_[heap_[smallest]]) smallest = c;
+      if (heap_[c].distance < heap_[smallest].distance) smallest = c;
     }
-    if (!(distance_[heap_[smallest]] < key)) break;
+    if (!(heap_[smallest].distance < moving.distance)) break;
     heap_[position] = heap_[smallest];
-    position_[heap_[position]] = position;
+    visits_[heap_[position].vertex].position = static_cast<std::uint32_t>(position);
     position = smallest;
   }
   heap_[position] = moving;
-  position_[moving] = position;
+  visits_[moving.vertex].position = static_cast<std::uint32_t>(position);
 }
 
 std::optional<Route> RoutePlanner::finish(std::optional<std::size_t> v) const {
   std::optional<Route> route;
   if (v) {
     route.emplace();
-    for (std::size_t at = *v;; at = predecessor_[at]) {
+    for (std::size_t at = *v;; at = visits_[at].predecessor) {
       route->push_back(stateOf(at));
-      if (predecessor_[at] == at) break;
+      if (visits_[at].predecessor == at) break;
     }
     std::reverse(route->begin(), route->end());
   }
-  for (std::size_t t : touched_) {
-    distance_[t] = std::numeric_limits<double>::infinity();
-    colour_[t] = white;
-    position_[t] = kNotInHeap;
-  }
+  for (std::size_t t : touched_) visits_[t] = Visit{};
   touched_.clear();
   heap_.clear();
   return route;

@@ -51,6 +51,18 @@ class RoutePlanner {
     double seconds = 0;
   };
   enum Colour : char { white, grey, black };
+  static constexpr std::uint32_t kNotInHeap = static_cast<std::uint32_t>(-1);
+  // One vertex's search state, in one place (the search is bound by memory accesses).
+  struct Visit {
+    double distance = std::numeric_limits<double>::infinity();
+    std::uint32_t predecessor = 0;
+    std::uint32_t position = kNotInHeap;  // in heap_
+    Colour colour = white;
+  };
+  struct HeapEntry {
+    double distance = 0;
+    std::uint32_t vertex = 0;
+  };
 
   static std::size_t vertexOf(const RouteState& s) { return 2 * s.bar + static_cast<std::size_t>(s.end); }
   static RouteState stateOf(std::size_t v) { return RouteState{v / 2, static_cast<int>(v % 2)}; }
@@ -58,6 +70,7 @@ class RoutePlanner {
   void discover(std::size_t v, double distance, std::size_t predecessor) const;
   void push(std::size_t v) const;
   std::size_t pop() const;
+  void decrease(std::size_t v, double distance, std::size_t predecessor) const;
   void siftUp(std::size_t position) const;
   void siftDown() const;
   // The route to `v` back from its source, if any; every search state is reset for the next search.
@@ -66,11 +79,8 @@ class RoutePlanner {
   std::vector<std::size_t> first_;  // arcs of vertex v: arcs_[first_[v], first_[v + 1])
   std::vector<Arc> arcs_;
   // search state, white / infinite outside a search
-  mutable std::vector<double> distance_;
-  mutable std::vector<std::size_t> predecessor_;
-  mutable std::vector<Colour> colour_;
-  mutable std::vector<std::size_t> position_;  // in heap_
-  mutable std::vector<std::size_t> heap_;      // 4-ary min-heap on distance_
+  mutable std::vector<Visit> visits_;
+  mutable std::vector<HeapEntry> heap_;        // 4-ary min-heap on distance
   mutable std::vector<std::size_t> touched_;   // vertices discovered in this search
 };
 
@@ -86,7 +96,7 @@ std::optional<Route> RoutePlanner::shortest(std::span<const RouteState> sources,
   double bestCost = std::numeric_limits<double>::infinity();
   while (!heap_.empty()) {
     const std::size_t u = pop();
-    const double d = distance_[u];
+    const double d = visits_[u].distance;
     if (best && d >= bestCost) break;
     const RouteState at = stateOf(u);
     if (goal(at)) {
@@ -98,19 +108,17 @@ std::optional<Route> RoutePlanner::shortest(std::span<const RouteState> sources,
     }
     for (std::size_t a = first_[u]; a < first_[u + 1]; ++a) {
       const std::size_t v = arcs_[a].to;
-      const Colour c = colour_[v];
+      const Colour c = visits_[v].colour;
       if (c == black || !usable(stateOf(v))) continue;
       const double through = d + arcs_[a].seconds;
       if (c == white) {
         discover(v, through, u);
         push(v);
-      } else if (through < distance_[v]) {
-        distance_[v] = through;
-        predecessor_[v] = u;
-        siftUp(position_[v]);
+      } else if (through < visits_[v].distance) {
+        decrease(v, through, u);
       }
     }
-    colour_[u] = black;
+    visits_[u].colour = black;
   }
   return finish(best);
 }
