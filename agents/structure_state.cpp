@@ -36,22 +36,78 @@ StructureState::StructureState(const BarIndex& index, const std::vector<planning
   for (const planning::Bar& b : present) add(index.id(b));
   parent_.resize(index.nodeCount());
   removed_.assign(index.size(), 0);
+  reachedBy_.assign(index.nodeCount(), 0);
 }
 
 void StructureState::add(std::size_t bar) {
   if (present_[bar]) return;
   present_[bar] = 1;
   ++count_;
+  if (planning::touchesGround(index_.bar(bar))) ++grounded_;
   ++degree_[index_.endNode(bar, 0)];
   ++degree_[index_.endNode(bar, 1)];
+  ++changes_;
+  lastChange_ = bar;
+  lastAdded_ = true;
 }
 
 void StructureState::remove(std::size_t bar) {
   if (!present_[bar]) return;
   present_[bar] = 0;
   --count_;
+  if (planning::touchesGround(index_.bar(bar))) --grounded_;
   --degree_[index_.endNode(bar, 0)];
   --degree_[index_.endNode(bar, 1)];
+  ++changes_;
+  lastChange_ = bar;
+  lastAdded_ = false;
+}
+
+std::string StructureState::problem() const {
+  if (soundAt_ && (*soundAt_ == changes_ || (*soundAt_ + 1 == changes_ && stillSound()))) {
+    soundAt_ = changes_;
+    return {};
+  }
+  std::string why = problemWithout({}, {}, {});
+  if (why.empty()) soundAt_ = changes_;
+  return why;
+}
+
+// Whether the structure, sound before the last change, is sound after it.
+bool StructureState::stillSound() const {
+  const std::size_t a = index_.endNode(lastChange_, 0);
+  const std::size_t b = index_.endNode(lastChange_, 1);
+  if (lastAdded_) return degree_[a] > 1 || degree_[b] > 1;
+  if (count_ == 0 || grounded_ == 0) return false;
+  // A bar with a free end took nothing else with it.
+  if (degree_[a] == 0 || degree_[b] == 0) return true;
+  return connectedWithout(a, b);
+}
+
+// Whether present bars join node `from` to node `to`: a search from each, grown in turn one
+// node at a time, until one reaches a node of the other (joined) or has nowhere left to go
+// (its side is cut off).
+bool StructureState::connectedWithout(std::size_t from, std::size_t to) const {
+  round_ += 2;
+  const std::size_t mark[2] = {round_, round_ + 1};
+  for (int side = 0; side < 2; ++side) frontier_[side].clear();
+  frontier_[0].push_back(from);
+  frontier_[1].push_back(to);
+  reachedBy_[from] = mark[0];
+  reachedBy_[to] = mark[1];
+  std::size_t next[2] = {0, 0};
+  for (int side = 0;; side = 1 - side) {
+    if (next[side] == frontier_[side].size()) return false;
+    const std::size_t node = frontier_[side][next[side]++];
+    for (std::size_t bar : index_.barsAt(node)) {
+      if (!present_[bar]) continue;
+      const std::size_t other = index_.endNode(bar, index_.endNode(bar, 0) == node ? 1 : 0);
+      if (reachedBy_[other] == mark[1 - side]) return true;
+      if (reachedBy_[other] == mark[side]) continue;
+      reachedBy_[other] = mark[side];
+      frontier_[side].push_back(other);
+    }
+  }
 }
 
 std::vector<planning::Bar> StructureState::bars() const {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -31,16 +32,32 @@ class StructureState {
   // otherwise what fails.
   std::string problemWithout(std::span<const std::size_t> without, std::span<const std::size_t> touching,
                              std::span<const std::size_t> nodes) const;
-  std::string problem() const { return problemWithout({}, {}, {}); }
+  // problemWithout({}, {}, {}). When the previous call found nothing and one add() or remove()
+  // came since, only that change is looked at: an added bar must meet the structure, and the
+  // two ends of a removed one (both still on it) must stay connected, found by two searches
+  // grown from them in turn until they meet or one runs out. The full pass runs otherwise and
+  // to say what fails.
+  std::string problem() const;
 
  private:
   friend class RemovalSeries;
   std::size_t find(std::size_t node) const;
+  bool stillSound() const;
+  bool connectedWithout(std::size_t from, std::size_t to) const;
 
   const BarIndex& index_;
   std::vector<char> present_;
   std::vector<std::size_t> degree_;  // present bars at each node
   std::size_t count_ = 0;
+  std::size_t grounded_ = 0;          // present bars touching the ground
+  std::size_t changes_ = 0;           // add() and remove() calls that changed something
+  std::size_t lastChange_ = 0;        // the bar they last changed
+  bool lastAdded_ = false;
+  mutable std::optional<std::size_t> soundAt_;  // changes_ when problem() last found nothing
+  // scratch for connectedWithout: per node the search that reached it, marked by round
+  mutable std::vector<std::size_t> reachedBy_;
+  mutable std::size_t round_ = 0;
+  mutable std::vector<std::size_t> frontier_[2];
   // scratch for problemWithout
   mutable std::vector<std::size_t> parent_;
   mutable std::vector<std::size_t> remainingDegree_;

@@ -59,3 +59,34 @@ TEST_CASE("removal series answer as problemWithout does, prefix by prefix", "[st
   CHECK(apart > 100);
   CHECK(otherwise > 100);
 }
+
+// problem() looks only at the last change when it found nothing before it; compare it with the
+// full pass after random adds and removes (sometimes two changes between questions).
+TEST_CASE("problem() after each change answers as the full pass does", "[structure]") {
+  std::mt19937_64 rng(5);
+  std::size_t sound = 0;
+  std::size_t unsound = 0;
+  for (int round = 0; round < 200; ++round) {
+    planning::Plan plan;
+    plan.source = planning::testing::randomDiagonalPolycube(rng, 2 + round % 12, 3);
+    // bars elsewhere, some of them out of reach of the structure
+    const planning::Structure extra = planning::testing::randomBarStructure(rng, 8, 5);
+    for (const planning::Bar& b : extra.bars) plan.moves.push_back(planning::Move{0, planning::typeOf(b), b, b, {}});
+    const BarIndex index(plan);
+    StructureState state(index, plan.source.bars);
+    for (int step = 0; step < 60; ++step) {
+      const std::size_t bar = anyOf(rng, index.size());
+      if (state.present(bar) && rng() % 4 != 0) {
+        state.remove(bar);
+      } else {
+        state.add(bar);
+      }
+      if (rng() % 5 == 0) continue;
+      const std::string expected = state.problemWithout({}, {}, {});
+      CHECK(state.problem() == expected);
+      ++(expected.empty() ? sound : unsound);
+    }
+  }
+  CHECK(sound > 1000);
+  CHECK(unsound > 1000);
+}
