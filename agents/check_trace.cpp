@@ -52,7 +52,7 @@ class Replay {
  public:
   Replay(const Trace& trace, const planning::Plan& plan) : trace_(trace), plan_(plan) {
     for (std::size_t e = 0; e < plan.source.bars.size(); ++e) {
-      present_.insert(plan.source.bars[e]);
+      place(plan.source.bars[e]);
       occupant_[plan.source.bars[e]] = e;
     }
     movesOf_.resize(plan.source.bars.size());
@@ -311,11 +311,11 @@ class Replay {
         }
         holdsNeighbour(s, *bar, "detaches");
         pickUp(s, r, *bar);
-        present_.erase(*bar);
+        takeAway(*bar);
         occupant_.erase(*bar);
         s.grips.erase(*bar);
         unreserve(*bar, r.robot);
-        structureHolds("after detaching element " + std::to_string(*r.element));
+        structureHolds("after detaching element " + std::to_string(*r.element), *bar, false);
         return;
       }
       case Action::attach: {
@@ -326,10 +326,10 @@ class Replay {
         }
         holdsNeighbour(s, *bar, "attaches");
         putDown(s, r, *bar);
-        present_.insert(*bar);
+        place(*bar);
         occupant_[*bar] = *r.element;
         unreserve(*bar, r.robot);
-        structureHolds("after attaching element " + std::to_string(*r.element));
+        structureHolds("after attaching element " + std::to_string(*r.element), *bar, true);
         return;
       }
       case Action::store:
@@ -352,17 +352,73 @@ class Replay {
     }
   }
 
-  bool nodeOnStructure(const Node& n) const {
-    return std::any_of(present_.begin(), present_.end(), [&](const Bar& b) { return planning::touches(b, n); });
+  void place(const Bar& bar) {
+    if (!present_.insert(bar).second) return;
+    ++degree_[bar.a];
+    ++degree_[bar.b];
+    if (planning::touchesGround(bar)) ++groundBars_;
   }
 
-  void structureHolds(const std::string& when) const {
-    const std::vector<Bar> bars(present_.begin(), present_.end());
-    const planning::Connectivity c = planning::analyse(bars);
-    if (!c.connectedAndGrounded()) {
-      broken("the structure is " + std::string(c.grounded ? "disconnected" : "not grounded") + " " + when + " (" +
-             std::to_string(c.components) + " components)");
+  void takeAway(const Bar& bar) {
+    if (present_.erase(bar) == 0) return;
+    if (--degree_[bar.a] == 0) degree_.erase(bar.a);
+    if (--degree_[bar.b] == 0) degree_.erase(bar.b);
+    if (planning::touchesGround(bar)) --groundBars_;
+  }
+
+  std::size_t degree(const Node& n) const {
+    const auto it = degree_.find(n);
+    return it == degree_.end() ? 0 : it->second;
+  }
+
+  bool nodeOnStructure(const Node& n) const { return degree(n) > 0; }
+
+  // Whether the structure, connected and grounded before `changed` was added or taken away,
+  // still is; false when that cannot be told from the change's surroundings alone.
+  bool stillSound(const Bar& changed, bool added) const {
+    if (!soundBefore_) return false;
+    if (added) return degree(changed.a) > 1 || degree(changed.b) > 1;
+    if (present_.empty() || groundBars_ == 0) return false;
+    return degree(changed.a) == 0 || degree(changed.b) == 0 || joined(changed.a, changed.b);
+  }
+
+  // Whether present bars lead from `from` to `to`: one search from each end, grown in turn
+  // node by node over the lattice neighbours, until they meet or one runs out.
+  bool joined(const Node& from, const Node& to) const {
+    std::map<Node, int> side{{from, 0}, {to, 1}};
+    std::deque<Node> frontier[2] = {{from}, {to}};
+    for (int s = 0;; s = 1 - s) {
+      if (frontier[s].empty()) return false;
+      const Node n = frontier[s].front();
+      frontier[s].pop_front();
+      for (int dx = -1; dx <= 1; ++dx) {
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dz = -1; dz <= 1; ++dz) {
+            const Node m{n.x + dx, n.y + dy, n.z + dz};
+            const auto bar = planning::makeBar(n, m);
+            if (!bar || !present_.count(*bar)) continue;
+            const auto [it, fresh] = side.emplace(m, s);
+            if (!fresh && it->second != s) return true;
+            if (fresh) frontier[s].push_back(m);
+          }
+        }
+      }
     }
+  }
+
+  // After a detach or an attach: connected and grounded (from the change alone when the
+  // structure was before it, otherwise over every bar), grips present, stored elements on it.
+  void structureHolds(const std::string& when, const Bar& changed, bool added) {
+    if (!stillSound(changed, added)) {
+      soundBefore_ = false;
+      const std::vector<Bar> bars(present_.begin(), present_.end());
+      const planning::Connectivity c = planning::analyse(bars);
+      if (!c.connectedAndGrounded()) {
+        broken("the structure is " + std::string(c.grounded ? "disconnected" : "not grounded") + " " + when + " (" +
+               std::to_string(c.components) + " components)");
+      }
+    }
+    soundBefore_ = true;
     for (std::size_t i = 0; i < robots_.size(); ++i) {
       for (const Bar& g : robots_[i].grips) {
         if (!present_.count(g)) broken("robot " + std::to_string(i) + " grips " + planning::toString(g) + ", gone " + when);
@@ -388,6 +444,9 @@ class Replay {
   const planning::Plan& plan_;
   std::vector<RobotState> robots_;
   std::set<Bar> present_;
+  std::map<Node, std::size_t> degree_;   // present bars at each node they touch
+  std::size_t groundBars_ = 0;           // present bars touching the ground
+  bool soundBefore_ = false;             // connected and grounded at the last detach or attach
   std::map<Bar, std::size_t> occupant_;
   std::map<Bar, std::size_t> reservedBy_;
   std::map<Node, std::set<std::size_t>> stored_;

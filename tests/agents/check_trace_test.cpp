@@ -109,6 +109,16 @@ TEST_CASE("the checker rejects corrupted traces", "[check_trace]") {
     }
     CHECK_FALSE(check(t).ok);
   }
+  SECTION("a structure in two parts: the plan's source has a bar out of reach") {
+    planning::Plan plan = builtinPlan("G1", "G3");
+    plan.source.bars.push_back(bar({50, 50, 0}, {51, 50, 0}));
+    const TraceCheck c = checkTrace(goodTrace(), plan);
+    CHECK_FALSE(c.ok);
+    CHECK_THAT(c.violation, Catch::Contains("the structure is disconnected after detaching element"));
+    CHECK_THAT(c.violation, Catch::Contains("(2 components)"));
+    REQUIRE(c.row);
+    CHECK(*c.row == firstRow(goodTrace(), Action::detach));
+  }
   SECTION("the detach moved before its step: the robot holds no neighbour") {
     Trace t = goodTrace();
     const std::size_t d = firstRow(t, Action::detach);
