@@ -2,7 +2,8 @@
 # trussmorph set-up: installs what is missing (Debian packages), builds, and runs.
 #   ./setup.sh main   — Release build, then the main job: the default sweep into results/ (runs.csv,
 #                       plots), Table I beside the paper, makespan by robots
-#   ./setup.sh test   — Release and sanitizer builds, then the whole test suite on both
+#   ./setup.sh test   — Release and sanitizer builds, the whole test suite on both, the quick bench
+#                       and its scaling plot
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -50,6 +51,8 @@ case "${1:-}" in
     build sanitize
     ctest --preset sanitize
     ./build/release/bench/trussmorph-bench --quick --out build/release/bench-quick
+    /usr/bin/python3 bench/plot_scaling.py build/release/bench-quick/planner.csv \
+      -o build/release/bench-quick/planner-scaling.png
     ;;
   *)
     echo "usage: $0 main|test" >&2

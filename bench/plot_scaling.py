@@ -14,15 +14,15 @@ import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
 
 
 def read_series(path):
-    """(family, matcher) -> sorted [(bars, match seconds median, min, max, peak MiB)]."""
+    """(family, matcher) -> sorted [(bars, match CPU seconds median, min, max, peak MiB)]."""
     series = {}
     with open(path, newline="") as f:
         for row in csv.DictReader(f):
-            if row["case"].startswith("builtin") or not row["match_s_median"]:
+            if row["case"].startswith("builtin") or not row["match_cpu_s_median"]:
                 continue
             bars = int(row["bars"].split("->")[0])
-            point = (bars, float(row["match_s_median"]), float(row["match_s_min"]), float(row["match_s_max"]),
-                     float(row["peak_rss_mib"]))
+            point = (bars, float(row["match_cpu_s_median"]), float(row["match_cpu_s_min"]),
+                     float(row["match_cpu_s_max"]), float(row["peak_rss_mib"]))
             series.setdefault((row["case"].rsplit("-", 1)[0], row["matcher"]), []).append(point)
     return {key: sorted(points) for key, points in series.items()}
 
@@ -43,7 +43,7 @@ def main():
                          yerr=[[p[1] - p[2] for p in points], [p[3] - p[1] for p in points]],
                          fmt=style + "o", capsize=3, label=f"{family}, {matcher}")
         memory_ax.plot(bars, [p[4] for p in points], style + "o", label=f"{family}, {matcher}")
-    for ax, label in ((time_ax, "match() wall time [s], median [min, max]"), (memory_ax, "peak RSS of the child [MiB]")):
+    for ax, label in ((time_ax, "match() CPU time [s], median [min, max]"), (memory_ax, "peak RSS of the child [MiB]")):
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_xlabel("source bars")
