@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "agents/hinge_timing.hpp"
+#include "planning/bar_search.hpp"
 #include "planning/structure.hpp"
 
 namespace trussmorph::agents {
@@ -379,31 +380,7 @@ class Replay {
     if (!soundBefore_) return false;
     if (added) return degree(changed.a) > 1 || degree(changed.b) > 1;
     if (present_.empty() || groundBars_ == 0) return false;
-    return degree(changed.a) == 0 || degree(changed.b) == 0 || joined(changed.a, changed.b);
-  }
-
-  // Whether present bars lead from `from` to `to`: one search from each end, grown in turn
-  // node by node over the lattice neighbours, until they meet or one runs out.
-  bool joined(const Node& from, const Node& to) const {
-    std::map<Node, int> side{{from, 0}, {to, 1}};
-    std::deque<Node> frontier[2] = {{from}, {to}};
-    for (int s = 0;; s = 1 - s) {
-      if (frontier[s].empty()) return false;
-      const Node n = frontier[s].front();
-      frontier[s].pop_front();
-      for (int dx = -1; dx <= 1; ++dx) {
-        for (int dy = -1; dy <= 1; ++dy) {
-          for (int dz = -1; dz <= 1; ++dz) {
-            const Node m{n.x + dx, n.y + dy, n.z + dz};
-            const auto bar = planning::makeBar(n, m);
-            if (!bar || !present_.count(*bar)) continue;
-            const auto [it, fresh] = side.emplace(m, s);
-            if (!fresh && it->second != s) return true;
-            if (fresh) frontier[s].push_back(m);
-          }
-        }
-      }
-    }
+    return degree(changed.a) == 0 || degree(changed.b) == 0 || planning::joinedByBars(changed.a, changed.b, [&](const planning::Bar& b) { return present_.count(b) > 0; });
   }
 
   // After a detach or an attach: connected and grounded (from the change alone when the

@@ -1,10 +1,11 @@
 #include "planning/check_plan.hpp"
 
-#include <deque>
 #include <map>
 #include <set>
 #include <unordered_map>
 #include <unordered_set>
+
+#include "planning/bar_search.hpp"
 
 namespace trussmorph::planning {
 
@@ -134,35 +135,7 @@ class World {
       if (!nodeTouched(n) && stored_.count(n)) return false;
     }
     // A bar with a loose end took nothing else with it; otherwise its ends must still be linked.
-    return !nodeTouched(gone.a) || !nodeTouched(gone.b) || linked(gone.a, gone.b);
-  }
-
-  // Whether present bars join p and q: breadth-first from both sides in turn, so the search ends
-  // after about twice the smaller side when they are apart, and near p and q when a short cycle
-  // joins them.
-  bool linked(const Node& p, const Node& q) const {
-    std::unordered_map<Node, int, NodeHash> side{{p, 0}, {q, 1}};
-    std::deque<Node> frontier[2] = {{p}, {q}};
-    while (!frontier[0].empty() && !frontier[1].empty()) {
-      for (int s = 0; s < 2; ++s) {
-        const Node n = frontier[s].front();
-        frontier[s].pop_front();
-        for (int dx = -1; dx <= 1; ++dx) {
-          for (int dy = -1; dy <= 1; ++dy) {
-            for (int dz = -1; dz <= 1; ++dz) {
-              const Node next{n.x + dx, n.y + dy, n.z + dz};
-              const auto bar = makeBar(n, next);
-              if (!bar || !occupant_.count(*bar)) continue;
-              const auto [it, added] = side.try_emplace(next, s);
-              if (!added && it->second != s) return true;
-              if (added) frontier[s].push_back(next);
-            }
-          }
-        }
-        if (frontier[s].empty()) return false;
-      }
-    }
-    return false;
+    return !nodeTouched(gone.a) || !nodeTouched(gone.b) || joinedByBars(gone.a, gone.b, [&](const Bar& b) { return occupant_.count(b) > 0; });
   }
 
   void removeStored(const Node& node, std::size_t element) {
