@@ -128,3 +128,28 @@ TEST_CASE("the checker rejects corrupted traces", "[check_trace]") {
     CHECK_FALSE(check(t).ok);
   }
 }
+
+TEST_CASE("the checker rejects a detach that cuts off part of a structure that was whole", "[check_trace]") {
+  // A cube with a pendant side: first a top side moves one hop, then the pendant turns up about
+  // its inner end. The trace is good for that plan.
+  planning::Structure source = unitCube();
+  source.bars.push_back(bar({1, 1, 1}, {2, 1, 1}));
+  const planning::Plan plan =
+      handPlan(source, {move(source, bar({0, 0, 1}, {0, 1, 1}), bar({1, 0, 1}, {2, 0, 1}), {{0, 0, 1}, {1, 0, 1}}),
+                        move(source, bar({1, 1, 1}, {2, 1, 1}), bar({1, 1, 1}, {1, 1, 2}), {{1, 1, 1}})});
+  const CheckedRun run = simulateChecked(plan, 1, DispatchPolicy::sequential);
+  requireGoodRun(run, plan);
+  // Checked against a source with one more bar hanging off the pendant's outer end, the structure
+  // is whole through the first move and in two parts after the pendant's detach: the second
+  // structural change, so the check that looks at the change alone must see it.
+  planning::Plan longer = plan;
+  longer.source.bars.push_back(bar({2, 1, 1}, {3, 1, 1}));
+  const TraceCheck c = checkTrace(run.result.trace, longer);
+  CHECK_FALSE(c.ok);
+  CHECK_THAT(c.violation, Catch::Contains("the structure is disconnected after detaching element " +
+                                          std::to_string(elementAt(source, bar({1, 1, 1}, {2, 1, 1})))));
+  REQUIRE(c.row);
+  const auto detaches = std::count_if(run.result.trace.begin(), run.result.trace.begin() + static_cast<long>(*c.row) + 1,
+                                      [](const TraceRow& r) { return r.action == Action::detach; });
+  CHECK(detaches == 2);
+}
