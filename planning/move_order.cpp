@@ -213,14 +213,9 @@ class Orderer {
     if (own.place != p.id || own.stored != p.stored || own.target != bar) {
       const auto [a, b] = graph_.ends(bar);
       const std::size_t to[] = {a, b};
-      if (p.stored) {
-        const std::size_t from[] = {p.id};
-        unionSearch_.run(from, {}, to);
-      } else {
-        const auto [c, d] = graph_.ends(p.id);
-        const std::size_t from[] = {c, d};
-        unionSearch_.run(from, {}, to);
-      }
+      const auto [c, d] = p.stored ? std::pair{p.id, p.id} : graph_.ends(p.id);
+      const std::size_t from[] = {c, d};
+      unionSearch_.run(from, {}, to);
       const auto nearest = unionSearch_.nearest();
       own = OwnDistance{p.id, p.stored, bar, nearest ? unionSearch_.distance(*nearest) : TrussGraph::unreachable};
     }
