@@ -92,7 +92,15 @@ class Replay {
   // given where the action needs them.
   void sequences() {
     std::size_t count = 0;
-    for (const TraceRow& r : trace_) count = std::max(count, r.robot + 1);
+    for (std::size_t i = 0; i < trace_.size(); ++i) {
+      current_ = i;
+      // Every robot has a start row, so ids run below the number of rows.
+      if (trace_[i].robot >= trace_.size()) {
+        broken("robot id " + std::to_string(trace_[i].robot) + " with only " + std::to_string(trace_.size()) +
+               " rows: robot ids are 0..K-1, each with its own rows");
+      }
+      count = std::max(count, trace_[i].robot + 1);
+    }
     robots_.resize(count);
     std::vector<std::optional<std::size_t>> last(count);
     for (std::size_t i = 0; i < trace_.size(); ++i) {

@@ -702,7 +702,7 @@ std::string_view toString(SimStatus status) {
 }
 
 SimResult simulate(const planning::Plan& plan, const SimOptions& options) {
-  if (options.robots < 1) throw UsageError("--robots must be at least 1, got " + std::to_string(options.robots));
+  checkRobotCount(options.robots);
   validate(options.timing, "timing");
   const planning::PlanCheck check = planning::checkPlan(plan);
   if (!check.ok) throw DataError("the plan does not check: " + check.violation);

@@ -10,6 +10,7 @@
 #include <boost/program_options.hpp>
 
 #include "planning/errors.hpp"
+#include "planning/excerpt.hpp"
 
 namespace trussmorph::agents {
 
@@ -62,28 +63,46 @@ std::string knownKeys() {
   return names;
 }
 
-void checkValue(const KeyInfo& info, double value, const std::string& origin) {
-  const std::string where = origin + ": " + std::string(info.key.name);
-  if (!std::isfinite(value)) throw DataError(where + ": not a finite number");
-  switch (info.kind) {
-    case Kind::positive:
-      if (value <= 0) throw DataError(where + " = " + std::to_string(value) + ": must be greater than 0");
-      break;
-    case Kind::duration:
-      if (value < 0) throw DataError(where + " = " + std::to_string(value) + ": a duration cannot be negative");
-      break;
-    case Kind::capacity:
-      if (value < 1 || value != std::floor(value) || value > 1e6) {
-        throw DataError(where + " = " + std::to_string(value) + ": must be a whole number of elements, at least 1");
-      }
-      break;
-  }
-}
-
 std::string formatNumber(double value) {
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
   return std::string(buffer, result.ptr);
+}
+
+// The sane range of each kind (docs/formats.md): wide enough for any robot, narrow enough that
+// an action's duration and a makespan of millions of actions stay finite and well above rounding.
+struct Range {
+  double least;
+  double most;
+};
+Range rangeOf(const KeyInfo& info) {
+  if (info.kind == Kind::duration) return {0, 1e6};
+  if (info.kind == Kind::capacity) return {1, 1e6};
+  if (info.real == &HingeTiming::side_length_m) return {1e-3, 1e3};
+  if (info.real == &HingeTiming::translate_speed_m_s) return {1e-6, 1e3};
+  return {1e-3, 1e6};  // rates in degrees per second
+}
+
+void checkValue(const KeyInfo& info, double value, const std::string& origin) {
+  const std::string where = origin + ": " + std::string(info.key.name);
+  if (!std::isfinite(value)) throw DataError(where + ": not a finite number");
+  const Range range = rangeOf(info);
+  const std::string shown = where + " = " + formatNumber(value);
+  const std::string allowed = " (allowed: " + formatNumber(range.least) + " to " + formatNumber(range.most) + ")";
+  switch (info.kind) {
+    case Kind::positive:
+      if (value <= 0) throw DataError(shown + ": must be greater than 0" + allowed);
+      break;
+    case Kind::duration:
+      if (value < 0) throw DataError(shown + ": a duration cannot be negative" + allowed);
+      break;
+    case Kind::capacity:
+      if (value != std::floor(value) || value < 1) {
+        throw DataError(shown + ": must be a whole number of elements, at least 1" + allowed);
+      }
+      break;
+  }
+  if (value < range.least || value > range.most) throw DataError(shown + ": out of range" + allowed);
 }
 
 }  // namespace
@@ -115,12 +134,12 @@ void validate(const HingeTiming& timing, const std::string& origin) {
 
 void setTimingValue(HingeTiming& timing, const std::string& key, const std::string& value, const std::string& origin) {
   const KeyInfo* info = findKey(key);
-  if (!info) throw DataError(origin + ": unknown timing key '" + key + "' (known: " + knownKeys() + ")");
+  if (!info) throw DataError(origin + ": unknown timing key '" + excerpt(key) + "' (known: " + knownKeys() + ")");
   double number = 0;
   const char* end = value.data() + value.size();
   const auto [stop, error] = std::from_chars(value.data(), end, number);
   if (error != std::errc() || stop != end) {
-    throw DataError(origin + ": " + key + " = '" + value + "': not a number");
+    throw DataError(origin + ": " + key + " = '" + excerpt(value) + "': not a number");
   }
   checkValue(*info, number, origin);
   if (info->real) {
@@ -140,12 +159,12 @@ HingeTiming timingFromIni(const std::string& text, const std::string& origin, Hi
   try {
     parsed = po::parse_config_file(in, description, false);
   } catch (const po::unknown_option& e) {
-    throw DataError(origin + ": unknown timing key '" + e.get_option_name() + "' (known: " + knownKeys() + ")");
+    throw DataError(origin + ": unknown timing key '" + excerpt(e.get_option_name()) + "' (known: " + knownKeys() + ")");
   } catch (const po::error& e) {
-    throw DataError(origin + ": " + e.what());
+    throw DataError(origin + ": " + excerpt(e.what(), 4 * kExcerptLength));
   }
   for (const po::option& option : parsed.options) {
-    if (option.value.size() != 1) throw DataError(origin + ": " + option.string_key + ": expected one value");
+    if (option.value.size() != 1) throw DataError(origin + ": " + excerpt(option.string_key) + ": expected one value");
     setTimingValue(base, option.string_key, option.value.front(), origin);
   }
   return base;

@@ -2,20 +2,18 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include "planning/errors.hpp"
+#include "planning/excerpt.hpp"
 
 namespace trussmorph::agents {
 
 namespace {
-
-void requireRobots(int robots) {
-  if (robots < 1) throw UsageError("--robots must be at least 1, got " + std::to_string(robots));
-}
 
 long squaredMidpointDistance(const planning::Bar& p, const planning::Bar& q) {
   // doubled midpoints keep the arithmetic in integers
@@ -61,7 +59,7 @@ class BarText {
     skipBlanks();
     int value = 0;
     const auto [next, ec] = std::from_chars(at_, end_, value);
-    if (ec != std::errc()) return std::nullopt;
+    if (ec != std::errc() || std::abs(value) > planning::kCoordinateLimit) return std::nullopt;
     at_ = next;
     return value;
   }
@@ -84,10 +82,17 @@ std::optional<planning::Bar> parseBar(const std::string& text) { return BarText(
 
 }  // namespace
 
+void checkRobotCount(int robots) {
+  if (robots < 1) throw UsageError("--robots must be at least 1, got " + std::to_string(robots));
+  if (robots > kMaxRobots) {
+    throw UsageError("--robots must be at most " + std::to_string(kMaxRobots) + ", got " + std::to_string(robots));
+  }
+}
+
 planning::Node startNode(const planning::Bar& bar) { return bar.a.z == 0 ? bar.a : bar.b; }
 
 StartPositions defaultStartPositions(const planning::Structure& source, int robots, std::uint64_t seed) {
-  requireRobots(robots);
+  checkRobotCount(robots);
   std::vector<planning::Bar> ground;
   for (const planning::Bar& b : planning::sortedBars(source.bars)) {
     if (planning::touchesGround(b)) ground.push_back(b);
@@ -124,7 +129,7 @@ void validateStartPositions(const StartPositions& starts, const planning::Struct
 
 StartPositions readStartPositions(const std::string& text, const std::string& origin,
                                   const planning::Structure& source, int robots) {
-  requireRobots(robots);
+  checkRobotCount(robots);
   StartPositions starts;
   std::istringstream in(text);
   std::string line;

@@ -16,12 +16,17 @@ namespace trussmorph::agents {
 
 using StartPositions = std::vector<std::optional<planning::Bar>>;
 
+// The most robots a simulation takes (docs/formats.md).
+inline constexpr int kMaxRobots = 10000;
+// Throws UsageError unless 1 <= robots <= kMaxRobots.
+void checkRobotCount(int robots);
+
 // Robots stand with their hinge at the bar's first ground end (bar.a when it is on the ground).
 planning::Node startNode(const planning::Bar& bar);
 
 // Farthest-point spread over the ground-touching bars (midpoint distance, ties by bar order),
 // first pick chosen by `seed`; robots beyond the number of such bars start in the depot.
-// Throws UsageError when robots < 1.
+// Throws UsageError as checkRobotCount.
 StartPositions defaultStartPositions(const planning::Structure& source, int robots, std::uint64_t seed);
 
 // One line per robot: "depot" or a bar "(x,y,z)-(x,y,z)" ('#' starts a comment, blank lines

@@ -2,9 +2,11 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "planning/errors.hpp"
+#include "planning/excerpt.hpp"
 #include "planning/structure_io.hpp"
 
 namespace trussmorph::agents {
@@ -51,14 +53,14 @@ class LineParser {
 
   std::size_t index(std::string_view field, const char* name) const {
     std::size_t value = 0;
-    if (!parseWhole(field, value)) fail(std::string(name) + ": expected a non-negative integer, got '" + std::string(field) + "'");
+    if (!parseWhole(field, value)) fail(std::string(name) + ": expected a non-negative integer, got '" + excerpt(field) + "'");
     return value;
   }
 
   double time(std::string_view field, const char* name) const {
     double value = 0;
     if (!parseWhole(field, value) || !std::isfinite(value) || value < 0) {
-      fail(std::string(name) + ": expected a finite time >= 0 in seconds, got '" + std::string(field) + "'");
+      fail(std::string(name) + ": expected a finite time >= 0 in seconds, got '" + excerpt(field) + "'");
     }
     return value;
   }
@@ -68,9 +70,10 @@ class LineParser {
     if (none) return std::nullopt;
     int xyz[3] = {0, 0, 0};
     for (std::size_t k = 0; k < 3; ++k) {
-      if (!parseWhole(f[first + k], xyz[k])) {
-        fail(std::string(name) + ": expected three integers or three empty fields, got '" + std::string(f[first]) +
-             "," + std::string(f[first + 1]) + "," + std::string(f[first + 2]) + "'");
+      if (!parseWhole(f[first + k], xyz[k]) || std::abs(xyz[k]) > planning::kCoordinateLimit) {
+        fail(std::string(name) + ": expected three integers within +-" + std::to_string(planning::kCoordinateLimit) +
+             " or three empty fields, got '" +
+             excerpt(std::string(f[first]) + "," + std::string(f[first + 1]) + "," + std::string(f[first + 2])) + "'");
       }
     }
     return planning::Node{xyz[0], xyz[1], xyz[2]};
@@ -86,7 +89,7 @@ TraceRow parseRow(std::string_view line, const LineParser& p) {
   TraceRow row;
   row.robot = p.index(f[0], "robot");
   const auto action = actionFromString(f[1]);
-  if (!action) p.fail("unknown action '" + std::string(f[1]) + "'");
+  if (!action) p.fail("unknown action '" + excerpt(f[1]) + "'");
   row.action = *action;
   row.start = p.time(f[2], "t_start_s");
   row.end = p.time(f[3], "t_end_s");

@@ -1,6 +1,8 @@
 #include "experiments/cli.hpp"
 
 #include <array>
+#include <cerrno>
+#include <cstring>
 #include <exception>
 #include <string_view>
 
@@ -38,6 +40,16 @@ void printUsage(std::ostream& out) {
   }
 }
 
+// Flushes `out` and turns a failed write (a full disk, a closed pipe) into status 73, so no
+// output is lost silently.
+int flushed(int status, std::ostream& out, std::ostream& err, const std::string& prefix) {
+  errno = 0;
+  out.flush();
+  if (out) return status;
+  err << prefix << ": cannot write standard output" << (errno != 0 ? std::string(": ") + std::strerror(errno) : "") << "\n";
+  return 73;
+}
+
 }  // namespace
 
 int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -48,17 +60,17 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   const std::string& name = args.front();
   if (name == "--help" || name == "-h" || name == "help") {
     printUsage(out);
-    return 0;
+    return flushed(0, out, err, "trussmorph");
   }
   if (name == "--version") {
     out << "trussmorph " << versionString() << "\n";
-    return 0;
+    return flushed(0, out, err, "trussmorph");
   }
   for (const Command& c : kCommands) {
     if (c.name != name) continue;
     const Args rest(args.begin() + 1, args.end());
     try {
-      return c.run(rest, out);
+      return flushed(c.run(rest, out), out, err, "trussmorph " + name);
     } catch (const Error& e) {
       err << "trussmorph " << name << ": " << e.what() << "\n";
       return e.exitCode();

@@ -1,7 +1,7 @@
 #include "agents/check_trace.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/options.hpp"
-#include "planning/plan_io.hpp"
+#include "planning/check_plan.hpp"
 
 namespace trussmorph::experiments {
 
@@ -16,8 +16,8 @@ int runCheckTraceCommand(const Args& args, std::ostream& out) {
   if (!vm) return 0;
   const std::string tracePath = requiredArg(*vm, "trace", synopsis);
   const std::string planPath = requiredArg(*vm, "plan", synopsis);
+  const planning::Plan plan = planning::readCheckedPlan(planPath);
   const agents::Trace trace = agents::readTraceFile(tracePath);
-  const planning::Plan plan = planning::readPlan(planPath);
   const agents::TraceCheck check = agents::checkTrace(trace, plan);
   if (!check.ok) {
     out << tracePath << ": violation: " << check.violation << "\n";

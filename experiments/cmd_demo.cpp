@@ -5,6 +5,7 @@
 
 #include "experiments/commands.hpp"
 #include "experiments/options.hpp"
+#include "experiments/parse_integer.hpp"
 #include "experiments/paper_table.hpp"
 #include "experiments/sweep_execute.hpp"
 #include "experiments/sweep_journal.hpp"
@@ -138,7 +139,7 @@ int runDemoCommand(const Args& args, std::ostream& out) {
   po::options_description options("demo options");
   options.add_options()("out", po::value<std::string>()->default_value("results"),
                         "directory for runs.csv and runs.meta.json (replaced)")(
-      "jobs,j", po::value<unsigned>()->default_value(defaultJobs()), "threads")(
+      "jobs,j", po::value<std::string>(), "threads (default: all cores)")(
       "paper", po::value<std::string>()->default_value(defaultPaperTablePath()), "the paper's Table I as CSV")(
       "quiet,q", "no progress on stderr");
   const auto vm = parseCommandLine(args, options, {}, synopsis, out);
@@ -147,7 +148,8 @@ int runDemoCommand(const Args& args, std::ostream& out) {
   const SweepSpec spec = defaultSweep();
   SweepSettings settings;
   settings.csvPath = (*vm)["out"].as<std::string>() + "/runs.csv";
-  settings.jobs = std::max(1u, (*vm)["jobs"].as<unsigned>());
+  settings.jobs = vm->count("jobs") ? parseInteger<unsigned>((*vm)["jobs"].as<std::string>(), "--jobs") : defaultJobs();
+  if (settings.jobs < 1) throw UsageError("--jobs must be at least 1");
   settings.overwrite = true;
   settings.progress = progressMode(vm->count("quiet") > 0);
   const auto start = std::chrono::steady_clock::now();

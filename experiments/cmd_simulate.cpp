@@ -8,6 +8,7 @@
 #include "experiments/options.hpp"
 #include "experiments/parse_integer.hpp"
 #include "planning/atomic_file.hpp"
+#include "planning/check_plan.hpp"
 #include "planning/errors.hpp"
 #include "planning/plan_io.hpp"
 #include "planning/planner.hpp"
@@ -43,7 +44,7 @@ agents::HingeTiming timingFrom(const po::variables_map& vm) {
 }
 
 planning::Plan planFrom(const std::vector<std::string>& inputs) {
-  if (inputs.size() == 1) return planning::readPlan(inputs.front());
+  if (inputs.size() == 1) return planning::readCheckedPlan(inputs.front());
   if (inputs.size() != 2) throw UsageError("expected a plan file or SOURCE TARGET (usage: trussmorph " + kSynopsis + ")");
   const planning::Structure source = planning::loadStructure(inputs[0]);
   const planning::Structure target = planning::loadStructure(inputs[1]);
@@ -83,7 +84,7 @@ int runSimulateCommand(const Args& args, std::ostream& out) {
   }
   if (!vm->count("input")) throw UsageError("missing PLAN or SOURCE TARGET (usage: trussmorph " + kSynopsis + ")");
   sim.robots = integerOption<int>(*vm, "robots");
-  if (sim.robots < 1) throw UsageError("--robots must be at least 1, got " + std::to_string(sim.robots));
+  agents::checkRobotCount(sim.robots);
   const std::string policyName = (*vm)["policy"].as<std::string>();
   const auto policy = agents::policyFromString(policyName);
   if (!policy) throw UsageError("--policy: expected sequential or parallel, got '" + policyName + "'");

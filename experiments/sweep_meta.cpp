@@ -8,6 +8,8 @@
 #include "experiments/version.hpp"
 #include "planning/atomic_file.hpp"
 #include "planning/errors.hpp"
+#include "planning/excerpt.hpp"
+#include "planning/json_lattice.hpp"
 #include "planning/structure_io.hpp"
 
 namespace trussmorph::experiments {
@@ -46,44 +48,59 @@ SweepMeta newMeta(const SweepSpec& spec, const Shard& shard, std::size_t runsTot
   return meta;
 }
 
-void writeMeta(const SweepMeta& meta, const std::string& path) {
-  const nlohmann::json doc = {{"format", kFormat},
-                              {"version", 1},
-                              {"spec", meta.spec},
-                              {"spec_id", meta.specId},
-                              {"shard", {{"index", meta.shard.index}, {"count", meta.shard.count}}},
-                              {"runs_total", meta.runsTotal},
-                              {"runs_in_shard", meta.runsInShard},
-                              {"trussmorph_version", meta.version},
-                              {"hosts", meta.hosts},
-                              {"started", meta.started},
-                              {"resumed", meta.resumed},
-                              {"finished", meta.finished.empty() ? nlohmann::json() : nlohmann::json(meta.finished)},
-                              {"status_counts", meta.statusCounts}};
-  planning::writeFileAtomically(path, doc.dump(1) + "\n");
+nlohmann::json toJson(const SweepMeta& meta) {
+  return {{"format", kFormat},
+          {"version", 1},
+          {"spec", meta.spec},
+          {"spec_id", meta.specId},
+          {"shard", {{"index", meta.shard.index}, {"count", meta.shard.count}}},
+          {"runs_total", meta.runsTotal},
+          {"runs_in_shard", meta.runsInShard},
+          {"trussmorph_version", meta.version},
+          {"hosts", meta.hosts},
+          {"started", meta.started},
+          {"resumed", meta.resumed},
+          {"finished", meta.finished.empty() ? nlohmann::json() : nlohmann::json(meta.finished)},
+          {"status_counts", meta.statusCounts}};
 }
 
-SweepMeta readMeta(const std::string& path) {
-  const nlohmann::json doc = planning::parseJsonText(planning::readTextFile(path), path);
+void writeMeta(const SweepMeta& meta, const std::string& path) {
+  planning::writeFileAtomically(path, toJson(meta).dump(1) + "\n");
+}
+
+SweepMeta metaFromJson(const nlohmann::json& doc, const std::string& origin) {
+  const auto count = [&](const nlohmann::json& value, std::uint64_t most, const std::string& key) {
+    return static_cast<std::size_t>(planning::integerFromJson(value, 0, static_cast<long long>(most), origin + ": " + key));
+  };
   SweepMeta meta;
   try {
-    if (doc.at("format") != kFormat) throw DataError(path + ": format: expected \"trussmorph.sweep-meta\"");
+    if (!doc.is_object()) throw DataError(origin + ": not a sweep meta file: expected an object, got " + excerpt(doc));
+    if (doc.at("format") != kFormat) throw DataError(origin + ": format: expected \"trussmorph.sweep-meta\"");
     meta.spec = doc.at("spec");
     meta.specId = doc.at("spec_id").get<std::string>();
-    meta.shard = {doc.at("shard").at("index").get<std::size_t>(), doc.at("shard").at("count").get<std::size_t>()};
-    meta.runsTotal = doc.at("runs_total").get<std::size_t>();
-    meta.runsInShard = doc.at("runs_in_shard").get<std::size_t>();
+    const nlohmann::json& shard = doc.at("shard");
+    meta.shard.count = count(shard.at("count"), kMaxSweepRuns, "shard.count");
+    meta.shard.index = count(shard.at("index"), kMaxSweepRuns, "shard.index");
+    meta.runsTotal = count(doc.at("runs_total"), kMaxSweepRuns, "runs_total");
+    meta.runsInShard = count(doc.at("runs_in_shard"), meta.runsTotal, "runs_in_shard");
     meta.version = doc.at("trussmorph_version").get<std::string>();
     meta.hosts = doc.at("hosts").get<std::vector<std::string>>();
     meta.started = doc.at("started").get<std::string>();
     meta.resumed = doc.at("resumed").get<std::vector<std::string>>();
     if (!doc.at("finished").is_null()) meta.finished = doc.at("finished").get<std::string>();
-    meta.statusCounts = doc.at("status_counts").get<std::map<std::string, std::size_t>>();
+    if (!doc.at("status_counts").is_object()) throw DataError(origin + ": status_counts: expected an object");
+    for (const auto& [status, value] : doc.at("status_counts").items()) {
+      meta.statusCounts[status] = count(value, kMaxSweepRuns, "status_counts." + excerpt(status));
+    }
   } catch (const nlohmann::json::exception& e) {
-    throw DataError(path + ": not a sweep meta file: " + e.what());
+    throw DataError(origin + ": not a sweep meta file: " + excerpt(e.what(), 4 * kExcerptLength));
   }
-  if (meta.shard.count < 1 || meta.shard.index >= meta.shard.count) throw DataError(path + ": shard: index out of range");
+  if (meta.shard.count < 1 || meta.shard.index >= meta.shard.count) throw DataError(origin + ": shard: index out of range");
   return meta;
+}
+
+SweepMeta readMeta(const std::string& path) {
+  return metaFromJson(planning::parseJsonText(planning::readTextFile(path), path), path);
 }
 
 std::string changedSpecKeys(const nlohmann::json& before, const nlohmann::json& after) {

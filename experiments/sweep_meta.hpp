@@ -28,9 +28,14 @@ struct SweepMeta {
   std::vector<std::string> resumed;
   std::string finished;        // empty while running
   std::map<std::string, std::size_t> statusCounts;  // at finish
+  bool operator==(const SweepMeta&) const = default;
 };
 
 SweepMeta newMeta(const SweepSpec& spec, const Shard& shard, std::size_t runsTotal, std::size_t runsInShard);
+nlohmann::json toJson(const SweepMeta& meta);
+// Throws DataError naming `origin` when a key is missing or has a wrong type or value (runs_total
+// at most kMaxSweepRuns, runs_in_shard at most runs_total, shard index below count).
+SweepMeta metaFromJson(const nlohmann::json& doc, const std::string& origin);
 void writeMeta(const SweepMeta& meta, const std::string& path);
 SweepMeta readMeta(const std::string& path);
 

@@ -16,6 +16,7 @@ struct Shard {
   std::size_t count = 1;
   bool contains(std::size_t runId) const { return runId % count == index; }
   bool whole() const { return count == 1; }
+  bool operator==(const Shard&) const = default;
 };
 
 // "I/N" with 0 <= I < N; UsageError otherwise.

@@ -5,9 +5,11 @@
 #include <set>
 
 #include "agents/hinge_timing.hpp"
+#include "agents/start_positions.hpp"
 #include "experiments/sweep_structures.hpp"
 #include "planning/builtin.hpp"
 #include "planning/errors.hpp"
+#include "planning/excerpt.hpp"
 
 namespace trussmorph::experiments {
 
@@ -24,38 +26,46 @@ const std::set<std::string> kKeys = {"format",   "version",    "pairs",   "timin
 [[noreturn]] void fail(const std::string& where, const std::string& why) { throw DataError(where + ": " + why); }
 
 const std::string& stringAt(const json& value, const std::string& where) {
-  if (!value.is_string()) fail(where, "expected a string, got " + value.dump());
+  if (!value.is_string()) fail(where, "expected a string, got " + excerpt(value));
   return value.get_ref<const std::string&>();
 }
 
 std::uint64_t unsignedAt(const json& value, const std::string& where) {
   const bool negative = value.is_number_integer() && !value.is_number_unsigned() && value.get<std::int64_t>() < 0;
-  if (!value.is_number_integer() || negative) fail(where, "expected a non-negative integer, got " + value.dump());
+  if (!value.is_number_integer() || negative) fail(where, "expected a non-negative integer, got " + excerpt(value));
   return value.get<std::uint64_t>();
 }
 
 const json& arrayAt(const json& value, const std::string& where) {
-  if (!value.is_array() || value.empty()) fail(where, "expected a non-empty array, got " + value.dump());
+  if (!value.is_array() || value.empty()) fail(where, "expected a non-empty array, got " + excerpt(value));
   return value;
 }
 
 bool isBuiltin(const std::string& ref) { return planning::builtinStructure(ref).has_value(); }
 
-// A structure reference, checked, with a relative file path resolved against `baseDir`.
+// A file path as one spelling: absolute, symbolic links and "." / ".." resolved against the file
+// system as far as it exists (relative paths against `baseDir`, or the working directory).
+std::string canonicalPath(const std::string& text, const std::string& where, const std::filesystem::path& baseDir) {
+  std::error_code error;
+  const std::filesystem::path absolute = std::filesystem::absolute(baseDir / std::filesystem::path(text), error);
+  std::filesystem::path canonical = error ? std::filesystem::path() : std::filesystem::weakly_canonical(absolute, error);
+  if (error) fail(where, "cannot resolve the path '" + excerpt(text) + "': " + error.message());
+  return canonical.string();
+}
+
+// A structure reference, checked, with a file path made canonical.
 std::string structureRef(const std::string& ref, const std::string& where, const std::filesystem::path& baseDir) {
   if (ref.empty()) fail(where, "empty structure reference");
   checkStructureRef(ref, where);
   if (isBuiltin(ref) || ref.find(':') != std::string::npos) return ref;
-  const std::filesystem::path path(ref);
-  if (path.is_absolute() || baseDir.empty()) return ref;
-  return (baseDir / path).lexically_normal().string();
+  return canonicalPath(ref, where, baseDir);
 }
 
 void addPairs(std::vector<SweepPair>& pairs, const json& item, const std::string& where,
               const std::filesystem::path& baseDir) {
   if (item.is_object()) {
     for (const auto& [key, value] : item.items()) {
-      if (key != "source" && key != "target") fail(where, "unknown key '" + key + "' (expected source, target)");
+      if (key != "source" && key != "target") fail(where, "unknown key '" + excerpt(key) + "' (expected source, target)");
     }
     if (!item.contains("source") || !item.contains("target")) fail(where, "expected both source and target");
     pairs.push_back({structureRef(stringAt(item["source"], where + ".source"), where + ".source", baseDir),
@@ -76,37 +86,36 @@ void addPairs(std::vector<SweepPair>& pairs, const json& item, const std::string
   }
   const std::size_t arrow = text.find("->");
   if (arrow == std::string::npos) {
-    fail(where, "expected \"SOURCE->TARGET\", all-builtin, random:cubes=N,count=C,seed=S or an object, got '" + text +
-                    "'");
+    fail(where, "expected \"SOURCE->TARGET\", all-builtin, random:cubes=N,count=C,seed=S or an object, got '" +
+                    excerpt(text) + "'");
   }
   pairs.push_back({structureRef(text.substr(0, arrow), where, baseDir), structureRef(text.substr(arrow + 2), where, baseDir)});
 }
 
 std::string numberText(const json& value, const std::string& where) {
   if (value.is_string()) return value.get<std::string>();
-  if (!value.is_number()) fail(where, "expected a number, got " + value.dump());
+  if (!value.is_number()) fail(where, "expected a number, got " + excerpt(value));
   return value.dump();
 }
 
 TimingVariant timingVariant(const json& item, const std::string& where, const std::filesystem::path& baseDir) {
-  if (!item.is_object()) fail(where, "expected an object {\"name\", \"file\", \"set\"}, got " + item.dump());
+  if (!item.is_object()) fail(where, "expected an object {\"name\", \"file\", \"set\"}, got " + excerpt(item));
   TimingVariant variant;
   for (const auto& [key, value] : item.items()) {
     const std::string at = where + "." + key;
     if (key == "name") {
       variant.name = stringAt(value, at);
     } else if (key == "file") {
-      const std::filesystem::path path(stringAt(value, at));
-      variant.file = path.is_absolute() || baseDir.empty() ? path.string() : (baseDir / path).lexically_normal().string();
+      variant.file = canonicalPath(stringAt(value, at), at, baseDir);
     } else if (key == "set") {
-      if (!value.is_object()) fail(at, "expected an object of timing parameters, got " + value.dump());
+      if (!value.is_object()) fail(at, "expected an object of timing parameters, got " + excerpt(value));
       agents::HingeTiming probe;
       for (const auto& [name, number] : value.items()) {
         variant.set.emplace_back(name, numberText(number, at + "." + name));
         agents::setTimingValue(probe, name, variant.set.back().second, at);
       }
     } else {
-      fail(where, "unknown key '" + key + "' (expected name, file, set)");
+      fail(where, "unknown key '" + excerpt(key) + "' (expected name, file, set)");
     }
   }
   if (variant.name.empty()) fail(where, "a timing variant needs a non-empty name");
@@ -129,7 +138,7 @@ SweepSpec parseSweepSpec(const json& doc, const std::string& origin, const std::
     if (!kKeys.count(key)) {
       std::string known;
       for (const std::string& k : kKeys) known += (known.empty() ? "" : ", ") + k;
-      fail(origin, "unknown key '" + key + "' (known: " + known + ")");
+      fail(origin, "unknown key '" + excerpt(key) + "' (known: " + known + ")");
     }
   }
   SweepSpec spec;
@@ -137,7 +146,11 @@ SweepSpec parseSweepSpec(const json& doc, const std::string& origin, const std::
   if (doc.contains("version") && doc["version"] != kVersion) fail(origin + ": version", "expected 1");
   if (!doc.contains("pairs")) fail(origin, "missing \"pairs\"");
   const json& pairs = arrayAt(doc["pairs"], origin + ": pairs");
-  for (std::size_t i = 0; i < pairs.size(); ++i) addPairs(spec.pairs, pairs[i], origin + ": pairs[" + std::to_string(i) + "]", baseDir);
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const std::string where = origin + ": pairs[" + std::to_string(i) + "]";
+    addPairs(spec.pairs, pairs[i], where, baseDir);
+    if (spec.pairs.size() > kMaxSweepRuns) fail(where, "more than " + std::to_string(kMaxSweepRuns) + " pairs");
+  }
   if (spec.pairs.empty()) fail(origin + ": pairs", "expands to no pairs");
   if (doc.contains("timings")) {
     spec.timings = parseList<TimingVariant>(doc["timings"], origin + ": timings", [&](const json& v, const std::string& w) {
@@ -145,21 +158,23 @@ SweepSpec parseSweepSpec(const json& doc, const std::string& origin, const std::
     });
     std::set<std::string> names;
     for (const TimingVariant& t : spec.timings) {
-      if (!names.insert(t.name).second) fail(origin + ": timings", "duplicate name '" + t.name + "'");
+      if (!names.insert(t.name).second) fail(origin + ": timings", "duplicate name '" + excerpt(t.name) + "'");
     }
   }
   for (TimingVariant& t : spec.timings) std::sort(t.set.begin(), t.set.end());
   if (doc.contains("policies")) {
     spec.policies = parseList<agents::DispatchPolicy>(doc["policies"], origin + ": policies", [](const json& v, const std::string& w) {
       const auto policy = agents::policyFromString(stringAt(v, w));
-      if (!policy) fail(w, "unknown policy " + v.dump() + " (expected sequential or parallel)");
+      if (!policy) fail(w, "unknown policy " + excerpt(v) + " (expected sequential or parallel)");
       return *policy;
     });
   }
   if (doc.contains("robots")) {
     spec.robots = parseList<int>(doc["robots"], origin + ": robots", [](const json& v, const std::string& w) {
       const std::uint64_t k = unsignedAt(v, w);
-      if (k < 1 || k > 10000) fail(w, "robot count must be between 1 and 10000, got " + v.dump());
+      if (k < 1 || k > agents::kMaxRobots) {
+        fail(w, "robot count must be between 1 and " + std::to_string(agents::kMaxRobots) + ", got " + excerpt(v));
+      }
       return static_cast<int>(k);
     });
   }
@@ -171,14 +186,21 @@ SweepSpec parseSweepSpec(const json& doc, const std::string& origin, const std::
   if (doc.contains("base_seed")) spec.baseSeed = unsignedAt(doc["base_seed"], origin + ": base_seed");
   if (doc.contains("matcher")) {
     const auto matcher = planning::matcherFromString(stringAt(doc["matcher"], origin + ": matcher"));
-    if (!matcher) fail(origin + ": matcher", "expected pruned or baseline, got " + doc["matcher"].dump());
+    if (!matcher) fail(origin + ": matcher", "expected pruned or baseline, got " + excerpt(doc["matcher"]));
     spec.matcher = *matcher;
   }
   if (doc.contains("check")) {
-    if (!doc["check"].is_boolean()) fail(origin + ": check", "expected true or false, got " + doc["check"].dump());
+    if (!doc["check"].is_boolean()) fail(origin + ": check", "expected true or false, got " + excerpt(doc["check"]));
     spec.check = doc["check"].get<bool>();
   }
   if (doc.contains("max_events")) spec.maxEvents = unsignedAt(doc["max_events"], origin + ": max_events");
+  const double runs = static_cast<double>(spec.pairs.size()) * static_cast<double>(spec.timings.size()) *
+                      static_cast<double>(spec.policies.size()) * static_cast<double>(spec.robots.size()) *
+                      spec.replicates;
+  if (runs > static_cast<double>(kMaxSweepRuns)) {
+    fail(origin, "the sweep has " + std::to_string(static_cast<unsigned long long>(runs)) + " runs, more than the " +
+                     std::to_string(kMaxSweepRuns) + " a sweep may have");
+  }
   return spec;
 }
 

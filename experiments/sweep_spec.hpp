@@ -44,9 +44,14 @@ struct SweepSpec {
   std::uint64_t maxEvents = 0;   // SimOptions::maxEvents
 };
 
+// The most runs a sweep may have (docs/formats.md): pairs x timings x policies x robots x replicates.
+inline constexpr std::uint64_t kMaxSweepRuns = 10'000'000;
+
 // The keys (all but "pairs" optional): pairs, timings, policies, robots, replicates, base_seed,
 // matcher, check, max_events, and format/version as written by toJson. Throws DataError naming
-// `origin`, the item and the reason for an unknown key, a wrong type or a bad value.
+// `origin`, the item and the reason for an unknown key, a wrong type, a bad value or more than
+// kMaxSweepRuns runs. Relative file paths are resolved against `baseDir` (empty: the working
+// directory) and made canonical, so a spec's identity does not depend on how a path is spelled.
 SweepSpec parseSweepSpec(const nlohmann::json& doc, const std::string& origin, const std::filesystem::path& baseDir);
 
 // Canonical form: every list expanded (families into pairs), every default written out; parsing it

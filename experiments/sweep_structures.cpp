@@ -6,6 +6,7 @@
 
 #include "experiments/parse_integer.hpp"
 #include "planning/errors.hpp"
+#include "planning/excerpt.hpp"
 #include "planning/generate.hpp"
 #include "planning/structure_io.hpp"
 
@@ -21,7 +22,7 @@ bool startsWith(const std::string& text, std::string_view prefix) { return text.
 
 template <typename T>
 T number(std::string_view text, const std::string& ref, const std::string& origin) {
-  return parseInteger<T, DataError>(text, origin + ": '" + ref + "'");
+  return parseInteger<T, DataError>(text, origin + ": '" + excerpt(ref) + "'");
 }
 
 std::vector<std::string_view> split(std::string_view text, char separator) {
@@ -52,7 +53,7 @@ std::map<std::string, std::uint64_t> parseRandomKeys(const std::string& ref, con
     const std::size_t equals = item.find('=');
     const std::string key(item.substr(0, equals));
     if (equals == std::string_view::npos || keys.count(key)) {
-      throw DataError(origin + ": '" + ref + "': expected distinct key=value items, got '" + std::string(item) + "'");
+      throw DataError(origin + ": '" + ref + "': expected distinct key=value items, got '" + excerpt(item) + "'");
     }
     keys[key] = number<std::uint64_t>(item.substr(equals + 1), ref, origin);
   }
@@ -61,7 +62,7 @@ std::map<std::string, std::uint64_t> parseRandomKeys(const std::string& ref, con
   }
   for (const auto& [key, value] : keys) {
     if (std::find(required.begin(), required.end(), key) == required.end()) {
-      throw DataError(origin + ": '" + ref + "': unknown key '" + key + "'");
+      throw DataError(origin + ": '" + ref + "': unknown key '" + excerpt(key) + "'");
     }
   }
   if (keys.at("cubes") < 1 || keys.at("cubes") > 1000000) {
@@ -106,6 +107,9 @@ std::optional<std::vector<std::pair<std::string, std::string>>> expandRandomFami
                                                                                    const std::string& origin) {
   if (!startsWith(item, kRandom) || item.find("count=") == std::string::npos) return std::nullopt;
   const auto keys = parseRandomKeys(item, {"count", "cubes", "seed"}, origin);
+  if (keys.at("count") < 1 || keys.at("count") > kMaxRandomPairs) {
+    throw DataError(origin + ": '" + excerpt(item) + "': count must be between 1 and " + std::to_string(kMaxRandomPairs));
+  }
   std::vector<std::pair<std::string, std::string>> pairs;
   for (std::uint64_t i = 0; i < keys.at("count"); ++i) {
     const std::uint64_t seed = keys.at("seed") + 2 * i;

@@ -21,7 +21,10 @@ void checkStructureRef(const std::string& ref, const std::string& origin);
 // The structure `ref` names. Throws MissingInputError / DataError for files, as loadStructure.
 planning::Structure loadStructureRef(const std::string& ref);
 
-// "random:cubes=N,count=C,seed=S": C pairs of random polycubes of N cubes, pair i being
+// The most pairs one random family expands to (docs/formats.md).
+inline constexpr std::uint64_t kMaxRandomPairs = 1'000'000;
+
+// "random:cubes=N,count=C,seed=S" (1 <= C <= kMaxRandomPairs): C pairs of random polycubes of N cubes, pair i being
 // (seed S+2i, seed S+2i+1), as generator references. nullopt when `item` is not such a family;
 // DataError naming `origin` when it is malformed.
 std::optional<std::vector<std::pair<std::string, std::string>>> expandRandomFamily(const std::string& item,

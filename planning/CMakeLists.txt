@@ -5,6 +5,7 @@ add_library(trussmorph_planning
   plan.cpp
   log.cpp
   builtin.cpp
+  excerpt.cpp
   json_lattice.cpp
   structure_io.cpp
   atomic_file.cpp

@@ -6,6 +6,8 @@
 #include <unordered_set>
 
 #include "planning/bar_search.hpp"
+#include "planning/errors.hpp"
+#include "planning/plan_io.hpp"
 
 namespace trussmorph::planning {
 
@@ -240,6 +242,13 @@ PlanCheck checkPlan(const Plan& plan) {
     return fail("summary.cost " + std::to_string(s.cost) + " is below matching_cost " + std::to_string(s.matchingCost));
   }
   return result;
+}
+
+Plan readCheckedPlan(const std::string& path) {
+  Plan plan = readPlan(path);
+  const PlanCheck check = checkPlan(plan);
+  if (!check.ok) throw DataError(path + ": the plan does not check: " + check.violation);
+  return plan;
 }
 
 }  // namespace trussmorph::planning

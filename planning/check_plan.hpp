@@ -26,4 +26,7 @@ PlanCheck replayPlan(const Plan& plan);
 // replayPlan, plus: the plan's summary equals the observed one and cost >= matching_cost.
 PlanCheck checkPlan(const Plan& plan);
 
+// readPlan, then checkPlan: DataError naming the file and the violation when the plan does not check.
+Plan readCheckedPlan(const std::string& path);
+
 }  // namespace trussmorph::planning

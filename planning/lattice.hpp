@@ -12,6 +12,13 @@
 
 namespace trussmorph::planning {
 
+// The coordinate range (docs/formats.md). Structure files keep every coordinate within
+// +-kStructureCoordinateLimit; plan, trace and start files, which hold the target placed over the
+// source, within +-kCoordinateLimit (the placed target lies within the source's box widened by the
+// target's size). Arithmetic on coordinates in range, boxes and shifts included, cannot overflow int.
+inline constexpr int kStructureCoordinateLimit = 1 << 24;
+inline constexpr int kCoordinateLimit = 1 << 26;
+
 // A truss node: an integer point; z >= 0 in a valid structure, the ground is z = 0.
 struct Node {
   int x = 0;

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
+
+#include "planning/errors.hpp"
 
 namespace trussmorph::planning {
 
@@ -25,6 +28,12 @@ BarType typeOfDirection(std::size_t direction) {
 
 LatticeBox::LatticeBox(Node lo, Node hi)
     : origin_{lo.x - 1, lo.y - 1, lo.z - 1}, size_{hi.x - lo.x + 3, hi.y - lo.y + 3, hi.z - lo.z + 3} {
+  const double cells = static_cast<double>(size_.x) * size_.y * size_.z;
+  if (cells > static_cast<double>(kMaxBoxCells)) {
+    throw DataError("the structures span " + std::to_string(hi.x - lo.x + 1) + " x " + std::to_string(hi.y - lo.y + 1) +
+                    " x " + std::to_string(hi.z - lo.z + 1) + " lattice nodes; the planner's dense box holds at most " +
+                    std::to_string(kMaxBoxCells) + " (docs/formats.md)");
+  }
   for (std::size_t d = 0; d < kDirections; ++d) {
     const Node& o = kDirectionOffsets[d];
     offsets_[d] = (static_cast<std::ptrdiff_t>(o.z) * size_.y + o.y) * size_.x + o.x;

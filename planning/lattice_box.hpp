@@ -22,11 +22,15 @@ extern const std::array<Node, kDirections> kDirectionOffsets;
 std::size_t directionOf(const Bar& bar);
 BarType typeOfDirection(std::size_t direction);
 
+// The most cells a box may have (docs/formats.md): a few hundred bytes of tables per cell.
+inline constexpr std::size_t kMaxBoxCells = std::size_t{1} << 24;
+
 class LatticeBox {
  public:
   LatticeBox() = default;
   // The nodes from lo to hi inclusive, plus one cell of padding on every side, so that every
-  // neighbour of a node inside [lo, hi] has a cell too.
+  // neighbour of a node inside [lo, hi] has a cell too. Throws DataError when that is more than
+  // kMaxBoxCells cells (lo and hi within +-kCoordinateLimit).
   LatticeBox(Node lo, Node hi);
   // The smallest such box holding every end of `bars` (which must not be empty).
   static LatticeBox around(std::span<const Bar> bars);

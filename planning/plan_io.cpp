@@ -1,9 +1,11 @@
 #include "planning/plan_io.hpp"
 
+#include <limits>
 #include <set>
 
 #include "planning/atomic_file.hpp"
 #include "planning/errors.hpp"
+#include "planning/excerpt.hpp"
 #include "planning/json_lattice.hpp"
 #include "planning/structure_io.hpp"
 
@@ -19,37 +21,36 @@ json toJson(const Location& where) {
 }
 
 const json& member(const json& object, const char* key, const std::string& where) {
-  if (!object.is_object()) throw DataError(where + ": expected an object, got " + object.dump());
+  if (!object.is_object()) throw DataError(where + ": expected an object, got " + excerpt(object));
   const auto it = object.find(key);
   if (it == object.end()) throw DataError(where + ": missing \"" + key + "\"");
   return *it;
 }
 
+constexpr long long kMaxInteger = std::numeric_limits<long long>::max();
+
 std::size_t count(const json& object, const char* key, const std::string& where) {
-  const json& v = member(object, key, where);
-  if (!v.is_number_unsigned()) throw DataError(where + "." + key + ": expected a non-negative integer, got " + v.dump());
-  return v.get<std::size_t>();
+  return static_cast<std::size_t>(integerFromJson(member(object, key, where), 0, kMaxInteger, where + "." + key));
 }
 
-long signedCount(const json& object, const char* key, const std::string& where) {
-  const json& v = member(object, key, where);
-  if (!v.is_number_integer()) throw DataError(where + "." + key + ": expected an integer, got " + v.dump());
-  return v.get<long>();
+long hops(const json& object, const char* key, const std::string& where) {
+  return static_cast<long>(integerFromJson(member(object, key, where), 0, kMaxInteger, where + "." + key));
 }
 
 void onlyKeys(const json& object, std::set<std::string> allowed, const std::string& where) {
+  if (!object.is_object()) throw DataError(where + ": expected an object, got " + excerpt(object));
   for (const auto& [key, value] : object.items()) {
-    if (!allowed.count(key)) throw DataError(where + ": unknown key \"" + key + "\"");
+    if (!allowed.count(key)) throw DataError(where + ": unknown key " + excerpt(json(key)));
   }
 }
 
 Location locationFromJson(const json& value, const std::string& where) {
   if (!value.is_object() || value.size() != 1) {
-    throw DataError(where + ": expected {\"bar\": ...} or {\"node\": ...}, got " + value.dump());
+    throw DataError(where + ": expected {\"bar\": ...} or {\"node\": ...}, got " + excerpt(value));
   }
   if (value.contains("bar")) return barFromJson(value["bar"], where + ".bar");
   if (value.contains("node")) return nodeFromJson(value["node"], where + ".node");
-  throw DataError(where + ": expected {\"bar\": ...} or {\"node\": ...}, got " + value.dump());
+  throw DataError(where + ": expected {\"bar\": ...} or {\"node\": ...}, got " + excerpt(value));
 }
 
 Structure structurePart(const json& value, const std::string& where) {
@@ -105,17 +106,18 @@ nlohmann::json toJson(const Plan& plan) {
 Plan planFromJson(const nlohmann::json& doc, const std::string& origin) {
   onlyKeys(doc, {"format", "version", "source", "target", "placement", "summary", "moves"}, origin);
   const json& format = member(doc, "format", origin);
-  if (format != "trussmorph.plan") throw DataError(origin + ": format is " + format.dump() + ", expected \"trussmorph.plan\"");
+  if (format != "trussmorph.plan") throw DataError(origin + ": format is " + excerpt(format) + ", expected \"trussmorph.plan\"");
   const json& version = member(doc, "version", origin);
-  if (version != 1) throw DataError(origin + ": unsupported plan version " + version.dump() + " (this build reads 1)");
+  if (version != 1) throw DataError(origin + ": unsupported plan version " + excerpt(version) + " (this build reads 1)");
   Plan plan;
   plan.source = structurePart(member(doc, "source", origin), origin + ": source");
   plan.target = structurePart(member(doc, "target", origin), origin + ": target");
   const std::string pw = origin + ": placement";
   const json& placement = member(doc, "placement", origin);
   onlyKeys(placement, {"rotation_deg", "translation"}, pw);
-  plan.placement.rotationDeg = static_cast<int>(signedCount(placement, "rotation_deg", pw));
-  if (plan.placement.rotationDeg % 90 != 0 || plan.placement.rotationDeg < 0 || plan.placement.rotationDeg >= 360) {
+  const long long rotation = integerFromJson(member(placement, "rotation_deg", pw), 0, 270, pw + ".rotation_deg");
+  plan.placement.rotationDeg = static_cast<int>(rotation);
+  if (rotation % 90 != 0) {
     throw DataError(pw + ".rotation_deg: expected 0, 90, 180 or 270");
   }
   const Node t = nodeFromJson(member(placement, "translation", pw), pw + ".translation");
@@ -126,7 +128,7 @@ Plan planFromJson(const nlohmann::json& doc, const std::string& origin) {
   const json& summary = member(doc, "summary", origin);
   onlyKeys(summary, {"kept", "moving", "matching_cost", "cost", "queued", "leftover", "unbuilt"}, sw);
   plan.summary = PlanSummary{count(summary, "kept", sw),     count(summary, "moving", sw),
-                             signedCount(summary, "matching_cost", sw), signedCount(summary, "cost", sw),
+                             hops(summary, "matching_cost", sw), hops(summary, "cost", sw),
                              count(summary, "queued", sw),   count(summary, "leftover", sw),
                              count(summary, "unbuilt", sw)};
   const json& moves = member(doc, "moves", origin);
@@ -139,7 +141,7 @@ Plan planFromJson(const nlohmann::json& doc, const std::string& origin) {
     move.element = count(m, "element", mw);
     const json& type = member(m, "type", mw);
     const auto parsed = type.is_string() ? barTypeFromString(type.get<std::string>()) : std::nullopt;
-    if (!parsed) throw DataError(mw + ".type: expected \"side\", \"diagonal\" or \"body\", got " + type.dump());
+    if (!parsed) throw DataError(mw + ".type: expected \"side\", \"diagonal\" or \"body\", got " + excerpt(type));
     move.type = *parsed;
     move.from = locationFromJson(member(m, "from", mw), mw + ".from");
     move.to = locationFromJson(member(m, "to", mw), mw + ".to");

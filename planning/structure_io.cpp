@@ -13,6 +13,7 @@
 #include "planning/atomic_file.hpp"
 #include "planning/builtin.hpp"
 #include "planning/errors.hpp"
+#include "planning/excerpt.hpp"
 #include "planning/json_lattice.hpp"
 #include "planning/log.hpp"
 
@@ -24,14 +25,6 @@ using nlohmann::json;
 
 // Compact one-line JSON; never throws on bad UTF-8 in strings.
 std::string compact(const json& value) { return value.dump(-1, ' ', false, json::error_handler_t::replace); }
-
-// compact(), shortened when long, for messages.
-std::string excerpt(const json& value) {
-  constexpr std::size_t kMaxLength = 60;
-  std::string text = compact(value);
-  if (text.size() > kMaxLength) text = text.substr(0, kMaxLength) + "...";
-  return text;
-}
 
 [[noreturn]] void fail(const std::string& origin, const std::string& item, const std::string& why) {
   throw DataError(origin + ": " + item + ": " + why);
@@ -82,7 +75,7 @@ std::vector<Node> readCubes(const json& cubes, const std::string& origin) {
   result.reserve(cubes.size());
   for (std::size_t i = 0; i < cubes.size(); ++i) {
     const std::string name = "cubes[" + std::to_string(i) + "]";
-    const Node c = nodeFromJson(cubes[i], origin + ": " + name);
+    const Node c = nodeFromJson(cubes[i], origin + ": " + name, kStructureCoordinateLimit - 1);
     if (c.z < 0) fail(origin, name + " " + toString(c), "negative z: a cube must lie on or above the ground (z >= 0)");
     result.push_back(c);
   }
@@ -90,7 +83,7 @@ std::vector<Node> readCubes(const json& cubes, const std::string& origin) {
 }
 
 Bar readBar(const json& value, const std::string& origin, const std::string& name) {
-  const Bar bar = barFromJson(value, origin + ": " + name);
+  const Bar bar = barFromJson(value, origin + ": " + name, kStructureCoordinateLimit);
   if (bar.a.z < 0 || bar.b.z < 0) {
     fail(origin, name + " " + toString(bar), "negative z: nodes must lie on or above the ground (z >= 0)");
   }
