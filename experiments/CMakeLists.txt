@@ -33,3 +33,5 @@ target_link_libraries(trussmorph_cli PUBLIC trussmorph_planning trussmorph_agent
 
 add_executable(trussmorph main.cpp)
 target_link_libraries(trussmorph PRIVATE trussmorph_cli)
+
+add_subdirectory(viewer)

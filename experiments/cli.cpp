@@ -26,6 +26,7 @@ constexpr std::array kCommands{
     Command{"generate", "write a generated structure file (box, tower, random polycube)", runGenerateCommand},
     Command{"simulate", "simulate K hinge robots executing a plan; makespan, counts, trace", runSimulateCommand},
     Command{"check-trace", "replay a simulation trace against its plan, report the first broken rule", runCheckTraceCommand},
+    Command{"view", "write a self-contained 3D replay page (HTML) of a plan or a simulation trace", runViewCommand},
     Command{"sweep", "run a grid of plan + simulate runs into a tidy runs.csv (resumable, sharded)", runSweepCommand},
     Command{"merge", "combine the part files of a sharded sweep into one runs.csv", runMergeCommand},
     Command{"demo", "the README main job: the default sweep, Table I beside the paper, makespan by robots", runDemoCommand},

@@ -19,5 +19,6 @@ int runSweepCommand(const Args& args, std::ostream& out);
 int runMergeCommand(const Args& args, std::ostream& out);
 int runSimulateCommand(const Args& args, std::ostream& out);
 int runCheckTraceCommand(const Args& args, std::ostream& out);
+int runViewCommand(const Args& args, std::ostream& out);  // experiments/viewer/cmd_view.cpp
 
 }  // namespace trussmorph::experiments
