@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # trussmorph set-up: installs what is missing (Debian packages), builds, and runs.
 #   ./setup.sh main   — Release build, then the main job: the default sweep into results/ (runs.csv,
-#                       plots), Table I beside the paper, makespan by robots
+#                       plots), Table I beside the paper, makespan by robots, and a 3D replay page
+#                       results/replay-G1-G3.html (its path printed)
 #   ./setup.sh test   — Release and sanitizer builds, the whole test suite on both, the quick bench
 #                       and its scaling plot
 set -euo pipefail
@@ -10,7 +11,8 @@ cd "$(dirname "$0")"
 PACKAGES=(build-essential cmake git pkg-config
           libeigen3-dev libboost-program-options-dev
           libspdlog-dev nlohmann-json3-dev catch2 libbenchmark-dev
-          python3 python3-matplotlib python3-pandas)
+          python3 python3-matplotlib python3-pandas
+          chromium libjs-three)
 
 as_root() {
   if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
@@ -30,6 +32,15 @@ install_missing() {
   fi
 }
 
+# A 3D replay page of SOURCE -> TARGET with 4 robots (parallel dispatch) in DIR; prints its path.
+replay() {
+  local t=./build/release/experiments/trussmorph name="$1-$2"
+  mkdir -p "$3"
+  "$t" plan "$1" "$2" -o "$3/plan-$name.json" >&2 || return
+  "$t" simulate "$3/plan-$name.json" --robots 4 --policy parallel --trace "$3/trace-$name-K4.csv" >&2 || return
+  "$t" view "$3/plan-$name.json" --trace "$3/trace-$name-K4.csv" -o "$3/replay-$name.html"
+}
+
 build() {
   cmake --preset "$1" >&2
   cmake --build --preset "$1" >&2
@@ -41,6 +52,7 @@ case "${1:-}" in
     build release
     status=0
     ./build/release/experiments/trussmorph demo --out results || status=$?
+    replay G1 G3 results || status=$?
     /usr/bin/python3 experiments/plot.py results/runs.csv --out results/plots >&2
     exit "$status"
     ;;

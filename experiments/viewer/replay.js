@@ -5,6 +5,7 @@
 (function () {
   'use strict';
 
+  const marks = { script: performance.now() };  // ms since navigation start, for the self-test
   const pageErrors = [];
   window.addEventListener('error', (e) => pageErrors.push(String(e.message)));
 
@@ -259,12 +260,13 @@
     return s;
   }
 
-  const t0 = performance.now();
+  marks.decoded = performance.now();
   if (traceMode) buildEvents(); else {
     duration = moves.count;
     moveEnds = new Float64Array(moves.count);
     for (let m = 0; m < moves.count; ++m) moveEnds[m] = m + 1;
   }
+  marks.events = performance.now();
   const finalState = buildCheckpoints();
   const scratch = freshState();
   const live = freshState();
@@ -296,12 +298,12 @@
     return { time: t, mode: traceMode ? 'trace' : 'plan', present_bars: present, stored, moves_done: s.movesDone,
              moving, robots };
   }
-  const decodeMs = performance.now() - t0;
+  marks.replay = performance.now();
 
   // ---------------------------------------------------------------- scene
   const COLOURS = {
     side: 0x4a7bb7, diagonal: 0xc89a3c, body: 0x888888, ghost: 0x3cb371, unbuilt: 0xe03c3c, leftover: 0xb03cc0,
-    moving: 0xff7f00, path: 0xffd400, stored: 0xd2691e, ground: 0xdcdcd4,
+    moving: 0xff7f00, path: 0x00b3c4, stored: 0xd2691e, ground: 0xdcdcd4,
   };
   const view = document.getElementById('view');
   const message = document.getElementById('message');
@@ -434,7 +436,7 @@
   scene.add(movingMesh);
   let longestPath = 0;
   for (let m = 0; m < moves.count; ++m) longestPath = Math.max(longestPath, moves.pathStart[m + 1] - moves.pathStart[m]);
-  const pathMesh = instanced(0.022, COLOURS.path, longestPath + 1);
+  const pathMesh = instanced(0.06, COLOURS.path, longestPath + 1, 0.8);
 
   function locationPoint(where, v) {
     if (where < 0) return pos(-where - 1, v);
@@ -811,6 +813,7 @@
     pause: () => setPlaying(false),
   };
 
+  marks.scene = performance.now();
   resize();
   const params = new URLSearchParams(window.location.search);
   if (params.has('t')) seek(Number(params.get('t')));
@@ -821,10 +824,12 @@
   if (params.has('selftest')) {
     const times = params.has('times') ? params.get('times').split(',').filter((x) => x !== '').map(Number) : [];
     const report = { mode: window.trussmorph.mode, duration, rows: traceMode ? rows.count : 0, robots: robotCount,
-                     bars: barCount, loadMs, decodeMs, webgl: renderer !== null };
+                     bars: barCount, loadMs, marks, webgl: renderer !== null };
     try {
       report.states = times.map(stateAt);
+      const before = performance.now();
       for (const t of times) seek(t);  // draws each sampled instant, so drawing errors show up here
+      report.frameMs = times.length ? (performance.now() - before) / times.length : 0;
       seek(0);
     } catch (e) {
       pageErrors.push('selftest: ' + e.message);

@@ -13,9 +13,10 @@
 
 namespace trussmorph::viewer {
 
-// What one page holds at most (docs/viewer.md: the 10k-bar pair with K = 64 has ~195,000 rows).
-inline constexpr std::size_t kMaxTraceRows = 1'000'000;
-inline constexpr std::size_t kMaxBarLocations = 200'000;
+// What one page holds at most (docs/viewer.md): the 10k-bar box pair with K = 64 has ~195,000
+// rows and a 9.9 MB page; 600,000 rows keep a page under 30 MB (44 bytes a row).
+inline constexpr std::size_t kMaxTraceRows = 600'000;
+inline constexpr std::size_t kMaxBarLocations = 100'000;
 inline constexpr std::size_t kMaxRobots = 1'024;
 
 // Throws DataError naming the file when the plan fails checkPlan, when the trace (if any) does not
