@@ -34,6 +34,7 @@ if(GIT_FOUND)
   endif()
 endif()
 
+add_subdirectory(core)
 add_subdirectory(engine)
 add_subdirectory(planning)
 add_subdirectory(agents)

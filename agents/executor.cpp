@@ -11,9 +11,9 @@
 #include "agents/route_planner.hpp"
 #include "agents/structure_state.hpp"
 #include "agents/task.hpp"
+#include "core/errors.hpp"
 #include "engine/simulation.hpp"
 #include "planning/check_plan.hpp"
-#include "planning/errors.hpp"
 
 namespace trussmorph::agents {
 

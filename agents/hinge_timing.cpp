@@ -9,7 +9,8 @@
 
 #include <boost/program_options.hpp>
 
-#include "planning/errors.hpp"
+#include "core/errors.hpp"
+#include "core/number_format.hpp"
 
 namespace trussmorph::agents {
 
@@ -78,12 +79,6 @@ void checkValue(const KeyInfo& info, double value, const std::string& origin) {
       }
       break;
   }
-}
-
-std::string formatNumber(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
 }
 
 }  // namespace
@@ -156,7 +151,7 @@ std::string timingToIni(const HingeTiming& timing) {
   out << "# trussmorph hinge-robot timing (Boost.Program_options INI syntax); see docs/timing.md\n";
   for (const KeyInfo& info : keyInfos()) {
     const double value = info.real ? timing.*info.real : static_cast<double>(timing.capacity);
-    out << "# " << info.key.meaning << "\n" << info.key.name << " = " << formatNumber(value) << "\n";
+    out << "# " << info.key.meaning << "\n" << info.key.name << " = " << core::shortestDouble(value) << "\n";
   }
   return out.str();
 }

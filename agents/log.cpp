@@ -1,11 +1,11 @@
 #include "agents/log.hpp"
 
-#include "planning/log.hpp"
+#include "core/log.hpp"
 
 namespace trussmorph::agents {
 
 spdlog::logger& agentsLog() {
-  static const std::shared_ptr<spdlog::logger> logger = planning::moduleLogger("agents");
+  static const std::shared_ptr<spdlog::logger> logger = core::moduleLogger("agents");
   return *logger;
 }
 

@@ -7,7 +7,7 @@
 #include <set>
 #include <sstream>
 
-#include "planning/errors.hpp"
+#include "core/errors.hpp"
 
 namespace trussmorph::agents {
 

@@ -4,18 +4,13 @@
 #include <cmath>
 #include <sstream>
 
-#include "planning/errors.hpp"
-#include "planning/structure_io.hpp"
+#include "core/errors.hpp"
+#include "core/number_format.hpp"
+#include "core/text_io.hpp"
 
 namespace trussmorph::agents {
 
 namespace {
-
-void writeNumber(std::ostream& out, double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.write(buffer, result.ptr - buffer);
-}
 
 void writeNode(std::ostream& out, const std::optional<planning::Node>& n) {
   if (n) {
@@ -107,9 +102,9 @@ void writeTraceCsv(const Trace& trace, std::ostream& out) {
   out << kTraceHeader << '\n';
   for (const TraceRow& r : trace) {
     out << r.robot << ',' << toString(r.action) << ',';
-    writeNumber(out, r.start);
+    out << core::shortestDouble(r.start);
     out << ',';
-    writeNumber(out, r.end);
+    out << core::shortestDouble(r.end);
     out << ',';
     if (r.element) out << *r.element;
     writeNode(out, r.a);
@@ -147,7 +142,7 @@ Trace readTraceCsv(const std::string& text, const std::string& origin) {
   return trace;
 }
 
-Trace readTraceFile(const std::string& path) { return readTraceCsv(planning::readTextFile(path), path); }
+Trace readTraceFile(const std::string& path) { return readTraceCsv(core::readTextFile(path), path); }
 
 std::optional<planning::Bar> rowBar(const TraceRow& row) {
   if (!row.a || !row.b) return std::nullopt;

@@ -16,7 +16,7 @@
 #include "bench/planner_bench.hpp"
 #include "bench/simulator_bench.hpp"
 #include "bench/sweep_bench.hpp"
-#include "planning/errors.hpp"
+#include "core/errors.hpp"
 
 namespace {
 

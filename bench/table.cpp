@@ -5,18 +5,12 @@
 #include <iomanip>
 #include <sstream>
 
-#include "planning/atomic_file.hpp"
+#include "core/atomic_file.hpp"
+#include "core/csv.hpp"
 
 namespace trussmorph::bench {
 
 namespace {
-
-std::string csvField(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
-}
 
 std::string full(double value) {
   char text[32];
@@ -76,17 +70,17 @@ void Table::writeCsv(const std::string& path) const {
   auto put = [&](std::size_t c, const std::string& text) { csv << (c == 0 ? "" : ",") << text; };
   for (std::size_t c = 0; c < columns_.size(); ++c) {
     if (!isSpread[c]) {
-      put(c, csvField(columns_[c]));
+      put(c, core::csvField(columns_[c]));
       continue;
     }
-    put(c, csvField(columns_[c] + "_median") + "," + csvField(columns_[c] + "_min") + "," + csvField(columns_[c] + "_max"));
+    put(c, core::csvField(columns_[c] + "_median") + "," + core::csvField(columns_[c] + "_min") + "," + core::csvField(columns_[c] + "_max"));
   }
   csv << "\n";
   for (const auto& row : rows_) {
     for (std::size_t c = 0; c < columns_.size(); ++c) {
       const Cell& cell = row[c];
       if (!isSpread[c]) {
-        put(c, csvField(cell.text));
+        put(c, core::csvField(cell.text));
       } else if (cell.value) {
         put(c, full(cell.value->median) + "," + full(cell.value->min) + "," + full(cell.value->max));
       } else {
@@ -95,7 +89,7 @@ void Table::writeCsv(const std::string& path) const {
     }
     csv << "\n";
   }
-  planning::writeFileAtomically(path, csv.str());
+  core::writeFileAtomically(path, csv.str());
 }
 
 }  // namespace trussmorph::bench

@@ -2,3 +2,4 @@ add_library(trussmorph_engine
   simulation.cpp
 )
 target_include_directories(trussmorph_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(trussmorph_engine PRIVATE trussmorph_core)

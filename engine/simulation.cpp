@@ -1,12 +1,13 @@
 #include "engine/simulation.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
+
+#include "core/number_format.hpp"
 
 namespace trussmorph::engine {
 
@@ -24,19 +25,12 @@ class FlagGuard {
   bool& flag_;
 };
 
-// Shortest text that reads back as the same double ("0.1", "nan", "-inf", "1e+300").
-std::string format(Time t) {
-  char text[32];
-  const auto end = std::to_chars(text, text + sizeof text, t).ptr;
-  return std::string(text, end);
-}
-
 // "trussmorph::engine::Simulation::schedule: delay must be finite and >= 0; delay = nan, now = 2.5"
 [[noreturn]] void throwBadTime(const char* function, const char* rule, const char* name,
                                Time value, Time now) {
   throw std::invalid_argument(std::string("trussmorph::engine::Simulation::") + function + ": " +
-                              rule + "; " + name + " = " + format(value) +
-                              ", now = " + format(now));
+                              rule + "; " + name + " = " + core::shortestDouble(value) +
+                              ", now = " + core::shortestDouble(now));
 }
 
 }  // namespace

@@ -6,9 +6,9 @@
 
 #include <boost/program_options/errors.hpp>
 
+#include "core/errors.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/version.hpp"
-#include "planning/errors.hpp"
 
 namespace trussmorph::experiments {
 

@@ -3,14 +3,15 @@
 #include <iomanip>
 #include <map>
 
+#include "core/csv.hpp"
+#include "core/errors.hpp"
+#include "core/text_io.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/options.hpp"
 #include "experiments/paper_table.hpp"
 #include "experiments/sweep_execute.hpp"
 #include "experiments/sweep_journal.hpp"
 #include "experiments/sweep_row.hpp"
-#include "planning/errors.hpp"
-#include "planning/structure_io.hpp"
 
 namespace trussmorph::experiments {
 
@@ -31,12 +32,12 @@ SweepSpec defaultSweep() {
 class RunsTable {
  public:
   explicit RunsTable(const std::string& path)
-      : rows_(readRunRows(planning::readTextFile(path), path, runColumns(), false)) {
+      : rows_(readRunRows(core::readTextFile(path), path, runColumns(), false)) {
     for (std::size_t i = 0; i < runColumns().size(); ++i) index_[runColumns()[i]] = i;
   }
-  const std::string& at(const CsvRecord& row, const std::string& column) const { return row.at(index_.at(column)); }
+  const std::string& at(const core::CsvRecord& row, const std::string& column) const { return row.at(index_.at(column)); }
   // The first row of `pair` with `policy` and `robots`, or null.
-  const CsvRecord* find(const std::string& pair, const std::string& policy, int robots) const {
+  const core::CsvRecord* find(const std::string& pair, const std::string& policy, int robots) const {
     for (const auto& [id, row] : rows_) {
       if (at(row, "pair") == pair && at(row, "policy") == policy && at(row, "robots") == std::to_string(robots)) return &row;
     }
@@ -44,7 +45,7 @@ class RunsTable {
   }
 
  private:
-  std::map<std::size_t, CsvRecord> rows_;
+  std::map<std::size_t, core::CsvRecord> rows_;
   std::map<std::string, std::size_t> index_;
 };
 
@@ -67,7 +68,7 @@ void printTableOne(const SweepSpec& spec, const RunsTable& runs, const std::vect
       out << std::setw(8) << "-" << std::setw(8) << "-" << std::setw(8) << "-";
     }
     out << "  |";
-    const CsvRecord* row = runs.find(pair.name(), std::string(agents::toString(spec.policies.front())), kRobots.front());
+    const core::CsvRecord* row = runs.find(pair.name(), std::string(agents::toString(spec.policies.front())), kRobots.front());
     if (row == nullptr) {
       out << "  (no run)\n";
       continue;
@@ -96,10 +97,10 @@ void printMakespans(const SweepSpec& spec, const RunsTable& runs, std::ostream& 
     for (std::size_t p = 0; p < spec.policies.size(); ++p) {
       out << (p == 0 ? "" : "  |");
       const std::string policy(agents::toString(spec.policies[p]));
-      const CsvRecord* single = runs.find(pair.name(), policy, 1);
+      const core::CsvRecord* single = runs.find(pair.name(), policy, 1);
       const std::string& base = single ? runs.at(*single, "makespan_s") : std::string();
       for (int k : kRobots) {
-        const CsvRecord* row = runs.find(pair.name(), policy, k);
+        const core::CsvRecord* row = runs.find(pair.name(), policy, k);
         const std::string makespan = row ? runs.at(*row, "makespan_s") : std::string();
         if (makespan.empty()) {
           out << std::setw(9) << (row ? runs.at(*row, "status") : "-");

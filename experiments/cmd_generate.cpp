@@ -2,10 +2,10 @@
 #include <cstdint>
 #include <string>
 
+#include "core/errors.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/options.hpp"
 #include "experiments/parse_integer.hpp"
-#include "planning/errors.hpp"
 #include "planning/generate.hpp"
 #include "planning/structure_io.hpp"
 

@@ -1,10 +1,10 @@
 #include <iostream>
 
+#include "core/errors.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/options.hpp"
 #include "experiments/plan_report.hpp"
 #include "planning/check_plan.hpp"
-#include "planning/errors.hpp"
 #include "planning/plan_io.hpp"
 #include "planning/planner.hpp"
 #include "planning/structure_io.hpp"

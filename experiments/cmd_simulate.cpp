@@ -4,11 +4,12 @@
 
 #include "agents/executor.hpp"
 #include "agents/summary.hpp"
+#include "core/atomic_file.hpp"
+#include "core/errors.hpp"
+#include "core/text_io.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/options.hpp"
 #include "experiments/parse_integer.hpp"
-#include "planning/atomic_file.hpp"
-#include "planning/errors.hpp"
 #include "planning/plan_io.hpp"
 #include "planning/planner.hpp"
 #include "planning/structure_io.hpp"
@@ -30,7 +31,7 @@ agents::HingeTiming timingFrom(const po::variables_map& vm) {
   agents::HingeTiming timing;
   if (vm.count("timing")) {
     const std::string path = vm["timing"].as<std::string>();
-    timing = agents::timingFromIni(planning::readTextFile(path), path);
+    timing = agents::timingFromIni(core::readTextFile(path), path);
   }
   if (vm.count("set")) {
     for (const std::string& item : vm["set"].as<std::vector<std::string>>()) {
@@ -94,13 +95,13 @@ int runSimulateCommand(const Args& args, std::ostream& out) {
   const planning::Plan plan = planFrom((*vm)["input"].as<std::vector<std::string>>());
   if (vm->count("starts")) {
     const std::string path = (*vm)["starts"].as<std::string>();
-    sim.starts = agents::readStartPositions(planning::readTextFile(path), path, plan.source, sim.robots);
+    sim.starts = agents::readStartPositions(core::readTextFile(path), path, plan.source, sim.robots);
   }
 
   const auto wallStart = std::chrono::steady_clock::now();
   const agents::SimResult result = agents::simulate(plan, sim);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-  if (vm->count("trace")) planning::writeFileAtomically((*vm)["trace"].as<std::string>(), agents::traceCsv(result.trace));
+  if (vm->count("trace")) core::writeFileAtomically((*vm)["trace"].as<std::string>(), agents::traceCsv(result.trace));
 
   const agents::SimSummary summary = agents::summarize(result, sim, plan.moves.size());
   if (vm->count("json")) {

@@ -2,14 +2,14 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "core/errors.hpp"
+#include "core/text_io.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/options.hpp"
 #include "experiments/parse_integer.hpp"
 #include "experiments/sweep_execute.hpp"
 #include "experiments/sweep_grid.hpp"
 #include "experiments/sweep_spec.hpp"
-#include "planning/errors.hpp"
-#include "planning/structure_io.hpp"
 
 namespace trussmorph::experiments {
 
@@ -42,7 +42,7 @@ json specDocument(const po::variables_map& vm) {
   json doc = json::object();
   if (vm.count("spec")) {
     const std::string path = vm["spec"].as<std::string>();
-    doc = planning::parseJsonText(planning::readTextFile(path), path);
+    doc = core::parseJsonText(core::readTextFile(path), path);
     if (!doc.is_object()) throw DataError(path + ": expected a JSON object with at least \"pairs\"");
   }
   const auto strings = [&](const std::string& flag) { return vm[flag].as<std::vector<std::string>>(); };

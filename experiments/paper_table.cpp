@@ -3,7 +3,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "planning/errors.hpp"
+#include "core/errors.hpp"
 
 namespace trussmorph::experiments {
 

@@ -10,7 +10,7 @@
 #include <system_error>
 #include <type_traits>
 
-#include "planning/errors.hpp"
+#include "core/errors.hpp"
 
 namespace trussmorph::experiments {
 

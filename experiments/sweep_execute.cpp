@@ -10,13 +10,14 @@
 
 #include <spdlog/spdlog.h>
 
+#include "core/csv.hpp"
+#include "core/errors.hpp"
 #include "experiments/sweep_grid.hpp"
 #include "experiments/sweep_journal.hpp"
 #include "experiments/sweep_meta.hpp"
 #include "experiments/sweep_resume.hpp"
 #include "experiments/sweep_row.hpp"
 #include "experiments/sweep_run.hpp"
-#include "planning/errors.hpp"
 
 namespace trussmorph::experiments {
 
@@ -82,7 +83,7 @@ SweepReport runSweep(const SweepSpec& spec, const SweepSettings& settings) {
     if (settings.shard.contains(run.id)) mine.push_back(run);
   }
   const SweepPaths paths = sweepPaths(partPath(settings.csvPath, settings.shard));
-  std::map<std::size_t, CsvRecord> previous;
+  std::map<std::size_t, core::CsvRecord> previous;
   if (settings.resume) {
     previous = previousRows(paths, spec, settings.shard, all.size());
   } else if (!settings.overwrite) {

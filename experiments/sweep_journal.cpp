@@ -8,8 +8,9 @@
 #include <cstring>
 #include <filesystem>
 
-#include "planning/atomic_file.hpp"
-#include "planning/errors.hpp"
+#include "core/atomic_file.hpp"
+#include "core/csv.hpp"
+#include "core/errors.hpp"
 
 namespace trussmorph::experiments {
 
@@ -27,15 +28,15 @@ SweepPaths sweepPaths(const std::string& csvPath) {
   return {csvPath, csvPath + ".partial", meta.string()};
 }
 
-std::string csvText(const CsvRecord& header, const std::map<std::size_t, CsvRecord>& rows) {
-  std::string text = csvRecord(header);
-  for (const auto& [id, row] : rows) text += csvRecord(row);
+std::string csvText(const core::CsvRecord& header, const std::map<std::size_t, core::CsvRecord>& rows) {
+  std::string text = core::csvRecord(header);
+  for (const auto& [id, row] : rows) text += core::csvRecord(row);
   return text;
 }
 
-RowJournal::RowJournal(SweepPaths paths, CsvRecord header, std::map<std::size_t, CsvRecord> previous)
+RowJournal::RowJournal(SweepPaths paths, core::CsvRecord header, std::map<std::size_t, core::CsvRecord> previous)
     : paths_(std::move(paths)), header_(std::move(header)), rows_(std::move(previous)) {
-  planning::writeFileAtomically(paths_.partial, csvText(header_, rows_));
+  core::writeFileAtomically(paths_.partial, csvText(header_, rows_));
   fd_ = ::open(paths_.partial.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd_ < 0) fail(paths_.partial, "cannot open for appending", errno);
 }
@@ -44,8 +45,8 @@ RowJournal::~RowJournal() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-void RowJournal::append(std::size_t runId, CsvRecord row) {
-  const std::string line = csvRecord(row);
+void RowJournal::append(std::size_t runId, core::CsvRecord row) {
+  const std::string line = core::csvRecord(row);
   const std::lock_guard lock(mutex_);
   // One write per row: a kill leaves whole rows, or at worst a torn last line that resume drops.
   std::size_t done = 0;
@@ -58,9 +59,9 @@ void RowJournal::append(std::size_t runId, CsvRecord row) {
   rows_[runId] = std::move(row);
 }
 
-std::map<std::size_t, CsvRecord> readRunRows(const std::string& text, const std::string& origin, const CsvRecord& header,
+std::map<std::size_t, core::CsvRecord> readRunRows(const std::string& text, const std::string& origin, const core::CsvRecord& header,
                                              bool allowTornTail) {
-  const CsvText csv = parseCsv(text, origin);
+  const core::CsvText csv = core::parseCsv(text, origin);
   if (csv.completeBytes != text.size() && !allowTornTail) {
     throw DataError(origin + ": the last line is incomplete (no line end): a part written by a killed sweep?");
   }
@@ -68,9 +69,9 @@ std::map<std::size_t, CsvRecord> readRunRows(const std::string& text, const std:
     throw DataError(origin + ": line 1: the header is not the runs.csv header of this trussmorph (" +
                     std::to_string(header.size()) + " columns from run_id to trussmorph_version)");
   }
-  std::map<std::size_t, CsvRecord> rows;
+  std::map<std::size_t, core::CsvRecord> rows;
   for (std::size_t i = 1; i < csv.records.size(); ++i) {
-    const CsvRecord& record = csv.records[i];
+    const core::CsvRecord& record = csv.records[i];
     const std::string where = origin + ": record " + std::to_string(i + 1);
     if (record.size() != header.size()) {
       throw DataError(where + ": " + std::to_string(record.size()) + " fields, expected " + std::to_string(header.size()));
@@ -88,7 +89,7 @@ std::map<std::size_t, CsvRecord> readRunRows(const std::string& text, const std:
 
 void RowJournal::finish() {
   const std::lock_guard lock(mutex_);
-  planning::writeFileAtomically(paths_.csv, csvText(header_, rows_));
+  core::writeFileAtomically(paths_.csv, csvText(header_, rows_));
   ::close(fd_);
   fd_ = -1;
   ::unlink(paths_.partial.c_str());

@@ -3,18 +3,19 @@
 #include <algorithm>
 #include <map>
 
+#include "core/atomic_file.hpp"
+#include "core/csv.hpp"
+#include "core/errors.hpp"
+#include "core/text_io.hpp"
 #include "experiments/sweep_journal.hpp"
 #include "experiments/sweep_meta.hpp"
 #include "experiments/sweep_row.hpp"
-#include "planning/atomic_file.hpp"
-#include "planning/errors.hpp"
-#include "planning/structure_io.hpp"
 
 namespace trussmorph::experiments {
 
 namespace {
 
-std::string missingList(const std::map<std::size_t, CsvRecord>& rows, std::size_t total) {
+std::string missingList(const std::map<std::size_t, core::CsvRecord>& rows, std::size_t total) {
   std::string list;
   std::size_t missing = 0;
   for (std::size_t id = 0; id < total; ++id) {
@@ -30,7 +31,7 @@ std::string missingList(const std::map<std::size_t, CsvRecord>& rows, std::size_
 
 MergeReport mergeParts(const std::vector<std::string>& parts, const std::string& output) {
   if (parts.empty()) throw UsageError("merge: no part files given");
-  std::map<std::size_t, CsvRecord> rows;
+  std::map<std::size_t, core::CsvRecord> rows;
   std::map<std::size_t, std::string> origin;
   SweepMeta merged;
   std::string firstPart;
@@ -51,7 +52,7 @@ MergeReport mergeParts(const std::vector<std::string>& parts, const std::string&
     merged.resumed.insert(merged.resumed.end(), meta.resumed.begin(), meta.resumed.end());
     merged.started = std::min(merged.started, meta.started);
     merged.finished = meta.finished.empty() || merged.finished.empty() ? "" : std::max(merged.finished, meta.finished);
-    for (auto& [id, row] : readRunRows(planning::readTextFile(part), part, runColumns(), false)) {
+    for (auto& [id, row] : readRunRows(core::readTextFile(part), part, runColumns(), false)) {
       if (row[1] != meta.specId) {
         throw DataError(part + ": run " + row[0] + " has spec_id " + row[1] + ", its meta says " + meta.specId);
       }
@@ -70,7 +71,7 @@ MergeReport mergeParts(const std::vector<std::string>& parts, const std::string&
   merged.runsInShard = rows.size();
   merged.statusCounts.clear();
   for (const auto& [id, row] : rows) ++merged.statusCounts[row[2]];
-  planning::writeFileAtomically(output, csvText(runColumns(), rows));
+  core::writeFileAtomically(output, csvText(runColumns(), rows));
   writeMeta(merged, sweepPaths(output).meta);
   return {rows.size(), parts.size()};
 }

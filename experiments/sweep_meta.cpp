@@ -5,9 +5,10 @@
 #include <ctime>
 #include <set>
 
+#include "core/atomic_file.hpp"
+#include "core/errors.hpp"
+#include "core/text_io.hpp"
 #include "experiments/version.hpp"
-#include "planning/atomic_file.hpp"
-#include "planning/errors.hpp"
 #include "planning/structure_io.hpp"
 
 namespace trussmorph::experiments {
@@ -60,11 +61,11 @@ void writeMeta(const SweepMeta& meta, const std::string& path) {
                               {"resumed", meta.resumed},
                               {"finished", meta.finished.empty() ? nlohmann::json() : nlohmann::json(meta.finished)},
                               {"status_counts", meta.statusCounts}};
-  planning::writeFileAtomically(path, doc.dump(1) + "\n");
+  core::writeFileAtomically(path, doc.dump(1) + "\n");
 }
 
 SweepMeta readMeta(const std::string& path) {
-  const nlohmann::json doc = planning::parseJsonText(planning::readTextFile(path), path);
+  const nlohmann::json doc = core::parseJsonText(core::readTextFile(path), path);
   SweepMeta meta;
   try {
     if (doc.at("format") != kFormat) throw DataError(path + ": format: expected \"trussmorph.sweep-meta\"");

@@ -2,9 +2,11 @@
 
 #include <filesystem>
 
+#include "core/csv.hpp"
+#include "core/errors.hpp"
+#include "core/text_io.hpp"
 #include "experiments/sweep_meta.hpp"
 #include "experiments/sweep_row.hpp"
-#include "planning/errors.hpp"
 #include "planning/structure_io.hpp"
 
 namespace trussmorph::experiments {
@@ -29,7 +31,7 @@ void checkNoPreviousOutput(const SweepPaths& paths) {
   }
 }
 
-std::map<std::size_t, CsvRecord> previousRows(const SweepPaths& paths, const SweepSpec& spec, const Shard& shard,
+std::map<std::size_t, core::CsvRecord> previousRows(const SweepPaths& paths, const SweepSpec& spec, const Shard& shard,
                                               std::size_t runsTotal) {
   const std::string id = specId(spec);
   if (exists(paths.meta)) {
@@ -43,10 +45,10 @@ std::map<std::size_t, CsvRecord> previousRows(const SweepPaths& paths, const Swe
                         ", this is shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count));
     }
   }
-  std::map<std::size_t, CsvRecord> rows;
+  std::map<std::size_t, core::CsvRecord> rows;
   for (const std::string& path : {paths.csv, paths.partial}) {
     if (!exists(path)) continue;
-    for (auto& [run, row] : readRunRows(planning::readTextFile(path), path, runColumns(), path == paths.partial)) {
+    for (auto& [run, row] : readRunRows(core::readTextFile(path), path, runColumns(), path == paths.partial)) {
       if (row[1] != id) refuse(paths, path + ": run " + row[0] + " has spec_id " + row[1] + ", this spec is " + id);
       if (run >= runsTotal || !shard.contains(run)) {
         refuse(paths, path + ": run " + row[0] + " is not a run of this sweep" + (shard.whole() ? "" : " shard"));

@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "agents/robot.hpp"
+#include "core/csv.hpp"
 #include "experiments/version.hpp"
 
 namespace trussmorph::experiments {
@@ -30,8 +31,8 @@ std::map<std::string, std::string> timingValues(const agents::HingeTiming& timin
   return values;
 }
 
-CsvRecord buildColumns() {
-  CsvRecord c = {"run_id", "spec_id", "status", "reason", "pair", "source", "target", "source_name", "target_name",
+core::CsvRecord buildColumns() {
+  core::CsvRecord c = {"run_id", "spec_id", "status", "reason", "pair", "source", "target", "source_name", "target_name",
                  "source_bars", "target_bars", "timing"};
   for (const agents::TimingKey& key : agents::timingKeys()) c.emplace_back(key.name);
   for (const char* name : {"policy", "robots", "replicate", "seed", "matcher", "kept", "moving", "matching_cost_hops",
@@ -56,15 +57,15 @@ class RowBuilder {
   template <typename T>
   void set(const std::string& column, const T& value) {
     if constexpr (std::is_same_v<T, double>) {
-      fields_[column] = formatDouble(value);
+      fields_[column] = core::csvDouble(value);
     } else if constexpr (std::is_arithmetic_v<T>) {
       fields_[column] = std::to_string(value);
     } else {
       fields_[column] = std::string(value);
     }
   }
-  CsvRecord record() const {
-    CsvRecord row;
+  core::CsvRecord record() const {
+    core::CsvRecord row;
     for (const std::string& column : runColumns()) {
       const auto it = fields_.find(column);
       row.push_back(it == fields_.end() ? std::string() : it->second);
@@ -125,14 +126,14 @@ void setSim(RowBuilder& row, const agents::SimSummary& s, bool completed, double
 
 }  // namespace
 
-const CsvRecord& runColumns() {
-  static const CsvRecord columns = buildColumns();
+const core::CsvRecord& runColumns() {
+  static const core::CsvRecord columns = buildColumns();
   return columns;
 }
 
 bool isWallTimeColumn(std::string_view column) { return column == "plan_wall_s" || column == "sim_wall_s"; }
 
-CsvRecord runRow(const SweepSpec& spec, const std::string& specId, const SweepRun& run, const RunOutcome& outcome) {
+core::CsvRecord runRow(const SweepSpec& spec, const std::string& specId, const SweepRun& run, const RunOutcome& outcome) {
   RowBuilder row;
   const SweepPair& pair = spec.pairs.at(run.pair);
   row.set("run_id", run.id);

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "experiments/sweep_csv.hpp"
+#include "core/csv.hpp"
 #include "experiments/sweep_grid.hpp"
 #include "experiments/sweep_run.hpp"
 #include "experiments/sweep_spec.hpp"
@@ -15,11 +15,11 @@
 namespace trussmorph::experiments {
 
 // run_id first, spec_id second; the timing parameter columns follow agents::timingKeys().
-const CsvRecord& runColumns();
+const core::CsvRecord& runColumns();
 
 // Columns that measure this machine's wall time: they differ between otherwise identical runs.
 bool isWallTimeColumn(std::string_view column);
 
-CsvRecord runRow(const SweepSpec& spec, const std::string& specId, const SweepRun& run, const RunOutcome& outcome);
+core::CsvRecord runRow(const SweepSpec& spec, const std::string& specId, const SweepRun& run, const RunOutcome& outcome);
 
 }  // namespace trussmorph::experiments

@@ -6,9 +6,10 @@
 #include <exception>
 
 #include "agents/executor.hpp"
+#include "core/atomic_file.hpp"
+#include "core/errors.hpp"
+#include "core/text_io.hpp"
 #include "experiments/sweep_structures.hpp"
-#include "planning/atomic_file.hpp"
-#include "planning/errors.hpp"
 #include "planning/structure_io.hpp"
 
 namespace trussmorph::experiments {
@@ -30,7 +31,7 @@ ResolvedTiming resolveTiming(const TimingVariant& variant) {
   ResolvedTiming resolved;
   try {
     agents::HingeTiming timing;
-    if (!variant.file.empty()) timing = agents::timingFromIni(planning::readTextFile(variant.file), variant.file);
+    if (!variant.file.empty()) timing = agents::timingFromIni(core::readTextFile(variant.file), variant.file);
     for (const auto& [key, value] : variant.set) setTimingValue(timing, key, value, "timing '" + variant.name + "'");
     resolved.timing = timing;
   } catch (const Error& e) {
@@ -140,7 +141,7 @@ RunOutcome executeRun(const SweepSpec& spec, const SweepRun& run, SweepInputs& i
   outcome.sim = agents::summarize(*result, options, plan.moves.size());
   outcome.status = fromSim(result->status);
   outcome.reason = oneLine(result->reason);
-  if (!tracesDir.empty()) planning::writeFileAtomically(tracePath(tracesDir, run.id), agents::traceCsv(result->trace));
+  if (!tracesDir.empty()) core::writeFileAtomically(tracePath(tracesDir, run.id), agents::traceCsv(result->trace));
   return outcome;
 }
 

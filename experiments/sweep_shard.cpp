@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
+#include "core/errors.hpp"
 #include "experiments/parse_integer.hpp"
-#include "planning/errors.hpp"
 
 namespace trussmorph::experiments {
 

@@ -5,9 +5,9 @@
 #include <set>
 
 #include "agents/hinge_timing.hpp"
+#include "core/errors.hpp"
 #include "experiments/sweep_structures.hpp"
 #include "planning/builtin.hpp"
-#include "planning/errors.hpp"
 
 namespace trussmorph::experiments {
 

@@ -1,6 +1,6 @@
 // A sweep spec: structure pairs × timing variants × policies × robot counts × replicates, read
 // from a sweep file (JSON) and validated as a whole; its canonical JSON and the spec id derived from it.
-//   SweepSpec spec = parseSweepSpec(planning::parseJsonText(text, path), path, "dir/of/sweep/file");
+//   SweepSpec spec = parseSweepSpec(core::parseJsonText(text, path), path, "dir/of/sweep/file");
 //   std::string id = specId(spec);   nlohmann::json expanded = toJson(spec);   // for runs.meta.json
 #pragma once
 

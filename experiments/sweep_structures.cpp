@@ -4,8 +4,8 @@
 #include <map>
 #include <string_view>
 
+#include "core/errors.hpp"
 #include "experiments/parse_integer.hpp"
-#include "planning/errors.hpp"
 #include "planning/generate.hpp"
 #include "planning/structure_io.hpp"
 

@@ -7,7 +7,6 @@ add_library(trussmorph_planning
   builtin.cpp
   json_lattice.cpp
   structure_io.cpp
-  atomic_file.cpp
   generate.cpp
   truss_graph.cpp
   lattice_box.cpp
@@ -22,4 +21,4 @@ add_library(trussmorph_planning
 )
 target_include_directories(trussmorph_planning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(trussmorph_planning
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog)
+  PUBLIC trussmorph_core Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog)

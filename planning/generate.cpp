@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "planning/errors.hpp"
+#include "core/errors.hpp"
 
 namespace trussmorph::planning {
 

@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "planning/errors.hpp"
+#include "core/errors.hpp"
 
 namespace trussmorph::planning {
 

@@ -1,21 +1,11 @@
 #include "planning/log.hpp"
 
-#include <mutex>
-
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/spdlog.h>
+#include "core/log.hpp"
 
 namespace trussmorph::planning {
 
-std::shared_ptr<spdlog::logger> moduleLogger(const std::string& name) {
-  static std::mutex creation;
-  const std::lock_guard<std::mutex> lock(creation);
-  auto existing = spdlog::get(name);
-  return existing ? existing : spdlog::stderr_color_mt(name);
-}
-
 spdlog::logger& planningLog() {
-  static const std::shared_ptr<spdlog::logger> logger = moduleLogger("planning");
+  static const std::shared_ptr<spdlog::logger> logger = core::moduleLogger("planning");
   return *logger;
 }
 

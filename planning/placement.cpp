@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "planning/errors.hpp"
+#include "core/errors.hpp"
 
 namespace trussmorph::planning {
 

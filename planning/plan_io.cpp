@@ -2,8 +2,9 @@
 
 #include <set>
 
-#include "planning/atomic_file.hpp"
-#include "planning/errors.hpp"
+#include "core/atomic_file.hpp"
+#include "core/errors.hpp"
+#include "core/text_io.hpp"
 #include "planning/json_lattice.hpp"
 #include "planning/structure_io.hpp"
 
@@ -153,8 +154,8 @@ Plan planFromJson(const nlohmann::json& doc, const std::string& origin) {
   return plan;
 }
 
-Plan readPlan(const std::string& path) { return planFromJson(parseJsonText(readTextFile(path), path), path); }
+Plan readPlan(const std::string& path) { return planFromJson(core::parseJsonText(core::readTextFile(path), path), path); }
 
-void writePlan(const Plan& plan, const std::string& path) { writeFileAtomically(path, toJson(plan).dump(1) + "\n"); }
+void writePlan(const Plan& plan, const std::string& path) { core::writeFileAtomically(path, toJson(plan).dump(1) + "\n"); }
 
 }  // namespace trussmorph::planning

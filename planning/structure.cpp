@@ -6,7 +6,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "planning/errors.hpp"
+#include "core/errors.hpp"
 
 namespace trussmorph::planning {
 

@@ -23,9 +23,4 @@ std::string structureText(const Structure& structure);
 Structure loadStructure(const std::string& nameOrPath);
 void writeStructure(const Structure& structure, const std::string& path);
 
-// Parses JSON text, turning syntax errors into DataError with line and column.
-nlohmann::json parseJsonText(const std::string& text, const std::string& origin);
-// Reads a whole file; throws MissingInputError when it cannot be opened.
-std::string readTextFile(const std::string& path);
-
 }  // namespace trussmorph::planning

@@ -11,6 +11,7 @@ function(trussmorph_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 900)
 endfunction()
 
+add_subdirectory(core)
 add_subdirectory(engine)
 add_subdirectory(planning)
 add_subdirectory(agents)

@@ -3,7 +3,7 @@
 #include <random>
 
 #include "agents/summary.hpp"
-#include "planning/errors.hpp"
+#include "core/errors.hpp"
 #include "planning/generate.hpp"
 #include "sim_fixtures.hpp"
 #include "tests/planning/random_structures.hpp"

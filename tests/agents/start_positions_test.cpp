@@ -3,8 +3,8 @@
 #include <set>
 
 #include "agents/start_positions.hpp"
+#include "core/errors.hpp"
 #include "planning/builtin.hpp"
-#include "planning/errors.hpp"
 
 using namespace trussmorph;
 using namespace trussmorph::agents;

@@ -2,7 +2,7 @@
 
 #include "agents/hinge_timing.hpp"
 #include "agents/robot.hpp"
-#include "planning/errors.hpp"
+#include "core/errors.hpp"
 
 using namespace trussmorph;
 using namespace trussmorph::agents;

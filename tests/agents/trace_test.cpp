@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "agents/trace.hpp"
-#include "planning/errors.hpp"
+#include "core/errors.hpp"
 
 using namespace trussmorph;
 using namespace trussmorph::agents;

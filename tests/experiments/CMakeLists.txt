@@ -3,7 +3,6 @@ trussmorph_add_test(experiments_tests
     generate_cli_test.cpp
     plan_cli_test.cpp
     sweep_spec_test.cpp
-    sweep_csv_test.cpp
     sweep_cli_test.cpp
     sweep_resume_test.cpp
     sweep_shard_test.cpp

@@ -6,7 +6,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-#include "planning/errors.hpp"
+#include "core/errors.hpp"
 #include "planning/generate.hpp"
 #include "planning/structure_io.hpp"
 #include "tests/experiments/run_cli.hpp"

@@ -2,11 +2,12 @@
 
 #include <set>
 
+#include "core/csv.hpp"
+#include "core/errors.hpp"
 #include "experiments/sweep_grid.hpp"
 #include "experiments/sweep_row.hpp"
 #include "experiments/sweep_shard.hpp"
 #include "experiments/sweep_spec.hpp"
-#include "planning/errors.hpp"
 
 using namespace trussmorph::experiments;
 using nlohmann::json;
@@ -123,7 +124,7 @@ TEST_CASE("shards: I/N, Slurm array variables, part file names") {
 }
 
 TEST_CASE("runs.csv columns are unique snake_case, run_id and spec_id first") {
-  const CsvRecord& columns = runColumns();
+  const trussmorph::core::CsvRecord& columns = runColumns();
   REQUIRE(columns.size() > 40);
   CHECK(columns[0] == "run_id");
   CHECK(columns[1] == "spec_id");

@@ -19,13 +19,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "experiments/sweep_csv.hpp"
+#include "core/csv.hpp"
 #include "experiments/sweep_row.hpp"
 #include "run_cli.hpp"
 
 namespace trussmorph::testing {
 
-using experiments::CsvRecord;
+using core::CsvRecord;
 
 inline const std::string kSweepData = std::string(TRUSSMORPH_TEST_DATA) + "/sweeps";
 
@@ -36,7 +36,7 @@ inline std::string writeSpec(const ScratchDir& dir, const std::string& name, con
 }
 
 inline std::vector<CsvRecord> csvRows(const std::string& path) {
-  return experiments::parseCsv(readWholeFile(path), path).records;
+  return core::parseCsv(readWholeFile(path), path).records;
 }
 
 // The records (header first) with every wall-time field emptied.
@@ -83,7 +83,7 @@ inline bool waitForRows(const std::string& path, std::size_t rows, std::chrono::
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < deadline) {
     const std::string text = readWholeFile(path);
-    if (!text.empty() && experiments::parseCsv(text, path).records.size() >= rows + 1) return true;
+    if (!text.empty() && core::parseCsv(text, path).records.size() >= rows + 1) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   return false;

@@ -10,7 +10,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "planning/errors.hpp"
+#include "core/errors.hpp"
 #include "planning/generate.hpp"
 #include "planning/structure.hpp"
 

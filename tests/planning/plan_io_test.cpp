@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <fstream>
 
+#include "core/errors.hpp"
 #include "planning/builtin.hpp"
 #include "planning/check_plan.hpp"
-#include "planning/errors.hpp"
 #include "planning/plan_io.hpp"
 #include "planning/planner.hpp"
 

@@ -10,9 +10,10 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/sinks/ostream_sink.h>
 
-#include "planning/atomic_file.hpp"
+#include "core/atomic_file.hpp"
+#include "core/errors.hpp"
+#include "core/text_io.hpp"
 #include "planning/builtin.hpp"
-#include "planning/errors.hpp"
 #include "planning/generate.hpp"
 #include "planning/log.hpp"
 #include "planning/structure_io.hpp"
@@ -198,7 +199,7 @@ TEST_CASE("Malformed JSON is reported at the line and column nlohmann reports, c
     }
     REQUIRE_FALSE(theirs.empty());
     try {
-      (void)parseJsonText(text, "m.json");
+      (void)core::parseJsonText(text, "m.json");
       FAIL("parsed");
     } catch (const DataError& e) {
       CHECK_THAT(e.what(), Catch::StartsWith("m.json: malformed JSON " + theirs + ": "));
@@ -210,13 +211,13 @@ TEST_CASE("Malformed JSON is reported at the line and column nlohmann reports, c
 
 TEST_CASE("A raw newline inside a string is reported on the line where the string is, at the newline") {
   // nlohmann itself would say line 2, column 0 once it has read the newline.
-  CHECK_THROWS_WITH(parseJsonText("{\"name\": \"a\nb\"}", "n.json"),
+  CHECK_THROWS_WITH(core::parseJsonText("{\"name\": \"a\nb\"}", "n.json"),
                     Catch::StartsWith("n.json: malformed JSON at line 1, column 12: ") && Catch::Contains("<U+000A>"));
 }
 
 TEST_CASE("A number beyond double range is bad data, not an escaped nlohmann exception") {
-  CHECK_THROWS_AS(parseJsonText(R"({"cubes": [[1e500, 0, 0]]})", "big.json"), DataError);
-  CHECK_THROWS_WITH(parseJsonText(R"({"cubes": [[1e500, 0, 0]]})", "big.json"),
+  CHECK_THROWS_AS(core::parseJsonText(R"({"cubes": [[1e500, 0, 0]]})", "big.json"), DataError);
+  CHECK_THROWS_WITH(core::parseJsonText(R"({"cubes": [[1e500, 0, 0]]})", "big.json"),
                     Catch::StartsWith("big.json: malformed JSON: ") && Catch::Contains("1e500"));
 }
 
@@ -239,8 +240,8 @@ TEST_CASE("Documents of the wrong shape are DataError, never another exception")
 TEST_CASE("An atomic write replaces the whole file and leaves nothing else behind") {
   ScratchDir dir;
   const std::string path = dir.file("out.txt");
-  writeFileAtomically(path, "a long first version\n");
-  writeFileAtomically(path, "short\n");
+  core::writeFileAtomically(path, "a long first version\n");
+  core::writeFileAtomically(path, "short\n");
   CHECK(readWholeFile(path) == "short\n");
   CHECK(entries(dir) == std::vector<std::string>{"out.txt"});
 }
@@ -248,8 +249,8 @@ TEST_CASE("An atomic write replaces the whole file and leaves nothing else behin
 TEST_CASE("A failed atomic write throws OutputError naming the path and leaves no temporary file") {
   ScratchDir dir;
   const std::string intoMissingDir = dir.file("no-such-dir/out.json");
-  CHECK_THROWS_AS(writeFileAtomically(intoMissingDir, "x"), OutputError);
-  CHECK_THROWS_WITH(writeFileAtomically(intoMissingDir, "x"), Catch::Contains(intoMissingDir));
+  CHECK_THROWS_AS(core::writeFileAtomically(intoMissingDir, "x"), OutputError);
+  CHECK_THROWS_WITH(core::writeFileAtomically(intoMissingDir, "x"), Catch::Contains(intoMissingDir));
 
   fs::create_directories(dir.file("a-directory"));
   CHECK_THROWS_AS(writeStructure(*builtinStructure("G1"), dir.file("a-directory")), OutputError);

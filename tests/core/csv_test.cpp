@@ -1,11 +1,12 @@
 #include <catch2/catch.hpp>
 
-#include <cstdlib>
+#include <limits>
 
-#include "experiments/sweep_csv.hpp"
-#include "planning/errors.hpp"
+#include "core/csv.hpp"
+#include "core/errors.hpp"
 
-using namespace trussmorph::experiments;
+using namespace trussmorph;
+using namespace trussmorph::core;
 
 TEST_CASE("CSV fields are quoted only when needed and read back unchanged (RFC 4180)") {
   const CsvRecord fields = {"plain", "", "a,b", "say \"hi\"", "two\nlines", "cr\rhere"};
@@ -33,13 +34,8 @@ TEST_CASE("malformed CSV is a DataError naming the line") {
   CHECK_THROWS_WITH(parseCsv("a,\"b\"c\n", "m.csv"), Catch::Contains("after a closing quote"));
 }
 
-TEST_CASE("doubles are written in the shortest C-locale form that reads back exactly") {
-  for (double v : {0.1, 1.0 / 3.0, 6553.269233854056, 1e-300, 12345678901234567.0, -2.5}) {
-    const std::string text = formatDouble(v);
-    CHECK(text.find(',') == std::string::npos);
-    CHECK(std::strtod(text.c_str(), nullptr) == v);
-  }
-  CHECK(formatDouble(12.5) == "12.5");
-  CHECK(formatDouble(3.0) == "3");
-  CHECK(formatDouble(std::numeric_limits<double>::quiet_NaN()).empty());
+TEST_CASE("a CSV number is the shortest round-trip text, and an empty field for NaN and infinities") {
+  CHECK(csvDouble(12.5) == "12.5");
+  CHECK(csvDouble(std::numeric_limits<double>::quiet_NaN()).empty());
+  CHECK(csvDouble(-std::numeric_limits<double>::infinity()).empty());
 }

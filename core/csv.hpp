@@ -1,6 +1,6 @@
 // RFC 4180 CSV as trussmorph writes and reads it: LF line ends, a field is quoted only when it holds
 // a comma, a quote, CR or LF; numbers in the C locale, doubles in the shortest round-trip form.
-//   std::string line = csvRecord({"7", "G1->G2", formatDouble(12.5)});   // "7,G1->G2,12.5\n"
+//   std::string line = csvRecord({"7", "G1->G2", csvDouble(12.5)});   // "7,G1->G2,12.5\n"
 //   CsvText t = parseCsv(text, "runs.csv");   // t.records; a torn last record is left out
 #pragma once
 
@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-namespace trussmorph::experiments {
+namespace trussmorph::core {
 
 using CsvRecord = std::vector<std::string>;
 
@@ -17,8 +17,8 @@ std::string csvField(std::string_view value);
 // The fields joined by commas, each quoted when needed, ending in "\n".
 std::string csvRecord(const CsvRecord& fields);
 
-// Shortest text that reads back to the same double (std::to_chars); "" for NaN and infinities.
-std::string formatDouble(double value);
+// shortestDouble(value), or "" (an empty field) for NaN and infinities.
+std::string csvDouble(double value);
 
 struct CsvText {
   std::vector<CsvRecord> records;
@@ -30,4 +30,4 @@ struct CsvText {
 // and the line for a quote inside an unquoted field or text after a closing quote.
 CsvText parseCsv(std::string_view text, const std::string& origin);
 
-}  // namespace trussmorph::experiments
+}  // namespace trussmorph::core

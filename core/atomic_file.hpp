@@ -4,8 +4,8 @@
 
 #include <string>
 
-namespace trussmorph::planning {
+namespace trussmorph::core {
 
 void writeFileAtomically(const std::string& path, const std::string& content);
 
-}  // namespace trussmorph::planning
+}  // namespace trussmorph::core

@@ -1,11 +1,11 @@
-#include "experiments/sweep_csv.hpp"
+#include "core/csv.hpp"
 
-#include <charconv>
 #include <cmath>
 
-#include "planning/errors.hpp"
+#include "core/errors.hpp"
+#include "core/number_format.hpp"
 
-namespace trussmorph::experiments {
+namespace trussmorph::core {
 
 std::string csvField(std::string_view value) {
   if (value.find_first_of(",\"\r\n") == std::string_view::npos) return std::string(value);
@@ -26,12 +26,7 @@ std::string csvRecord(const CsvRecord& fields) {
   return line + '\n';
 }
 
-std::string formatDouble(double value) {
-  if (!std::isfinite(value)) return "";
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
+std::string csvDouble(double value) { return std::isfinite(value) ? shortestDouble(value) : std::string(); }
 
 CsvText parseCsv(std::string_view text, const std::string& origin) {
   CsvText out;
@@ -89,4 +84,4 @@ CsvText parseCsv(std::string_view text, const std::string& origin) {
   return out;
 }
 
-}  // namespace trussmorph::experiments
+}  // namespace trussmorph::core

@@ -1,4 +1,4 @@
-#include "planning/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -8,9 +8,9 @@
 #include <cstdio>
 #include <cstring>
 
-#include "planning/errors.hpp"
+#include "core/errors.hpp"
 
-namespace trussmorph::planning {
+namespace trussmorph::core {
 
 namespace {
 
@@ -69,4 +69,4 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
   file.commit();
 }
 
-}  // namespace trussmorph::planning
+}  // namespace trussmorph::core
