@@ -15,6 +15,7 @@ add_library(trussmorph_planning
   assignment.cpp
   transport.cpp
   matcher.cpp
+  live_structure.cpp
   move_order.cpp
   planner.cpp
   check_plan.cpp
@@ -22,4 +23,4 @@ add_library(trussmorph_planning
 )
 target_include_directories(trussmorph_planning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(trussmorph_planning
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog)
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog Boost::headers)

@@ -11,4 +11,5 @@ trussmorph_add_test(planning_tests
     structure_io_test.cpp
     generate_test.cpp
     truss_graph_test.cpp
+    live_structure_test.cpp
   LIBS trussmorph_planning)

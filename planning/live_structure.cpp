@@ -1,0 +1,372 @@
+#include "planning/live_structure.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <boost/graph/breadth_first_search.hpp>
+#include <boost/graph/filtered_graph.hpp>
+#include <boost/pending/disjoint_sets.hpp>
+
+namespace trussmorph::planning {
+
+namespace {
+
+using NodeMap = boost::iterator_property_map<std::size_t*, boost::typed_identity_property_map<std::size_t>>;
+using Sets = boost::disjoint_sets<NodeMap, NodeMap>;
+
+Sets nodeSets(std::vector<std::size_t>& rank, std::vector<std::size_t>& parent) {
+  return Sets(NodeMap(rank.data()), NodeMap(parent.data()));
+}
+
+// The queue of a breadth-first search that a visitor can stop: once stopped it takes nothing in
+// and reads as empty, so breadth_first_visit returns after the edge it is on.
+class StoppableQueue {
+ public:
+  explicit StoppableQueue(std::vector<std::size_t>& buffer) : items_(buffer) { items_.clear(); }
+  void push(std::size_t v) {
+    if (!stopped_) items_.push_back(v);
+  }
+  std::size_t top() const { return items_[head_]; }
+  void pop() { ++head_; }
+  bool empty() const { return stopped_ || head_ == items_.size(); }
+  void stop() { stopped_ = true; }
+
+ private:
+  std::vector<std::size_t>& items_;
+  std::size_t head_ = 0;
+  bool stopped_ = false;
+};
+
+}  // namespace
+
+LiveStructure::LiveStructure(std::span<const Bar> bars, std::span<const Node> nodes)
+    : bars_(bars.begin(), bars.end()), nodes_(nodes.begin(), nodes.end()) {
+  nodeIds_.reserve(2 * bars_.size());
+  for (std::size_t n = 0; n < nodes_.size(); ++n) nodeIds_.emplace(nodes_[n], n);
+  const bool given = !nodes_.empty();
+  auto id = [&](const Node& n) {
+    if (given) {
+      const auto it = nodeIds_.find(n);
+      if (it == nodeIds_.end()) throw std::invalid_argument("LiveStructure: node " + toString(n) + " is not listed");
+      return it->second;
+    }
+    const auto [it, fresh] = nodeIds_.try_emplace(n, nodes_.size());
+    if (fresh) nodes_.push_back(n);
+    return it->second;
+  };
+  barIds_.reserve(bars_.size());
+  ends_.reserve(bars_.size());
+  groundBar_.reserve(bars_.size());
+  std::vector<std::pair<std::size_t, std::size_t>> arcs;
+  std::vector<Edge> arcBars;
+  arcs.reserve(2 * bars_.size());
+  arcBars.reserve(2 * bars_.size());
+  for (std::size_t i = 0; i < bars_.size(); ++i) {
+    if (!barIds_.emplace(bars_[i], i).second) {
+      throw std::invalid_argument("LiveStructure: bar " + toString(bars_[i]) + " is listed twice");
+    }
+    const std::size_t a = id(bars_[i].a);
+    const std::size_t b = id(bars_[i].b);
+    ends_.emplace_back(a, b);
+    groundBar_.push_back(touchesGround(bars_[i]) ? 1 : 0);
+    arcs.emplace_back(a, b);
+    arcs.emplace_back(b, a);
+    arcBars.push_back(Edge{i});
+    arcBars.push_back(Edge{i});
+  }
+  graph_ = Graph(boost::edges_are_unsorted_multi_pass, arcs.begin(), arcs.end(), arcBars.begin(), nodes_.size());
+  present_.assign(bars_.size(), 0);
+  degree_.assign(nodes_.size(), 0);
+  stored_.assign(nodes_.size(), 0);
+  colour_.assign(nodes_.size(), boost::white_color);
+  rank_.assign(nodes_.size(), 0);
+  parent_.assign(nodes_.size(), 0);
+  barsAtRoot_.assign(nodes_.size(), 0);
+  removed_.assign(bars_.size(), 0);
+}
+
+std::optional<std::size_t> LiveStructure::findBar(const Bar& bar) const {
+  const auto it = barIds_.find(bar);
+  if (it == barIds_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<std::size_t> LiveStructure::findNode(const Node& node) const {
+  const auto it = nodeIds_.find(node);
+  if (it == nodeIds_.end()) return std::nullopt;
+  return it->second;
+}
+
+void LiveStructure::add(std::size_t bar) {
+  if (present_[bar]) return;
+  present_[bar] = 1;
+  ++count_;
+  grounded_ += static_cast<std::size_t>(groundBar_[bar]);
+  ++degree_[ends_[bar].first];
+  ++degree_[ends_[bar].second];
+  changed(Change::added, bar);
+}
+
+void LiveStructure::remove(std::size_t bar) {
+  if (!present_[bar]) return;
+  present_[bar] = 0;
+  --count_;
+  grounded_ -= static_cast<std::size_t>(groundBar_[bar]);
+  --degree_[ends_[bar].first];
+  --degree_[ends_[bar].second];
+  changed(Change::removed, bar);
+}
+
+std::size_t LiveStructure::degreeWithout(std::size_t node, std::size_t bar) const {
+  const auto [a, b] = ends_[bar];
+  return degree_[node] - (present_[bar] && (node == a || node == b) ? 1 : 0);
+}
+
+std::vector<Bar> LiveStructure::bars() const {
+  std::vector<Bar> out;
+  out.reserve(count_);
+  for (std::size_t id = 0; id < bars_.size(); ++id) {
+    if (present_[id]) out.push_back(bars_[id]);
+  }
+  return out;
+}
+
+void LiveStructure::store(std::size_t node) {
+  if (stored_[node]++ == 0) {
+    const auto at = std::lower_bound(storedNodes_.begin(), storedNodes_.end(), node,
+                                     [&](std::size_t x, std::size_t y) { return nodes_[x] < nodes_[y]; });
+    storedNodes_.insert(at, node);
+  }
+  changed(Change::stored, node);
+}
+
+void LiveStructure::unstore(std::size_t node) {
+  if (--stored_[node] == 0) storedNodes_.erase(std::find(storedNodes_.begin(), storedNodes_.end(), node));
+  changed(Change::unstored, node);
+}
+
+void LiveStructure::changed(Change kind, std::size_t id) {
+  ++changes_;
+  lastKind_ = kind;
+  lastId_ = id;
+}
+
+// The rules after connectivity, for the bars left by a question: `remaining` of them,
+// `grounded` on the ground, degreeLeft(node) of them at each node. `touching` and `nodes` are
+// without()'s; `storedNodes` the nodes whose stored elements may have lost their bars (all
+// stored nodes, or the ends of the one bar a question takes away). A new rule goes here.
+template <class DegreeLeft>
+Breach LiveStructure::ruleBreach(std::size_t remaining, std::size_t grounded, std::span<const std::size_t> touching,
+                                 std::span<const std::size_t> storedNodes, std::span<const std::size_t> nodes,
+                                 DegreeLeft degreeLeft) const {
+  if (remaining == 0) return {Breach::Kind::empty};
+  if (grounded == 0) return {Breach::Kind::ungrounded};
+  for (std::size_t bar : touching) {
+    if (degreeLeft(ends_[bar].first) == 0 && degreeLeft(ends_[bar].second) == 0) return {Breach::Kind::barOff, bar};
+  }
+  for (std::size_t node : storedNodes) {
+    if (stored_[node] > 0 && degreeLeft(node) == 0) return {Breach::Kind::storedOff, node};
+  }
+  for (std::size_t node : nodes) {
+    if (degreeLeft(node) == 0) return {Breach::Kind::nodeOff, node};
+  }
+  return {};
+}
+
+Breach LiveStructure::check() {
+  if (soundAt_ && (*soundAt_ == changes_ || (*soundAt_ + 1 == changes_ && changeAloneSound()))) {
+    soundAt_ = changes_;
+    return {};
+  }
+  const Breach b = breach();
+  if (!b) soundAt_ = changes_;
+  return b;
+}
+
+// Whether the structure, sound before the last change, is sound after it.
+bool LiveStructure::changeAloneSound() const {
+  const bool barChange = lastKind_ == Change::added || lastKind_ == Change::removed;
+  const auto [a, b] = barChange ? ends_[lastId_] : std::pair{lastId_, lastId_};
+  const std::size_t ends[] = {a, b};
+  std::span<const std::size_t> bared;  // nodes that may have lost their last bar
+  if (lastKind_ == Change::added && degree_[a] < 2 && degree_[b] < 2) return false;
+  if (lastKind_ == Change::removed || lastKind_ == Change::stored) bared = std::span(ends, barChange ? 2 : 1);
+  if (ruleBreach(count_, grounded_, {}, bared, {}, [&](std::size_t n) { return degree_[n]; })) return false;
+  // A removed bar with a bare end took nothing else with it.
+  return lastKind_ != Change::removed || degree_[a] == 0 || degree_[b] == 0 || joined(a, b);
+}
+
+// Whether present bars join node `from` to node `to`: breadth_first_visit from `from` over the
+// present bars, stopped when it discovers `to`; the colours it set are reset after.
+bool LiveStructure::joined(std::size_t from, std::size_t to) const {
+  struct PresentBar {
+    const Graph* graph = nullptr;
+    const char* present = nullptr;
+    bool operator()(const Graph::edge_descriptor& e) const { return present[(*graph)[e].bar] != 0; }
+  };
+  const boost::filtered_graph<Graph, PresentBar> graph(graph_, PresentBar{&graph_, present_.data()});
+  StoppableQueue queue(touchedNodes_);
+  bool met = false;
+  struct Visitor : boost::default_bfs_visitor {
+    std::size_t goal = 0;
+    bool* met = nullptr;
+    StoppableQueue* queue = nullptr;
+    void discover_vertex(std::size_t v, const boost::filtered_graph<Graph, PresentBar>&) const {
+      if (v != goal) return;
+      *met = true;
+      queue->stop();
+    }
+  };
+  const auto colour = boost::make_iterator_property_map(colour_.begin(), boost::typed_identity_property_map<std::size_t>());
+  const std::size_t source[] = {from};
+  Visitor visitor;
+  visitor.goal = to;
+  visitor.met = &met;
+  visitor.queue = &queue;
+  boost::breadth_first_visit(graph, source, source + 1, queue, visitor, colour);
+  // Every node the search coloured went into the queue, but the goal.
+  for (std::size_t n : touchedNodes_) colour_[n] = boost::white_color;
+  colour_[to] = boost::white_color;
+  return met;
+}
+
+Breach LiveStructure::breach() const {
+  return fullPass([](std::size_t) { return false; }, {}, {}, [&](std::size_t n) { return degree_[n]; });
+}
+
+// Joins the nodes of the present bars not `excluded` (boost::disjoint_sets over the nodes) and
+// judges them: apart with the first bar cut off from the first one's component, else the rules.
+template <class Excluded, class DegreeLeft>
+Breach LiveStructure::fullPass(Excluded excluded, std::span<const std::size_t> touching,
+                               std::span<const std::size_t> nodes, DegreeLeft degreeLeft) const {
+  Sets sets = nodeSets(rank_, parent_);
+  for (std::size_t n = 0; n < nodes_.size(); ++n) sets.make_set(n);
+  std::size_t remaining = 0;
+  std::size_t grounded = 0;
+  for (std::size_t id = 0; id < bars_.size(); ++id) {
+    if (!present_[id] || excluded(id)) continue;
+    ++remaining;
+    grounded += static_cast<std::size_t>(groundBar_[id]);
+    sets.union_set(ends_[id].first, ends_[id].second);
+  }
+  Breach apart{Breach::Kind::apart};
+  std::optional<std::size_t> firstRoot;
+  for (std::size_t id = 0; id < bars_.size(); ++id) {
+    if (!present_[id] || excluded(id)) continue;
+    const std::size_t root = sets.find_set(ends_[id].first);
+    if (!firstRoot) firstRoot = root;
+    if (root != *firstRoot && apart.components < 2) apart.at = id;
+    if (barsAtRoot_[root]++ == 0) ++apart.components;
+    apart.largest = std::max(apart.largest, barsAtRoot_[root]);
+  }
+  for (std::size_t id = 0; id < bars_.size(); ++id) {
+    if (present_[id] && !excluded(id)) barsAtRoot_[sets.find_set(ends_[id].first)] = 0;
+  }
+  if (apart.components > 1) return apart;
+  return ruleBreach(remaining, grounded, touching, storedNodes_, nodes, degreeLeft);
+}
+
+Breach LiveStructure::without(std::span<const std::size_t> without, std::span<const std::size_t> touching,
+                              std::span<const std::size_t> nodes) const {
+  degreeLeft_ = degree_;
+  for (std::size_t bar : without) {
+    if (!present_[bar] || removed_[bar]) continue;
+    removed_[bar] = 1;
+    --degreeLeft_[ends_[bar].first];
+    --degreeLeft_[ends_[bar].second];
+  }
+  const Breach b = fullPass([&](std::size_t bar) { return removed_[bar] != 0; }, touching, nodes,
+                            [&](std::size_t n) { return degreeLeft_[n]; });
+  for (std::size_t bar : without) removed_[bar] = 0;
+  return b;
+}
+
+Breach LiveStructure::withoutBar(std::size_t bar, std::span<const char> bridges) const {
+  const auto [a, b] = ends_[bar];
+  if (count_ > 1 && bridges[bar] && degree_[a] > 1 && degree_[b] > 1) return {Breach::Kind::apart, bar};
+  const std::size_t ends[] = {a, b};
+  return ruleBreach(count_ - 1, grounded_ - static_cast<std::size_t>(groundBar_[bar]), {}, ends, {},
+                    [&](std::size_t n) { return degreeWithout(n, bar); });
+}
+
+RemovalSeries::RemovalSeries(const LiveStructure& structure, std::vector<std::size_t> order)
+    : structure_(structure), order_(std::move(order)) {}
+
+void RemovalSeries::prepare() {
+  prepared_ = true;
+  const LiveStructure& s = structure_;
+  const std::size_t n = order_.size();
+  std::vector<char> removed(s.barCount(), 0);
+  first_.assign(n, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t bar = order_[k];
+    if (!s.present(bar) || removed[bar]) continue;
+    removed[bar] = 1;
+    first_[k] = 1;
+  }
+  // Components over the nodes the bars left touch: a bar joins its two nodes.
+  Sets sets = nodeSets(s.rank_, s.parent_);
+  for (std::size_t node = 0; node < s.nodeCount(); ++node) sets.make_set(node);
+  std::vector<char> active(s.nodeCount(), 0);
+  std::size_t components = 0;
+  std::size_t remaining = 0;
+  std::size_t grounded = 0;
+  auto addBack = [&](std::size_t bar) {
+    const auto [a, b] = s.ends(bar);
+    for (std::size_t node : {a, b}) {
+      if (active[node]) continue;
+      active[node] = 1;
+      ++components;
+    }
+    const std::size_t ra = sets.find_set(a);
+    const std::size_t rb = sets.find_set(b);
+    if (ra != rb) {
+      sets.link(ra, rb);
+      --components;
+    }
+    ++remaining;
+    grounded += static_cast<std::size_t>(s.groundBar_[bar]);
+  };
+  for (std::size_t bar = 0; bar < s.barCount(); ++bar) {
+    if (s.present(bar) && !removed[bar]) addBack(bar);
+  }
+  connected_.assign(n + 1, 0);
+  remaining_.assign(n + 1, 0);
+  grounded_.assign(n + 1, 0);
+  for (std::size_t count = n + 1; count-- > 0;) {
+    if (count < n && first_[count]) addBack(order_[count]);
+    connected_[count] = components <= 1;
+    remaining_[count] = remaining;
+    grounded_[count] = grounded;
+  }
+  cut_.assign(s.nodeCount(), 0);
+  cursor_ = 0;
+}
+
+void RemovalSeries::moveCursor(std::size_t count) {
+  for (; cursor_ < count; ++cursor_) {
+    if (!first_[cursor_]) continue;
+    ++cut_[structure_.ends(order_[cursor_]).first];
+    ++cut_[structure_.ends(order_[cursor_]).second];
+  }
+  for (; cursor_ > count; --cursor_) {
+    if (!first_[cursor_ - 1]) continue;
+    --cut_[structure_.ends(order_[cursor_ - 1]).first];
+    --cut_[structure_.ends(order_[cursor_ - 1]).second];
+  }
+}
+
+Breach RemovalSeries::without(std::span<const std::size_t> without, std::span<const std::size_t> touching,
+                              std::span<const std::size_t> nodes) {
+  const std::size_t count = without.size();
+  if (count > order_.size() || !std::equal(without.begin(), without.end(), order_.begin())) {
+    return structure_.without(without, touching, nodes);
+  }
+  if (!prepared_) prepare();
+  if (!connected_[count]) return structure_.without(without, touching, nodes);
+  moveCursor(count);
+  return structure_.ruleBreach(remaining_[count], grounded_[count], touching, structure_.storedNodes_, nodes,
+                               [&](std::size_t node) { return structure_.degree_[node] - cut_[node]; });
+}
+
+}  // namespace trussmorph::planning

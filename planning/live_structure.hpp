@@ -1,0 +1,196 @@
+// The structure while a plan is carried out: which bars of a fixed universe are present, how many
+// meet at each node and touch the ground, which nodes hold stored elements, and whether it is
+// sound. The one place where the rules about a standing structure are written.
+//   LiveStructure live(universeBars);  live.add(bar);  live.store(node);
+//   if (Breach b = live.check()) ...;   Breach w = live.without(bars, touching, nodes);  // what breaks
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include <boost/graph/compressed_sparse_row_graph.hpp>
+#include <boost/graph/properties.hpp>
+#include <boost/property_map/property_map.hpp>
+
+#include "planning/lattice.hpp"
+
+namespace trussmorph::planning {
+
+// What is wrong with a structure; kind none when nothing is. `at` names the place: for apart the
+// first bar (in id order) outside the component of the first present bar, for barOff the bar,
+// for storedOff and nodeOff the node (withoutBar() names the bar itself for apart). An apart from
+// a full pass (breach(), without(), check() when it cannot look at the change alone) also gives
+// how many components there are and how many bars the largest has.
+struct Breach {
+  enum class Kind {
+    none,
+    empty,       // no bar is left
+    apart,       // the bars are not connected through shared nodes
+    ungrounded,  // no bar touches the ground
+    barOff,      // a bar asked about (without()'s `touching`) shares no node with the bars left
+    storedOff,   // a node holding stored elements is touched by no bar left
+    nodeOff,     // a node asked about (without()'s `nodes`) is touched by no bar left
+  };
+  Kind kind = Kind::none;
+  std::size_t at = 0;
+  std::size_t components = 0;
+  std::size_t largest = 0;
+  explicit operator bool() const { return kind != Kind::none; }
+};
+
+// The rules. A structure is sound when it has a bar, its bars are connected, one of them touches
+// the ground and every node holding stored elements is touched by one of them; a breach names the
+// first rule broken in that order (the kinds' order above). Every question below answers in terms
+// of these rules, each by the fastest way it has to the same answer, and tests check each way
+// against a plain recompute (tests/planning/live_structure_test.cpp):
+//   check()       after one change: the change alone when the structure was sound before it;
+//   breach()      a full pass;
+//   without()     the present bars minus some: a full pass;
+//   RemovalSeries without() for the prefixes of one removal order;
+//   withoutBar()  minus one bar, given the bridges of the present bars.
+// Adding a rule (say, #14's "it stands under gravity"): give it a Breach kind in the list above
+// and a test in the rule functions of live_structure.cpp (`ruleBreach`, which each question
+// reaches with the bars it is about); each question passes it the change or the bars taken away,
+// so a rule that can judge a change locally may do so. The move order, the executor, checkPlan
+// and checkTrace then all obey it, since they ask this type and nothing else.
+class LiveStructure {
+ public:
+  // Property map from a bar id to whether the bar is present (char, non-zero = present).
+  using PresenceMap = boost::iterator_property_map<const char*, boost::typed_identity_property_map<std::size_t>, char,
+                                                   const char&>;
+
+  // The universe: bar i is bars[i] (distinct); node j is nodes[j], which must list every end of
+  // a bar, or, when empty, the ends in order of first appearance (a then b of bar 0, bar 1, ...,
+  // as TrussGraph numbers them). Nothing is present.
+  explicit LiveStructure(std::span<const Bar> bars, std::span<const Node> nodes = {});
+
+  std::size_t barCount() const { return bars_.size(); }
+  std::size_t nodeCount() const { return nodes_.size(); }
+  const Bar& bar(std::size_t id) const { return bars_[id]; }
+  const Node& node(std::size_t id) const { return nodes_[id]; }
+  std::pair<std::size_t, std::size_t> ends(std::size_t bar) const { return ends_[bar]; }
+  std::optional<std::size_t> findBar(const Bar& bar) const;
+  std::optional<std::size_t> findNode(const Node& node) const;
+
+  // Presence. add() of a present bar and remove() of an absent one change nothing.
+  void add(std::size_t bar);
+  void remove(std::size_t bar);
+  bool present(std::size_t bar) const { return present_[bar] != 0; }
+  PresenceMap presence() const { return PresenceMap(present_.data()); }
+  std::span<const char> presentMask() const { return present_; }
+  std::size_t count() const { return count_; }
+  std::size_t groundCount() const { return grounded_; }
+  std::size_t degree(std::size_t node) const { return degree_[node]; }
+  bool touched(std::size_t node) const { return degree_[node] > 0; }
+  // Present bars at `node` once `bar` (present, or any id) is gone.
+  std::size_t degreeWithout(std::size_t node, std::size_t bar) const;
+  std::vector<Bar> bars() const;  // the present bars, in id order
+
+  // Stored elements: how many rest at each node; nodes holding some, sorted by coordinates.
+  void store(std::size_t node);
+  void unstore(std::size_t node);  // one element must be stored there
+  std::size_t storedAt(std::size_t node) const { return stored_[node]; }
+  std::span<const std::size_t> storedNodes() const { return storedNodes_; }
+
+  // The breach after the changes so far. When the last call found none and exactly one add(),
+  // remove(), store() or unstore() that changed something came since, only that change is looked
+  // at: an added bar must meet the structure; the two ends of a removed one must stay joined
+  // through present bars (a breadth-first search from one end until it meets the other) unless
+  // one end is left bare, which must hold no stored element; a node stored at must be touched.
+  // Otherwise, and to describe a breach, the full pass.
+  Breach check();
+  // The full pass over the present bars.
+  Breach breach() const;
+  // The breach of the present bars minus `without` (repeats and absent bars allowed), where
+  // also every bar in `touching` must share a node with the bars left and every node in `nodes`
+  // be touched by one (after the stored nodes, before `nodes`).
+  Breach without(std::span<const std::size_t> without, std::span<const std::size_t> touching = {},
+                 std::span<const std::size_t> nodes = {}) const;
+  // without({bar}) for a present bar of a sound structure, in O(1): `bridges` has a non-zero
+  // entry for each present bar whose removal splits the present bars (TrussGraph::bridges).
+  Breach withoutBar(std::size_t bar, std::span<const char> bridges) const;
+
+ private:
+  friend class RemovalSeries;
+  enum class Change { added, removed, stored, unstored };
+  struct Edge {
+    std::size_t bar = 0;
+  };
+  using Graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, Edge>;
+
+  void changed(Change kind, std::size_t id);
+  bool changeAloneSound() const;
+  bool joined(std::size_t from, std::size_t to) const;
+  template <class Excluded, class DegreeLeft>
+  Breach fullPass(Excluded excluded, std::span<const std::size_t> touching, std::span<const std::size_t> nodes,
+                  DegreeLeft degreeLeft) const;
+  template <class DegreeLeft>
+  Breach ruleBreach(std::size_t remaining, std::size_t grounded, std::span<const std::size_t> touching,
+                    std::span<const std::size_t> storedNodes, std::span<const std::size_t> nodes,
+                    DegreeLeft degreeLeft) const;
+
+  std::vector<Bar> bars_;
+  std::vector<Node> nodes_;
+  std::vector<std::pair<std::size_t, std::size_t>> ends_;
+  std::vector<char> groundBar_;
+  std::unordered_map<Bar, std::size_t, BarHash> barIds_;
+  std::unordered_map<Node, std::size_t, NodeHash> nodeIds_;
+  Graph graph_;  // each bar as an edge both ways
+
+  std::vector<char> present_;
+  std::vector<std::size_t> degree_;
+  std::size_t count_ = 0;
+  std::size_t grounded_ = 0;
+  std::vector<std::size_t> stored_;
+  std::vector<std::size_t> storedNodes_;
+
+  std::size_t changes_ = 0;
+  Change lastKind_ = Change::added;
+  std::size_t lastId_ = 0;
+  std::optional<std::size_t> soundAt_;  // changes_ when check() last found no breach
+
+  // scratch, reset after each use
+  mutable std::vector<boost::default_color_type> colour_;
+  mutable std::vector<std::size_t> touchedNodes_;
+  mutable std::vector<std::size_t> rank_;
+  mutable std::vector<std::size_t> parent_;
+  mutable std::vector<std::size_t> barsAtRoot_;
+  mutable std::vector<char> removed_;
+  mutable std::vector<std::size_t> degreeLeft_;
+};
+
+// LiveStructure::without for `without` lists that are prefixes of one removal order, as one
+// dispatch attempt of the executor asks it move after move. The first question joins the bars
+// left without the whole order (boost::disjoint_sets) and adds the order's bars back from its
+// end, which gives the connectivity of every prefix; each question then costs O(its lists), and
+// the full pass when the bars left fall apart (to name the bar cut off). A `without` that is not
+// a prefix of the order gets the full pass. The structure must not change meanwhile.
+class RemovalSeries {
+ public:
+  RemovalSeries(const LiveStructure& structure, std::vector<std::size_t> order);
+
+  // Exactly structure.without(without, touching, nodes).
+  Breach without(std::span<const std::size_t> without, std::span<const std::size_t> touching = {},
+                 std::span<const std::size_t> nodes = {});
+
+ private:
+  void prepare();
+  void moveCursor(std::size_t count);
+
+  const LiveStructure& structure_;
+  std::vector<std::size_t> order_;
+  bool prepared_ = false;
+  std::vector<char> first_;  // order_[k] is present and not earlier in the order
+  // per prefix length: the bars left form at most one component; how many are left, on the ground
+  std::vector<char> connected_;
+  std::vector<std::size_t> remaining_;
+  std::vector<std::size_t> grounded_;
+  std::vector<std::size_t> cut_;  // per node: bars of order_[0, cursor_) removed there
+  std::size_t cursor_ = 0;
+};
+
+}  // namespace trussmorph::planning
