@@ -1,11 +1,12 @@
 #include "planning/check_plan.hpp"
 
+#include <limits>
 #include <map>
 #include <set>
 #include <unordered_map>
 #include <unordered_set>
 
-#include "planning/bar_search.hpp"
+#include "planning/live_structure.hpp"
 
 namespace trussmorph::planning {
 
@@ -16,14 +17,24 @@ std::string describe(const Location& where) {
   return "node " + toString(std::get<Node>(where));
 }
 
-// The replayed world: which element is at which bar, which are stored where. The structure is
-// whole (connected, grounded, stored elements on it) before every move, so each detach and attach
-// is checked locally: degrees, a ground count, and a search between the detached bar's ends.
+// Source bars first (element i starts at bar i), then every move's destination bar not among them.
+std::vector<Bar> universeOf(const Plan& plan) {
+  std::vector<Bar> bars = plan.source.bars;
+  std::unordered_set<Bar, BarHash> seen(bars.begin(), bars.end());
+  for (const Move& m : plan.moves) {
+    if (const Bar* to = std::get_if<Bar>(&m.to); to && seen.insert(*to).second) bars.push_back(*to);
+  }
+  return bars;
+}
+
+// The replayed world: which element is at which bar, which are stored where; the structure and its
+// rules are a LiveStructure's, asked after every detach, attach, store and retrieve.
 class World {
  public:
-  explicit World(const Plan& plan) : plan_(plan) {
+  explicit World(const Plan& plan) : plan_(plan), live_(universeOf(plan)), occupant_(live_.barCount(), kNone) {
     for (std::size_t i = 0; i < plan.source.bars.size(); ++i) {
-      addBar(plan.source.bars[i], i);
+      live_.add(i);
+      occupant_[i] = i;
       where_.push_back(plan.source.bars[i]);
     }
     targets_.insert(plan.target.bars.begin(), plan.target.bars.end());
@@ -44,29 +55,38 @@ class World {
     if (m.path.empty()) return "the path is empty";
     if (const Bar* from = std::get_if<Bar>(&m.from)) {
       if (!touches(*from, m.path.front())) return "the path does not start at an end of " + toString(*from);
-      removeBar(*from);
-      if (!stillWhole(*from)) return structureBroken("after detaching element " + std::to_string(m.element));
+      const std::size_t bar = *live_.findBar(*from);
+      occupant_[bar] = kNone;
+      live_.remove(bar);
+      if (const Breach b = live_.check()) return structureBroken(b, "after detaching element " + std::to_string(m.element));
     } else {
       const Node& node = std::get<Node>(m.from);
       if (m.path.front() != node) return "the path does not start at the storage node " + toString(node);
-      removeStored(node, m.element);
+      live_.unstore(*live_.findNode(node));
+      if (const Breach b = live_.check()) return structureBroken(b, "after retrieving element " + std::to_string(m.element));
     }
     if (auto bad = checkPath(m.path); !bad.empty()) return bad;
     if (const Bar* to = std::get_if<Bar>(&m.to)) {
       if (!touches(*to, m.path.back())) return "the path does not end at an end of " + toString(*to);
       if (!targets_.count(*to)) return "destination " + toString(*to) + " is not a target bar";
       if (typeOf(*to) != type) return "destination " + toString(*to) + " is not a " + std::string(toString(type)) + " location";
-      if (occupant_.count(*to)) return "destination " + toString(*to) + " already holds element " + std::to_string(occupant_[*to]);
-      addBar(*to, m.element);
-      // The structure was whole, and a bar that touches it keeps it so.
-      if (degree_[to->a] == 1 && degree_[to->b] == 1) {
-        return structureBroken("after attaching element " + std::to_string(m.element));
+      const std::size_t bar = *live_.findBar(*to);
+      if (occupant_[bar] != kNone) {
+        return "destination " + toString(*to) + " already holds element " + std::to_string(occupant_[bar]);
       }
+      occupant_[bar] = m.element;
+      live_.add(bar);
+      if (const Breach b = live_.check()) return structureBroken(b, "after attaching element " + std::to_string(m.element));
     } else {
       const Node& node = std::get<Node>(m.to);
       if (m.path.back() != node) return "the path does not end at the storage node " + toString(node);
-      stored_[node].insert(m.element);
-      if (!nodeTouched(node)) return "storage node " + toString(node) + " is not on the structure";
+      const auto id = live_.findNode(node);
+      if (!id) return "storage node " + toString(node) + " is not on the structure";
+      live_.store(*id);
+      if (const Breach b = live_.check()) {
+        if (b.kind == Breach::Kind::storedOff && b.at == *id) return "storage node " + toString(node) + " is not on the structure";
+        return structureBroken(b, "after storing element " + std::to_string(m.element));
+      }
     }
     where_[m.element] = m.to;
     return {};
@@ -74,10 +94,11 @@ class World {
 
   // End-state rules and the observed summary.
   std::string finish(PlanSummary& observed) const {
-    if (auto broken = structureBroken("at the end"); !broken.empty()) return broken;
+    if (const Breach b = live_.breach()) return structureBroken(b, "at the end");
     std::map<BarType, std::size_t> emptyTargets;
     for (const Bar& t : plan_.target.bars) {
-      if (!occupant_.count(t)) ++emptyTargets[typeOf(t)];
+      const auto bar = live_.findBar(t);
+      if (!bar || occupant_[*bar] == kNone) ++emptyTargets[typeOf(t)];
     }
     for (std::size_t e = 0; e < where_.size(); ++e) {
       const Bar* at = std::get_if<Bar>(&where_[e]);
@@ -96,87 +117,52 @@ class World {
   }
 
  private:
+  static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+
   std::string checkPath(const std::vector<Node>& path) const {
-    if (path.size() == 1 && !nodeTouched(path.front())) {
-      return "the path's only node " + toString(path.front()) + " is not on the structure";
+    if (path.size() == 1) {
+      const auto node = live_.findNode(path.front());
+      if (!node || !live_.touched(*node)) return "the path's only node " + toString(path.front()) + " is not on the structure";
     }
     for (std::size_t i = 0; i + 1 < path.size(); ++i) {
       const auto bar = makeBar(path[i], path[i + 1]);
-      if (!bar || !occupant_.count(*bar)) {
+      const auto id = bar ? live_.findBar(*bar) : std::nullopt;
+      if (!id || !live_.present(*id)) {
         return "the path steps from " + toString(path[i]) + " to " + toString(path[i + 1]) + " where no bar is present";
       }
     }
     return {};
   }
 
-  bool nodeTouched(const Node& n) const { return degree_.count(n) != 0; }
-
-  void addBar(const Bar& bar, std::size_t element) {
-    occupant_.emplace(bar, element);
-    ++degree_[bar.a];
-    ++degree_[bar.b];
-    groundBars_ += touchesGround(bar) ? 1 : 0;
-  }
-
-  void removeBar(const Bar& bar) {
-    occupant_.erase(bar);
-    for (const Node& n : {bar.a, bar.b}) {
-      const auto it = degree_.find(n);
-      if (--it->second == 0) degree_.erase(it);
-    }
-    groundBars_ -= touchesGround(bar) ? 1 : 0;
-  }
-
-  // Whether the structure, whole before `gone` was detached, still is: not empty, connected,
-  // grounded, and no stored element lost its node. Exactly when structureBroken finds nothing.
-  bool stillWhole(const Bar& gone) const {
-    if (occupant_.empty() || groundBars_ == 0) return false;
-    for (const Node& n : {gone.a, gone.b}) {
-      if (!nodeTouched(n) && stored_.count(n)) return false;
-    }
-    // A bar with a loose end took nothing else with it; otherwise its ends must still be linked.
-    return !nodeTouched(gone.a) || !nodeTouched(gone.b) || joinedByBars(gone.a, gone.b, [&](const Bar& b) { return occupant_.count(b) > 0; });
-  }
-
-  void removeStored(const Node& node, std::size_t element) {
-    auto it = stored_.find(node);
-    it->second.erase(element);
-    if (it->second.empty()) stored_.erase(it);
-  }
-
-  // The full check, over every present bar: the rules broken after a detach or attach, worded.
-  // apply() runs it only once the cheap tests above found a break (and finish() once at the end).
-  std::string structureBroken(const std::string& when) const {
-    std::vector<Bar> bars;
-    bars.reserve(occupant_.size());
-    std::unordered_set<Node, NodeHash> nodes;
-    for (const auto& [bar, element] : occupant_) {
-      bars.push_back(bar);
-      nodes.insert(bar.a);
-      nodes.insert(bar.b);
-    }
-    const Connectivity c = analyse(bars);
-    if (c.bars == 0) return "the structure is empty " + when;
-    if (c.components != 1) {
-      return "the structure falls apart " + when + " (" + std::to_string(c.components) + " components, largest " +
-             std::to_string(c.largestComponent) + " of " + std::to_string(c.bars) + " bars)";
-    }
-    if (!c.grounded) return "the structure leaves the ground " + when;
-    for (const auto& [node, elements] : stored_) {
-      if (!nodes.count(node)) {
-        return "element " + std::to_string(*elements.begin()) + " stored at " + toString(node) +
+  // The breach a LiveStructure found, worded.
+  std::string structureBroken(const Breach& b, const std::string& when) const {
+    switch (b.kind) {
+      case Breach::Kind::empty:
+        return "the structure is empty " + when;
+      case Breach::Kind::apart:
+        return "the structure falls apart " + when + " (" + std::to_string(b.components) + " components, largest " +
+               std::to_string(b.largest) + " of " + std::to_string(live_.count()) + " bars)";
+      case Breach::Kind::ungrounded:
+        return "the structure leaves the ground " + when;
+      case Breach::Kind::storedOff:
+        return "element " + std::to_string(firstStoredAt(live_.node(b.at))) + " stored at " + toString(live_.node(b.at)) +
                " is no longer on the structure " + when;
-      }
+      default:
+        return "the structure is broken " + when;
     }
-    return {};
+  }
+
+  std::size_t firstStoredAt(const Node& node) const {
+    for (std::size_t e = 0; e < where_.size(); ++e) {
+      if (where_[e] == Location{node}) return e;
+    }
+    return kNone;
   }
 
   const Plan& plan_;
-  std::unordered_map<Bar, std::size_t, BarHash> occupant_;
+  LiveStructure live_;
+  std::vector<std::size_t> occupant_;  // element at each bar of live_, kNone when empty
   std::vector<Location> where_;
-  std::unordered_map<Node, int, NodeHash> degree_;  // present bars at each touched node
-  long groundBars_ = 0;                             // present bars touching the ground
-  std::map<Node, std::set<std::size_t>> stored_;
   std::unordered_set<Bar, BarHash> targets_;
 };
 

@@ -79,6 +79,7 @@ LiveStructure::LiveStructure(std::span<const Bar> bars, std::span<const Node> no
   degree_.assign(nodes_.size(), 0);
   stored_.assign(nodes_.size(), 0);
   colour_.assign(nodes_.size(), boost::white_color);
+  side_.assign(nodes_.size(), 0);
   rank_.assign(nodes_.size(), 0);
   parent_.assign(nodes_.size(), 0);
   barsAtRoot_.assign(nodes_.size(), 0);
@@ -196,37 +197,46 @@ bool LiveStructure::changeAloneSound() const {
   return lastKind_ != Change::removed || degree_[a] == 0 || degree_[b] == 0 || joined(a, b);
 }
 
-// Whether present bars join node `from` to node `to`: breadth_first_visit from `from` over the
-// present bars, stopped when it discovers `to`; the colours it set are reset after.
+// Whether present bars join node `from` to node `to`: one breadth_first_visit from both, which
+// grows the two sides in turn, level by level, and stops when an edge meets the other side; the
+// colours it set are reset after, through the list of the nodes it discovered.
 bool LiveStructure::joined(std::size_t from, std::size_t to) const {
   struct PresentBar {
     const Graph* graph = nullptr;
     const char* present = nullptr;
     bool operator()(const Graph::edge_descriptor& e) const { return present[(*graph)[e].bar] != 0; }
   };
-  const boost::filtered_graph<Graph, PresentBar> graph(graph_, PresentBar{&graph_, present_.data()});
-  StoppableQueue queue(touchedNodes_);
-  bool met = false;
-  struct Visitor : boost::default_bfs_visitor {
-    std::size_t goal = 0;
-    bool* met = nullptr;
+  using Present = boost::filtered_graph<Graph, PresentBar>;
+  const Present graph(graph_, PresentBar{&graph_, present_.data()});
+  struct Sides : boost::default_bfs_visitor {
+    std::vector<char>* side = nullptr;  // per discovered node: 0 reached from `from`, 1 from `to`
+    std::vector<std::size_t>* discovered = nullptr;
     StoppableQueue* queue = nullptr;
-    void discover_vertex(std::size_t v, const boost::filtered_graph<Graph, PresentBar>&) const {
-      if (v != goal) return;
+    bool* met = nullptr;
+    void discover_vertex(std::size_t v, const Present&) const { discovered->push_back(v); }
+    void tree_edge(const Graph::edge_descriptor& e, const Present& g) const {
+      (*side)[boost::target(e, g)] = (*side)[boost::source(e, g)];
+    }
+    void non_tree_edge(const Graph::edge_descriptor& e, const Present& g) const {
+      if ((*side)[boost::target(e, g)] == (*side)[boost::source(e, g)]) return;
       *met = true;
       queue->stop();
     }
   };
-  const auto colour = boost::make_iterator_property_map(colour_.begin(), boost::typed_identity_property_map<std::size_t>());
-  const std::size_t source[] = {from};
-  Visitor visitor;
-  visitor.goal = to;
-  visitor.met = &met;
+  StoppableQueue queue(queue_);
+  bool met = false;
+  touchedNodes_.clear();
+  side_[from] = 0;
+  side_[to] = 1;
+  Sides visitor;
+  visitor.side = &side_;
+  visitor.discovered = &touchedNodes_;
   visitor.queue = &queue;
-  boost::breadth_first_visit(graph, source, source + 1, queue, visitor, colour);
-  // Every node the search coloured went into the queue, but the goal.
+  visitor.met = &met;
+  const auto colour = boost::make_iterator_property_map(colour_.begin(), boost::typed_identity_property_map<std::size_t>());
+  const std::size_t sources[] = {from, to};
+  boost::breadth_first_visit(graph, sources, sources + 2, queue, visitor, colour);
   for (std::size_t n : touchedNodes_) colour_[n] = boost::white_color;
-  colour_[to] = boost::white_color;
   return met;
 }
 

@@ -99,7 +99,7 @@ class LiveStructure {
   // The breach after the changes so far. When the last call found none and exactly one add(),
   // remove(), store() or unstore() that changed something came since, only that change is looked
   // at: an added bar must meet the structure; the two ends of a removed one must stay joined
-  // through present bars (a breadth-first search from one end until it meets the other) unless
+  // through present bars (one breadth-first search from both ends until the sides meet) unless
   // one end is left bare, which must hold no stored element; a node stored at must be touched.
   // Otherwise, and to describe a breach, the full pass.
   Breach check();
@@ -156,6 +156,8 @@ class LiveStructure {
   // scratch, reset after each use
   mutable std::vector<boost::default_color_type> colour_;
   mutable std::vector<std::size_t> touchedNodes_;
+  mutable std::vector<std::size_t> queue_;
+  mutable std::vector<char> side_;
   mutable std::vector<std::size_t> rank_;
   mutable std::vector<std::size_t> parent_;
   mutable std::vector<std::size_t> barsAtRoot_;
