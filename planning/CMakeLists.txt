@@ -7,7 +7,6 @@ add_library(trussmorph_planning
   builtin.cpp
   json_lattice.cpp
   structure_io.cpp
-  atomic_file.cpp
   generate.cpp
   truss_graph.cpp
   lattice_box.cpp
@@ -15,6 +14,7 @@ add_library(trussmorph_planning
   assignment.cpp
   transport.cpp
   matcher.cpp
+  live_structure.cpp
   move_order.cpp
   planner.cpp
   check_plan.cpp
@@ -22,4 +22,4 @@ add_library(trussmorph_planning
 )
 target_include_directories(trussmorph_planning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(trussmorph_planning
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog)
+  PUBLIC trussmorph_core Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog Boost::headers)
