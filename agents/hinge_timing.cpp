@@ -9,8 +9,9 @@
 
 #include <boost/program_options.hpp>
 
-#include "planning/errors.hpp"
-#include "planning/excerpt.hpp"
+#include "core/errors.hpp"
+#include "core/excerpt.hpp"
+#include "core/number_format.hpp"
 
 namespace trussmorph::agents {
 
@@ -63,12 +64,6 @@ std::string knownKeys() {
   return names;
 }
 
-std::string formatNumber(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
-
 // The sane range of each kind (docs/formats.md): wide enough for any robot, narrow enough that
 // an action's duration and a makespan of millions of actions stay finite and well above rounding.
 struct Range {
@@ -87,8 +82,8 @@ void checkValue(const KeyInfo& info, double value, const std::string& origin) {
   const std::string where = origin + ": " + std::string(info.key.name);
   if (!std::isfinite(value)) throw DataError(where + ": not a finite number");
   const Range range = rangeOf(info);
-  const std::string shown = where + " = " + formatNumber(value);
-  const std::string allowed = " (allowed: " + formatNumber(range.least) + " to " + formatNumber(range.most) + ")";
+  const std::string shown = where + " = " + core::shortestDouble(value);
+  const std::string allowed = " (allowed: " + core::shortestDouble(range.least) + " to " + core::shortestDouble(range.most) + ")";
   switch (info.kind) {
     case Kind::positive:
       if (value <= 0) throw DataError(shown + ": must be greater than 0" + allowed);
@@ -134,12 +129,12 @@ void validate(const HingeTiming& timing, const std::string& origin) {
 
 void setTimingValue(HingeTiming& timing, const std::string& key, const std::string& value, const std::string& origin) {
   const KeyInfo* info = findKey(key);
-  if (!info) throw DataError(origin + ": unknown timing key '" + excerpt(key) + "' (known: " + knownKeys() + ")");
+  if (!info) throw DataError(origin + ": unknown timing key '" + core::excerpt(key) + "' (known: " + knownKeys() + ")");
   double number = 0;
   const char* end = value.data() + value.size();
   const auto [stop, error] = std::from_chars(value.data(), end, number);
   if (error != std::errc() || stop != end) {
-    throw DataError(origin + ": " + key + " = '" + excerpt(value) + "': not a number");
+    throw DataError(origin + ": " + key + " = '" + core::excerpt(value) + "': not a number");
   }
   checkValue(*info, number, origin);
   if (info->real) {
@@ -159,12 +154,12 @@ HingeTiming timingFromIni(const std::string& text, const std::string& origin, Hi
   try {
     parsed = po::parse_config_file(in, description, false);
   } catch (const po::unknown_option& e) {
-    throw DataError(origin + ": unknown timing key '" + excerpt(e.get_option_name()) + "' (known: " + knownKeys() + ")");
+    throw DataError(origin + ": unknown timing key '" + core::excerpt(e.get_option_name()) + "' (known: " + knownKeys() + ")");
   } catch (const po::error& e) {
-    throw DataError(origin + ": " + excerpt(e.what(), 4 * kExcerptLength));
+    throw DataError(origin + ": " + core::excerpt(e.what(), 4 * core::kExcerptLength));
   }
   for (const po::option& option : parsed.options) {
-    if (option.value.size() != 1) throw DataError(origin + ": " + excerpt(option.string_key) + ": expected one value");
+    if (option.value.size() != 1) throw DataError(origin + ": " + core::excerpt(option.string_key) + ": expected one value");
     setTimingValue(base, option.string_key, option.value.front(), origin);
   }
   return base;
@@ -175,7 +170,7 @@ std::string timingToIni(const HingeTiming& timing) {
   out << "# trussmorph hinge-robot timing (Boost.Program_options INI syntax); see docs/timing.md\n";
   for (const KeyInfo& info : keyInfos()) {
     const double value = info.real ? timing.*info.real : static_cast<double>(timing.capacity);
-    out << "# " << info.key.meaning << "\n" << info.key.name << " = " << formatNumber(value) << "\n";
+    out << "# " << info.key.meaning << "\n" << info.key.name << " = " << core::shortestDouble(value) << "\n";
   }
   return out.str();
 }

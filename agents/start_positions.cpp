@@ -8,8 +8,8 @@
 #include <set>
 #include <sstream>
 
-#include "planning/errors.hpp"
-#include "planning/excerpt.hpp"
+#include "core/errors.hpp"
+#include "core/excerpt.hpp"
 
 namespace trussmorph::agents {
 

@@ -5,19 +5,14 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "planning/errors.hpp"
-#include "planning/excerpt.hpp"
-#include "planning/structure_io.hpp"
+#include "core/errors.hpp"
+#include "core/excerpt.hpp"
+#include "core/number_format.hpp"
+#include "core/text_io.hpp"
 
 namespace trussmorph::agents {
 
 namespace {
-
-void writeNumber(std::ostream& out, double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.write(buffer, result.ptr - buffer);
-}
 
 void writeNode(std::ostream& out, const std::optional<planning::Node>& n) {
   if (n) {
@@ -53,14 +48,14 @@ class LineParser {
 
   std::size_t index(std::string_view field, const char* name) const {
     std::size_t value = 0;
-    if (!parseWhole(field, value)) fail(std::string(name) + ": expected a non-negative integer, got '" + excerpt(field) + "'");
+    if (!parseWhole(field, value)) fail(std::string(name) + ": expected a non-negative integer, got '" + core::excerpt(field) + "'");
     return value;
   }
 
   double time(std::string_view field, const char* name) const {
     double value = 0;
     if (!parseWhole(field, value) || !std::isfinite(value) || value < 0) {
-      fail(std::string(name) + ": expected a finite time >= 0 in seconds, got '" + excerpt(field) + "'");
+      fail(std::string(name) + ": expected a finite time >= 0 in seconds, got '" + core::excerpt(field) + "'");
     }
     return value;
   }
@@ -73,7 +68,7 @@ class LineParser {
       if (!parseWhole(f[first + k], xyz[k]) || std::abs(xyz[k]) > planning::kCoordinateLimit) {
         fail(std::string(name) + ": expected three integers within +-" + std::to_string(planning::kCoordinateLimit) +
              " or three empty fields, got '" +
-             excerpt(std::string(f[first]) + "," + std::string(f[first + 1]) + "," + std::string(f[first + 2])) + "'");
+             core::excerpt(std::string(f[first]) + "," + std::string(f[first + 1]) + "," + std::string(f[first + 2])) + "'");
       }
     }
     return planning::Node{xyz[0], xyz[1], xyz[2]};
@@ -89,7 +84,7 @@ TraceRow parseRow(std::string_view line, const LineParser& p) {
   TraceRow row;
   row.robot = p.index(f[0], "robot");
   const auto action = actionFromString(f[1]);
-  if (!action) p.fail("unknown action '" + excerpt(f[1]) + "'");
+  if (!action) p.fail("unknown action '" + core::excerpt(f[1]) + "'");
   row.action = *action;
   row.start = p.time(f[2], "t_start_s");
   row.end = p.time(f[3], "t_end_s");
@@ -110,9 +105,9 @@ void writeTraceCsv(const Trace& trace, std::ostream& out) {
   out << kTraceHeader << '\n';
   for (const TraceRow& r : trace) {
     out << r.robot << ',' << toString(r.action) << ',';
-    writeNumber(out, r.start);
+    out << core::shortestDouble(r.start);
     out << ',';
-    writeNumber(out, r.end);
+    out << core::shortestDouble(r.end);
     out << ',';
     if (r.element) out << *r.element;
     writeNode(out, r.a);
@@ -150,7 +145,7 @@ Trace readTraceCsv(const std::string& text, const std::string& origin) {
   return trace;
 }
 
-Trace readTraceFile(const std::string& path) { return readTraceCsv(planning::readTextFile(path), path); }
+Trace readTraceFile(const std::string& path) { return readTraceCsv(core::readTextFile(path), path); }
 
 std::optional<planning::Bar> rowBar(const TraceRow& row) {
   if (!row.a || !row.b) return std::nullopt;

@@ -5,11 +5,11 @@
 #include <ctime>
 #include <set>
 
+#include "core/atomic_file.hpp"
+#include "core/errors.hpp"
+#include "core/text_io.hpp"
 #include "experiments/version.hpp"
-#include "planning/atomic_file.hpp"
-#include "planning/errors.hpp"
-#include "planning/excerpt.hpp"
-#include "planning/json_lattice.hpp"
+#include "core/excerpt.hpp"
 #include "planning/structure_io.hpp"
 
 namespace trussmorph::experiments {
@@ -65,7 +65,7 @@ nlohmann::json toJson(const SweepMeta& meta) {
 }
 
 void writeMeta(const SweepMeta& meta, const std::string& path) {
-  planning::writeFileAtomically(path, toJson(meta).dump(1) + "\n");
+  core::writeFileAtomically(path, toJson(meta).dump(1) + "\n");
 }
 
 SweepMeta metaFromJson(const nlohmann::json& doc, const std::string& origin) {
@@ -74,7 +74,7 @@ SweepMeta metaFromJson(const nlohmann::json& doc, const std::string& origin) {
   };
   SweepMeta meta;
   try {
-    if (!doc.is_object()) throw DataError(origin + ": not a sweep meta file: expected an object, got " + excerpt(doc));
+    if (!doc.is_object()) throw DataError(origin + ": not a sweep meta file: expected an object, got " + core::excerpt(doc));
     if (doc.at("format") != kFormat) throw DataError(origin + ": format: expected \"trussmorph.sweep-meta\"");
     meta.spec = doc.at("spec");
     meta.specId = doc.at("spec_id").get<std::string>();
@@ -90,17 +90,17 @@ SweepMeta metaFromJson(const nlohmann::json& doc, const std::string& origin) {
     if (!doc.at("finished").is_null()) meta.finished = doc.at("finished").get<std::string>();
     if (!doc.at("status_counts").is_object()) throw DataError(origin + ": status_counts: expected an object");
     for (const auto& [status, value] : doc.at("status_counts").items()) {
-      meta.statusCounts[status] = count(value, kMaxSweepRuns, "status_counts." + excerpt(status));
+      meta.statusCounts[status] = count(value, kMaxSweepRuns, "status_counts." + core::excerpt(status));
     }
   } catch (const nlohmann::json::exception& e) {
-    throw DataError(origin + ": not a sweep meta file: " + excerpt(e.what(), 4 * kExcerptLength));
+    throw DataError(origin + ": not a sweep meta file: " + core::excerpt(e.what(), 4 * core::kExcerptLength));
   }
   if (meta.shard.count < 1 || meta.shard.index >= meta.shard.count) throw DataError(origin + ": shard: index out of range");
   return meta;
 }
 
 SweepMeta readMeta(const std::string& path) {
-  return metaFromJson(planning::parseJsonText(planning::readTextFile(path), path), path);
+  return metaFromJson(core::parseJsonText(core::readTextFile(path), path), path);
 }
 
 std::string changedSpecKeys(const nlohmann::json& before, const nlohmann::json& after) {

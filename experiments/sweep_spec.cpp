@@ -5,11 +5,10 @@
 #include <set>
 
 #include "agents/hinge_timing.hpp"
-#include "agents/start_positions.hpp"
+#include "core/errors.hpp"
+#include "core/excerpt.hpp"
 #include "experiments/sweep_structures.hpp"
 #include "planning/builtin.hpp"
-#include "planning/errors.hpp"
-#include "planning/excerpt.hpp"
 
 namespace trussmorph::experiments {
 
@@ -26,18 +25,18 @@ const std::set<std::string> kKeys = {"format",   "version",    "pairs",   "timin
 [[noreturn]] void fail(const std::string& where, const std::string& why) { throw DataError(where + ": " + why); }
 
 const std::string& stringAt(const json& value, const std::string& where) {
-  if (!value.is_string()) fail(where, "expected a string, got " + excerpt(value));
+  if (!value.is_string()) fail(where, "expected a string, got " + core::excerpt(value));
   return value.get_ref<const std::string&>();
 }
 
 std::uint64_t unsignedAt(const json& value, const std::string& where) {
   const bool negative = value.is_number_integer() && !value.is_number_unsigned() && value.get<std::int64_t>() < 0;
-  if (!value.is_number_integer() || negative) fail(where, "expected a non-negative integer, got " + excerpt(value));
+  if (!value.is_number_integer() || negative) fail(where, "expected a non-negative integer, got " + core::excerpt(value));
   return value.get<std::uint64_t>();
 }
 
 const json& arrayAt(const json& value, const std::string& where) {
-  if (!value.is_array() || value.empty()) fail(where, "expected a non-empty array, got " + excerpt(value));
+  if (!value.is_array() || value.empty()) fail(where, "expected a non-empty array, got " + core::excerpt(value));
   return value;
 }
 
@@ -49,7 +48,7 @@ std::string canonicalPath(const std::string& text, const std::string& where, con
   std::error_code error;
   const std::filesystem::path absolute = std::filesystem::absolute(baseDir / std::filesystem::path(text), error);
   std::filesystem::path canonical = error ? std::filesystem::path() : std::filesystem::weakly_canonical(absolute, error);
-  if (error) fail(where, "cannot resolve the path '" + excerpt(text) + "': " + error.message());
+  if (error) fail(where, "cannot resolve the path '" + core::excerpt(text) + "': " + error.message());
   return canonical.string();
 }
 
@@ -65,7 +64,7 @@ void addPairs(std::vector<SweepPair>& pairs, const json& item, const std::string
               const std::filesystem::path& baseDir) {
   if (item.is_object()) {
     for (const auto& [key, value] : item.items()) {
-      if (key != "source" && key != "target") fail(where, "unknown key '" + excerpt(key) + "' (expected source, target)");
+      if (key != "source" && key != "target") fail(where, "unknown key '" + core::excerpt(key) + "' (expected source, target)");
     }
     if (!item.contains("source") || !item.contains("target")) fail(where, "expected both source and target");
     pairs.push_back({structureRef(stringAt(item["source"], where + ".source"), where + ".source", baseDir),
@@ -87,19 +86,19 @@ void addPairs(std::vector<SweepPair>& pairs, const json& item, const std::string
   const std::size_t arrow = text.find("->");
   if (arrow == std::string::npos) {
     fail(where, "expected \"SOURCE->TARGET\", all-builtin, random:cubes=N,count=C,seed=S or an object, got '" +
-                    excerpt(text) + "'");
+                    core::excerpt(text) + "'");
   }
   pairs.push_back({structureRef(text.substr(0, arrow), where, baseDir), structureRef(text.substr(arrow + 2), where, baseDir)});
 }
 
 std::string numberText(const json& value, const std::string& where) {
   if (value.is_string()) return value.get<std::string>();
-  if (!value.is_number()) fail(where, "expected a number, got " + excerpt(value));
+  if (!value.is_number()) fail(where, "expected a number, got " + core::excerpt(value));
   return value.dump();
 }
 
 TimingVariant timingVariant(const json& item, const std::string& where, const std::filesystem::path& baseDir) {
-  if (!item.is_object()) fail(where, "expected an object {\"name\", \"file\", \"set\"}, got " + excerpt(item));
+  if (!item.is_object()) fail(where, "expected an object {\"name\", \"file\", \"set\"}, got " + core::excerpt(item));
   TimingVariant variant;
   for (const auto& [key, value] : item.items()) {
     const std::string at = where + "." + key;
@@ -108,14 +107,14 @@ TimingVariant timingVariant(const json& item, const std::string& where, const st
     } else if (key == "file") {
       variant.file = canonicalPath(stringAt(value, at), at, baseDir);
     } else if (key == "set") {
-      if (!value.is_object()) fail(at, "expected an object of timing parameters, got " + excerpt(value));
+      if (!value.is_object()) fail(at, "expected an object of timing parameters, got " + core::excerpt(value));
       agents::HingeTiming probe;
       for (const auto& [name, number] : value.items()) {
         variant.set.emplace_back(name, numberText(number, at + "." + name));
         agents::setTimingValue(probe, name, variant.set.back().second, at);
       }
     } else {
-      fail(where, "unknown key '" + excerpt(key) + "' (expected name, file, set)");
+      fail(where, "unknown key '" + core::excerpt(key) + "' (expected name, file, set)");
     }
   }
   if (variant.name.empty()) fail(where, "a timing variant needs a non-empty name");
@@ -138,7 +137,7 @@ SweepSpec parseSweepSpec(const json& doc, const std::string& origin, const std::
     if (!kKeys.count(key)) {
       std::string known;
       for (const std::string& k : kKeys) known += (known.empty() ? "" : ", ") + k;
-      fail(origin, "unknown key '" + excerpt(key) + "' (known: " + known + ")");
+      fail(origin, "unknown key '" + core::excerpt(key) + "' (known: " + known + ")");
     }
   }
   SweepSpec spec;
@@ -158,14 +157,14 @@ SweepSpec parseSweepSpec(const json& doc, const std::string& origin, const std::
     });
     std::set<std::string> names;
     for (const TimingVariant& t : spec.timings) {
-      if (!names.insert(t.name).second) fail(origin + ": timings", "duplicate name '" + excerpt(t.name) + "'");
+      if (!names.insert(t.name).second) fail(origin + ": timings", "duplicate name '" + core::excerpt(t.name) + "'");
     }
   }
   for (TimingVariant& t : spec.timings) std::sort(t.set.begin(), t.set.end());
   if (doc.contains("policies")) {
     spec.policies = parseList<agents::DispatchPolicy>(doc["policies"], origin + ": policies", [](const json& v, const std::string& w) {
       const auto policy = agents::policyFromString(stringAt(v, w));
-      if (!policy) fail(w, "unknown policy " + excerpt(v) + " (expected sequential or parallel)");
+      if (!policy) fail(w, "unknown policy " + core::excerpt(v) + " (expected sequential or parallel)");
       return *policy;
     });
   }
@@ -173,7 +172,7 @@ SweepSpec parseSweepSpec(const json& doc, const std::string& origin, const std::
     spec.robots = parseList<int>(doc["robots"], origin + ": robots", [](const json& v, const std::string& w) {
       const std::uint64_t k = unsignedAt(v, w);
       if (k < 1 || k > agents::kMaxRobots) {
-        fail(w, "robot count must be between 1 and " + std::to_string(agents::kMaxRobots) + ", got " + excerpt(v));
+        fail(w, "robot count must be between 1 and " + std::to_string(agents::kMaxRobots) + ", got " + core::excerpt(v));
       }
       return static_cast<int>(k);
     });
@@ -186,11 +185,11 @@ SweepSpec parseSweepSpec(const json& doc, const std::string& origin, const std::
   if (doc.contains("base_seed")) spec.baseSeed = unsignedAt(doc["base_seed"], origin + ": base_seed");
   if (doc.contains("matcher")) {
     const auto matcher = planning::matcherFromString(stringAt(doc["matcher"], origin + ": matcher"));
-    if (!matcher) fail(origin + ": matcher", "expected pruned or baseline, got " + excerpt(doc["matcher"]));
+    if (!matcher) fail(origin + ": matcher", "expected pruned or baseline, got " + core::excerpt(doc["matcher"]));
     spec.matcher = *matcher;
   }
   if (doc.contains("check")) {
-    if (!doc["check"].is_boolean()) fail(origin + ": check", "expected true or false, got " + excerpt(doc["check"]));
+    if (!doc["check"].is_boolean()) fail(origin + ": check", "expected true or false, got " + core::excerpt(doc["check"]));
     spec.check = doc["check"].get<bool>();
   }
   if (doc.contains("max_events")) spec.maxEvents = unsignedAt(doc["max_events"], origin + ": max_events");

@@ -4,9 +4,9 @@
 #include <map>
 #include <string_view>
 
+#include "core/errors.hpp"
 #include "experiments/parse_integer.hpp"
-#include "planning/errors.hpp"
-#include "planning/excerpt.hpp"
+#include "core/excerpt.hpp"
 #include "planning/generate.hpp"
 #include "planning/structure_io.hpp"
 
@@ -22,7 +22,7 @@ bool startsWith(const std::string& text, std::string_view prefix) { return text.
 
 template <typename T>
 T number(std::string_view text, const std::string& ref, const std::string& origin) {
-  return parseInteger<T, DataError>(text, origin + ": '" + excerpt(ref) + "'");
+  return parseInteger<T, DataError>(text, origin + ": '" + core::excerpt(ref) + "'");
 }
 
 std::vector<std::string_view> split(std::string_view text, char separator) {
@@ -53,7 +53,7 @@ std::map<std::string, std::uint64_t> parseRandomKeys(const std::string& ref, con
     const std::size_t equals = item.find('=');
     const std::string key(item.substr(0, equals));
     if (equals == std::string_view::npos || keys.count(key)) {
-      throw DataError(origin + ": '" + ref + "': expected distinct key=value items, got '" + excerpt(item) + "'");
+      throw DataError(origin + ": '" + ref + "': expected distinct key=value items, got '" + core::excerpt(item) + "'");
     }
     keys[key] = number<std::uint64_t>(item.substr(equals + 1), ref, origin);
   }
@@ -62,7 +62,7 @@ std::map<std::string, std::uint64_t> parseRandomKeys(const std::string& ref, con
   }
   for (const auto& [key, value] : keys) {
     if (std::find(required.begin(), required.end(), key) == required.end()) {
-      throw DataError(origin + ": '" + ref + "': unknown key '" + excerpt(key) + "'");
+      throw DataError(origin + ": '" + ref + "': unknown key '" + core::excerpt(key) + "'");
     }
   }
   if (keys.at("cubes") < 1 || keys.at("cubes") > 1000000) {
@@ -108,7 +108,7 @@ std::optional<std::vector<std::pair<std::string, std::string>>> expandRandomFami
   if (!startsWith(item, kRandom) || item.find("count=") == std::string::npos) return std::nullopt;
   const auto keys = parseRandomKeys(item, {"count", "cubes", "seed"}, origin);
   if (keys.at("count") < 1 || keys.at("count") > kMaxRandomPairs) {
-    throw DataError(origin + ": '" + excerpt(item) + "': count must be between 1 and " + std::to_string(kMaxRandomPairs));
+    throw DataError(origin + ": '" + core::excerpt(item) + "': count must be between 1 and " + std::to_string(kMaxRandomPairs));
   }
   std::vector<std::pair<std::string, std::string>> pairs;
   for (std::uint64_t i = 0; i < keys.at("count"); ++i) {

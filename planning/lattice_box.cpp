@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "planning/errors.hpp"
+#include "core/errors.hpp"
 
 namespace trussmorph::planning {
 

@@ -3,9 +3,10 @@
 #include <limits>
 #include <set>
 
-#include "planning/atomic_file.hpp"
-#include "planning/errors.hpp"
-#include "planning/excerpt.hpp"
+#include "core/atomic_file.hpp"
+#include "core/errors.hpp"
+#include "core/excerpt.hpp"
+#include "core/text_io.hpp"
 #include "planning/json_lattice.hpp"
 #include "planning/structure_io.hpp"
 
@@ -21,7 +22,7 @@ json toJson(const Location& where) {
 }
 
 const json& member(const json& object, const char* key, const std::string& where) {
-  if (!object.is_object()) throw DataError(where + ": expected an object, got " + excerpt(object));
+  if (!object.is_object()) throw DataError(where + ": expected an object, got " + core::excerpt(object));
   const auto it = object.find(key);
   if (it == object.end()) throw DataError(where + ": missing \"" + key + "\"");
   return *it;
@@ -38,19 +39,19 @@ long hops(const json& object, const char* key, const std::string& where) {
 }
 
 void onlyKeys(const json& object, std::set<std::string> allowed, const std::string& where) {
-  if (!object.is_object()) throw DataError(where + ": expected an object, got " + excerpt(object));
+  if (!object.is_object()) throw DataError(where + ": expected an object, got " + core::excerpt(object));
   for (const auto& [key, value] : object.items()) {
-    if (!allowed.count(key)) throw DataError(where + ": unknown key " + excerpt(json(key)));
+    if (!allowed.count(key)) throw DataError(where + ": unknown key " + core::excerpt(json(key)));
   }
 }
 
 Location locationFromJson(const json& value, const std::string& where) {
   if (!value.is_object() || value.size() != 1) {
-    throw DataError(where + ": expected {\"bar\": ...} or {\"node\": ...}, got " + excerpt(value));
+    throw DataError(where + ": expected {\"bar\": ...} or {\"node\": ...}, got " + core::excerpt(value));
   }
   if (value.contains("bar")) return barFromJson(value["bar"], where + ".bar");
   if (value.contains("node")) return nodeFromJson(value["node"], where + ".node");
-  throw DataError(where + ": expected {\"bar\": ...} or {\"node\": ...}, got " + excerpt(value));
+  throw DataError(where + ": expected {\"bar\": ...} or {\"node\": ...}, got " + core::excerpt(value));
 }
 
 Structure structurePart(const json& value, const std::string& where) {
@@ -106,9 +107,9 @@ nlohmann::json toJson(const Plan& plan) {
 Plan planFromJson(const nlohmann::json& doc, const std::string& origin) {
   onlyKeys(doc, {"format", "version", "source", "target", "placement", "summary", "moves"}, origin);
   const json& format = member(doc, "format", origin);
-  if (format != "trussmorph.plan") throw DataError(origin + ": format is " + excerpt(format) + ", expected \"trussmorph.plan\"");
+  if (format != "trussmorph.plan") throw DataError(origin + ": format is " + core::excerpt(format) + ", expected \"trussmorph.plan\"");
   const json& version = member(doc, "version", origin);
-  if (version != 1) throw DataError(origin + ": unsupported plan version " + excerpt(version) + " (this build reads 1)");
+  if (version != 1) throw DataError(origin + ": unsupported plan version " + core::excerpt(version) + " (this build reads 1)");
   Plan plan;
   plan.source = structurePart(member(doc, "source", origin), origin + ": source");
   plan.target = structurePart(member(doc, "target", origin), origin + ": target");
@@ -141,7 +142,7 @@ Plan planFromJson(const nlohmann::json& doc, const std::string& origin) {
     move.element = count(m, "element", mw);
     const json& type = member(m, "type", mw);
     const auto parsed = type.is_string() ? barTypeFromString(type.get<std::string>()) : std::nullopt;
-    if (!parsed) throw DataError(mw + ".type: expected \"side\", \"diagonal\" or \"body\", got " + excerpt(type));
+    if (!parsed) throw DataError(mw + ".type: expected \"side\", \"diagonal\" or \"body\", got " + core::excerpt(type));
     move.type = *parsed;
     move.from = locationFromJson(member(m, "from", mw), mw + ".from");
     move.to = locationFromJson(member(m, "to", mw), mw + ".to");
@@ -155,8 +156,8 @@ Plan planFromJson(const nlohmann::json& doc, const std::string& origin) {
   return plan;
 }
 
-Plan readPlan(const std::string& path) { return planFromJson(parseJsonText(readTextFile(path), path), path); }
+Plan readPlan(const std::string& path) { return planFromJson(core::parseJsonText(core::readTextFile(path), path), path); }
 
-void writePlan(const Plan& plan, const std::string& path) { writeFileAtomically(path, toJson(plan).dump(1) + "\n"); }
+void writePlan(const Plan& plan, const std::string& path) { core::writeFileAtomically(path, toJson(plan).dump(1) + "\n"); }
 
 }  // namespace trussmorph::planning

@@ -1,8 +1,8 @@
-#include "planning/excerpt.hpp"
+#include "core/excerpt.hpp"
 
 #include <cstdio>
 
-namespace trussmorph {
+namespace trussmorph::core {
 
 namespace {
 
@@ -56,4 +56,4 @@ std::string excerpt(const nlohmann::json& value) {
   return excerpt(value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 
-}  // namespace trussmorph
+}  // namespace trussmorph::core

@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace trussmorph {
+namespace trussmorph::core {
 
 inline constexpr std::size_t kExcerptLength = 60;
 
@@ -23,4 +23,4 @@ inline std::string excerpt(const char* text, std::size_t most = kExcerptLength) 
 // Compact JSON (never throws on bad UTF-8 in strings), then as above.
 std::string excerpt(const nlohmann::json& value);
 
-}  // namespace trussmorph
+}  // namespace trussmorph::core
