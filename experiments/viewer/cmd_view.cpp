@@ -1,12 +1,12 @@
 #include <optional>
 
 #include "agents/trace.hpp"
+#include "core/atomic_file.hpp"
+#include "core/errors.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/options.hpp"
 #include "experiments/viewer/replay_data.hpp"
 #include "experiments/viewer/replay_page.hpp"
-#include "planning/atomic_file.hpp"
-#include "planning/errors.hpp"
 #include "planning/plan_io.hpp"
 
 namespace trussmorph::experiments {
@@ -39,7 +39,7 @@ int runViewCommand(const Args& args, std::ostream& out) {
   std::string title = plan.source.name + " -> " + plan.target.name;
   if (vm->count("title")) title = (*vm)["title"].as<std::string>();
   const std::string html = viewer::replayPage(viewer::replayDataJson(plan, traceOrNull, title), title);
-  planning::writeFileAtomically(outputPath, html);
+  core::writeFileAtomically(outputPath, html);
   out << outputPath << "\n";
   return 0;
 }

@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "agents/check_trace.hpp"
+#include "core/errors.hpp"
 #include "experiments/viewer/base64.hpp"
 #include "planning/check_plan.hpp"
-#include "planning/errors.hpp"
 
 namespace trussmorph::viewer {
 

@@ -1,7 +1,7 @@
 // The self-contained replay page: the embedded template with its CSS, three.js (and licence), the
 // page's script and the replay data inlined, so the one HTML file opens from file:// offline.
 //   std::string html = replayPage(replayDataJson(plan, &trace, title), title);
-//   planning::writeFileAtomically("replay.html", html);
+//   core::writeFileAtomically("replay.html", html);
 #pragma once
 
 #include <string>
