@@ -1,18 +1,36 @@
 #include "core/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 #include "core/errors.hpp"
 
 namespace trussmorph::core {
 
 namespace {
+
+[[noreturn]] void fail(const std::string& target, const std::string& what, int error) {
+  throw OutputError("cannot write '" + target + "': " + what + ": " + std::strerror(error));
+}
+
+void writeAll(int fd, const std::string& content, const std::string& target) {
+  const char* data = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t written = ::write(fd, data, left);
+    if (written < 0 && errno == EINTR) continue;
+    if (written <= 0) fail(target, "write failed", written < 0 ? errno : EIO);
+    data += written;
+    left -= static_cast<std::size_t>(written);
+  }
+}
 
 // A temporary file beside the target, removed on destruction unless it was renamed into place.
 class TemporaryFile {
@@ -30,17 +48,7 @@ class TemporaryFile {
     if (!committed_) ::unlink(path_.c_str());
   }
 
-  void write(const std::string& content) {
-    const char* data = content.data();
-    std::size_t left = content.size();
-    while (left > 0) {
-      const ssize_t written = ::write(fd_, data, left);
-      if (written < 0 && errno == EINTR) continue;
-      if (written <= 0) fail("write failed", written < 0 ? errno : EIO);
-      data += written;
-      left -= static_cast<std::size_t>(written);
-    }
-  }
+  void write(const std::string& content) { writeAll(fd_, content, target_); }
 
   void commit() {
     const int fd = fd_;
@@ -51,9 +59,7 @@ class TemporaryFile {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& what, int error) const {
-    throw OutputError("cannot write '" + target_ + "': " + what + ": " + std::strerror(error));
-  }
+  [[noreturn]] void fail(const std::string& what, int error) const { core::fail(target_, what, error); }
 
   std::string target_;
   std::string path_;
@@ -64,7 +70,26 @@ class TemporaryFile {
 }  // namespace
 
 void writeFileAtomically(const std::string& path, const std::string& content) {
-  TemporaryFile file(path);
+  // A symbolic link stays: its target is replaced. A device or FIFO is written through.
+  std::error_code error;
+  const std::filesystem::path target =
+      std::filesystem::is_symlink(path, error) ? std::filesystem::weakly_canonical(path, error) : std::filesystem::path(path);
+  if (error) fail(path, "cannot resolve the symbolic link", error.value());
+  struct stat status {};
+  if (::stat(target.c_str(), &status) == 0 && !S_ISREG(status.st_mode)) {
+    if (S_ISDIR(status.st_mode)) fail(path, "is a directory", EISDIR);
+    const int fd = ::open(target.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd < 0) fail(path, "cannot open", errno);
+    try {
+      writeAll(fd, content, path);
+    } catch (...) {
+      ::close(fd);
+      throw;
+    }
+    if (::close(fd) != 0) fail(path, "write failed", errno);
+    return;
+  }
+  TemporaryFile file(target.string());
   file.write(content);
   file.commit();
 }

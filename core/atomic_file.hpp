@@ -1,4 +1,5 @@
 // Whole-file output that is either complete or absent: written to a temporary name, then renamed.
+// Onto a symbolic link, its target is replaced (the link stays); a device or FIFO is written through.
 //   writeFileAtomically("plan.json", text);   // throws OutputError when it cannot
 #pragma once
 

@@ -36,9 +36,39 @@ std::string reasonOf(const json::exception& e) {
   return reason;
 }
 
+// Refuses a NUL byte (nlohmann would stop reading there and ignore the rest) and nesting deeper
+// than kMaxJsonDepth (the library's recursive printing and destruction would exhaust the stack).
+void checkJsonShape(const std::string& text, const std::string& origin) {
+  std::size_t depth = 0;
+  bool inString = false;
+  bool escaped = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    const auto at = [&] {
+      const auto [line, column] = lineAndColumn(text, i + 1);
+      return origin + ": line " + std::to_string(line) + ", column " + std::to_string(column) + ": ";
+    };
+    if (c == '\0') throw DataError(at() + "a NUL byte: not JSON text");
+    if (inString) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth) {
+        throw DataError(at() + "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+      }
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+}
+
 }  // namespace
 
 json parseJsonText(const std::string& text, const std::string& origin) {
+  checkJsonShape(text, origin);
   try {
     return json::parse(text);
   } catch (const json::parse_error& e) {

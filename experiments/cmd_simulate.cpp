@@ -10,6 +10,7 @@
 #include "experiments/commands.hpp"
 #include "experiments/options.hpp"
 #include "experiments/parse_integer.hpp"
+#include "planning/check_plan.hpp"
 #include "planning/plan_io.hpp"
 #include "planning/planner.hpp"
 #include "planning/structure_io.hpp"

@@ -8,8 +8,9 @@
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/text_io.hpp"
-#include "experiments/version.hpp"
 #include "core/excerpt.hpp"
+#include "experiments/version.hpp"
+#include "planning/json_lattice.hpp"
 #include "planning/structure_io.hpp"
 
 namespace trussmorph::experiments {

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "agents/hinge_timing.hpp"
+#include "agents/start_positions.hpp"
 #include "core/errors.hpp"
 #include "core/excerpt.hpp"
 #include "experiments/sweep_structures.hpp"

@@ -23,6 +23,7 @@ struct SweepPair {
   std::string source;
   std::string target;
   std::string name() const { return source + "->" + target; }
+  bool operator==(const SweepPair&) const = default;
 };
 
 // The default timing, or a timing file, then KEY=VALUE overrides in key order.
@@ -30,6 +31,7 @@ struct TimingVariant {
   std::string name;
   std::string file;                                        // empty: the built-in defaults
   std::vector<std::pair<std::string, std::string>> set;    // sorted by key
+  bool operator==(const TimingVariant&) const = default;
 };
 
 struct SweepSpec {
@@ -42,6 +44,7 @@ struct SweepSpec {
   planning::MatcherKind matcher = planning::MatcherKind::pruned;
   bool check = true;             // the simulator's self-check (SimOptions::check)
   std::uint64_t maxEvents = 0;   // SimOptions::maxEvents
+  bool operator==(const SweepSpec&) const = default;
 };
 
 // The most runs a sweep may have (docs/formats.md): pairs x timings x policies x robots x replicates.

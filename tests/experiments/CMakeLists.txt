@@ -7,4 +7,5 @@ trussmorph_add_test(experiments_tests
     sweep_resume_test.cpp
     sweep_shard_test.cpp
     sweep_plot_test.cpp
+    hostile_input_test.cpp
   LIBS trussmorph_cli)
