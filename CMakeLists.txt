@@ -9,10 +9,16 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(TRUSSMORPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TRUSSMORPH_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(TRUSSMORPH_BUILD_BENCH "Build the benchmarks" ON)
+option(TRUSSMORPH_FUZZ "Build the libFuzzer targets (clang) instead of the tests" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(TRUSSMORPH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(TRUSSMORPH_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -46,6 +52,10 @@ if(TRUSSMORPH_BUILD_TESTS)
   include(Catch)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(TRUSSMORPH_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(TRUSSMORPH_BUILD_BENCH)

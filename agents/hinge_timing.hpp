@@ -36,6 +36,7 @@ struct HingeTiming {
   double translateSeconds(const planning::Bar& bar) const;  // one end to the other
   double rotateSeconds(double degrees) const;
   double swingSeconds(double degrees) const;
+  bool operator==(const HingeTiming&) const = default;
 };
 
 // One parameter's name and meaning, in print order.

@@ -113,6 +113,12 @@ StartPositions defaultStartPositions(const planning::Structure& source, int robo
   return starts;
 }
 
+std::string startPositionsText(const StartPositions& starts) {
+  std::string text;
+  for (const auto& start : starts) text += (start ? planning::toString(*start) : std::string("depot")) + "\n";
+  return text;
+}
+
 void validateStartPositions(const StartPositions& starts, const planning::Structure& source, const std::string& origin) {
   const std::set<planning::Bar> bars(source.bars.begin(), source.bars.end());
   std::map<planning::Bar, std::size_t> taken;

@@ -35,6 +35,9 @@ StartPositions defaultStartPositions(const planning::Structure& source, int robo
 StartPositions readStartPositions(const std::string& text, const std::string& origin,
                                   const planning::Structure& source, int robots);
 
+// The start file text of `starts`: one line per robot, "depot" or the bar.
+std::string startPositionsText(const StartPositions& starts);
+
 // Throws DataError when a start is not a ground-touching source bar or two robots share one.
 void validateStartPositions(const StartPositions& starts, const planning::Structure& source,
                             const std::string& origin);

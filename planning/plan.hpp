@@ -25,6 +25,7 @@ struct Move {
   Location to;
   std::vector<Node> path;
   std::size_t hops() const { return path.empty() ? 0 : path.size() - 1; }
+  bool operator==(const Move&) const = default;
 };
 
 struct PlanSummary {
@@ -44,6 +45,7 @@ struct Plan {
   Placement placement;
   PlanSummary summary;
   std::vector<Move> moves;
+  bool operator==(const Plan&) const = default;
 };
 
 // The bars present after applying every move, without checking anything (see check_plan.hpp).

@@ -15,6 +15,7 @@ namespace trussmorph::planning {
 struct Structure {
   std::string name;
   std::vector<Bar> bars;
+  bool operator==(const Structure&) const = default;
 };
 
 // The 12 sides and 6 face diagonals of the unit cube with min corner c. Face diagonals follow
