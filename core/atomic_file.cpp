@@ -72,9 +72,9 @@ class TemporaryFile {
 void writeFileAtomically(const std::string& path, const std::string& content) {
   // A symbolic link stays: its target is replaced. A device or FIFO is written through.
   std::error_code error;
-  const std::filesystem::path target =
-      std::filesystem::is_symlink(path, error) ? std::filesystem::weakly_canonical(path, error) : std::filesystem::path(path);
-  if (error) fail(path, "cannot resolve the symbolic link", error.value());
+  const bool link = std::filesystem::is_symlink(std::filesystem::symlink_status(path, error));
+  const std::filesystem::path target = link ? std::filesystem::weakly_canonical(path, error) : std::filesystem::path(path);
+  if (link && error) fail(path, "cannot resolve the symbolic link", error.value());
   struct stat status {};
   if (::stat(target.c_str(), &status) == 0 && !S_ISREG(status.st_mode)) {
     if (S_ISDIR(status.st_mode)) fail(path, "is a directory", EISDIR);
