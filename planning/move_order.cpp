@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "planning/live_structure.hpp"
 #include "planning/log.hpp"
 #include "planning/truss_graph.hpp"
 
@@ -43,30 +44,28 @@ std::vector<std::size_t> firstBy(const std::vector<std::size_t>& items, std::siz
 // (ids 0..m-1, element i starts at bar i) and the open target bars (ids m..).
 class Orderer {
  public:
-  Orderer(const Structure& source, const Matching& matching)
-      : source_(source), graph_(unionBars(source, matching)) {
-    const std::size_t bars = graph_.barCount();
+  Orderer(const Structure& source, const Matching& matching) : Orderer(source, matching, unionBars(source, matching)) {}
+
+  Orderer(const Structure& source, const Matching& matching, const std::vector<Bar>& bars)
+      : source_(source), graph_(bars), live_(bars) {
     const std::size_t m = source.bars.size();
-    present_.assign(bars, 0);
-    occupant_.assign(bars, kNone);
-    owner_.assign(bars, kNone);
-    isTarget_.assign(bars, 0);
-    degree_.assign(graph_.nodeCount(), 0);
+    occupant_.assign(bars.size(), kNone);
+    owner_.assign(bars.size(), kNone);
+    isTarget_.assign(bars.size(), 0);
     permanent_.assign(graph_.nodeCount(), 0);
-    storedAt_.assign(graph_.nodeCount(), {});
     location_.assign(m, Place{});
     target_.assign(m, kNone);
     ownDistance_.assign(m, OwnDistance{});
-    targetDistances_.resize(bars);
+    targetDistances_.resize(bars.size());
     for (std::size_t i = 0; i < m; ++i) {
       location_[i] = Place{i, false};
       occupant_[i] = i;
-      setPresent(i, true);
+      live_.add(i);
     }
     std::unordered_map<Bar, std::size_t, BarHash> placedIndex;
     for (std::size_t j = 0; j < matching.placed.bars.size(); ++j) placedIndex.emplace(matching.placed.bars[j], j);
     std::vector<std::size_t> placedToUnion(matching.placed.bars.size(), kNone);
-    for (std::size_t bar = 0; bar < bars; ++bar) {
+    for (std::size_t bar = 0; bar < bars.size(); ++bar) {
       const auto it = placedIndex.find(graph_.bar(bar));
       if (it == placedIndex.end()) continue;
       isTarget_[bar] = 1;
@@ -87,7 +86,7 @@ class Orderer {
         out.moves = std::move(moves_);
         return out;
       }
-      const std::vector<char> bridge = graph_.bridges(present_);
+      const std::vector<char> bridge = graph_.bridges(live_.presentMask());
       if (moveDirect(bridge)) continue;
       if (exchange(bridge)) continue;
       if (buffer(bridge)) continue;
@@ -124,17 +123,6 @@ class Orderer {
     return bars;
   }
 
-  void setPresent(std::size_t bar, bool on) {
-    if ((present_[bar] != 0) == on) return;
-    present_[bar] = on ? 1 : 0;
-    const auto [a, b] = graph_.ends(bar);
-    const int delta = on ? 1 : -1;
-    degree_[a] += delta;
-    degree_[b] += delta;
-    presentCount_ += on ? 1 : -1;
-    if (touchesGround(graph_.bar(bar))) groundCount_ += on ? 1 : -1;
-  }
-
   void markPermanent(std::size_t bar) {
     const auto [a, b] = graph_.ends(bar);
     permanent_[a] = permanent_[b] = 1;
@@ -155,14 +143,21 @@ class Orderer {
 
   // Why a bar cannot be detached right now, or nullopt when it can.
   std::optional<std::string> detachBlocker(std::size_t bar, const std::vector<char>& bridge) const {
-    const auto [a, b] = graph_.ends(bar);
-    if (presentCount_ <= 1) return "it is the last bar";
-    if (bridge[bar] && degree_[a] > 1 && degree_[b] > 1) return "removing it would disconnect the structure";
-    if (touchesGround(graph_.bar(bar)) && groundCount_ <= 1) return "it is the last bar on the ground";
-    for (std::size_t n : {a, b}) {
-      if (degree_[n] == 1 && !storedAt_[n].empty()) return "stored elements rest on its node " + toString(graph_.node(n));
+    const Breach b = live_.withoutBar(bar, bridge);
+    switch (b.kind) {
+      case Breach::Kind::none:
+        return std::nullopt;
+      case Breach::Kind::empty:
+        return "it is the last bar";
+      case Breach::Kind::apart:
+        return "removing it would disconnect the structure";
+      case Breach::Kind::ungrounded:
+        return "it is the last bar on the ground";
+      case Breach::Kind::storedOff:
+        return "stored elements rest on its node " + toString(graph_.node(b.at));
+      default:
+        return "it would break the structure";
     }
-    return std::nullopt;
   }
 
   bool canLeave(std::size_t e, const std::vector<char>& bridge) const {
@@ -170,13 +165,8 @@ class Orderer {
   }
 
   // Degree of a node once `leaving` (a bar id, or kNone) is gone.
-  int degreeWithout(std::size_t node, std::size_t leaving) const {
-    int d = degree_[node];
-    if (leaving != kNone) {
-      const auto [a, b] = graph_.ends(leaving);
-      if (node == a || node == b) --d;
-    }
-    return d;
+  std::size_t degreeWithout(std::size_t node, std::size_t leaving) const {
+    return leaving == kNone ? live_.degree(node) : live_.degreeWithout(node, leaving);
   }
 
   std::size_t leavingBar(std::size_t e) const { return location_[e].stored ? kNone : location_[e].id; }
@@ -238,13 +228,12 @@ class Orderer {
   void searchFrom(std::size_t e, std::span<const std::size_t> to = {}, int maxHops = TrussSearch::unlimited) {
     const std::size_t leaving = leavingBar(e);
     if (leaving == kNone) {
-      search_.run(startNodes(e), present_, to, maxHops);
+      search_.run(startNodes(e), live_.presentMask(), to, maxHops);
       return;
     }
-    const char was = present_[leaving];
-    present_[leaving] = 0;
-    search_.run(startNodes(e), present_, to, maxHops);
-    present_[leaving] = was;
+    live_.remove(leaving);
+    search_.run(startNodes(e), live_.presentMask(), to, maxHops);
+    live_.add(leaving);
   }
 
   // A shortest path for e to the nearest of `to`, as searchFrom finds it; nullopt when none is
@@ -287,11 +276,10 @@ class Orderer {
   void leave(std::size_t e) {
     Place& p = location_[e];
     if (p.stored) {
-      auto& here = storedAt_[p.id];
-      here.erase(std::find(here.begin(), here.end(), e));
+      live_.unstore(p.id);
     } else {
       occupant_[p.id] = kNone;
-      setPresent(p.id, false);
+      live_.remove(p.id);
     }
   }
 
@@ -300,7 +288,7 @@ class Orderer {
     leave(e);
     location_[e] = Place{bar, false};
     occupant_[bar] = e;
-    setPresent(bar, true);
+    live_.add(bar);
     markPermanent(bar);
   }
 
@@ -308,7 +296,7 @@ class Orderer {
     recordMove(e, path, graph_.node(node));
     leave(e);
     location_[e] = Place{node, true};
-    storedAt_[node].push_back(e);
+    live_.store(node);
   }
 
   // Moves an element to its own target when both ends allow it and its path through present bars
@@ -438,8 +426,8 @@ class Orderer {
   // Whether detaching e would let some element of a needed type reach a reachable open target.
   bool unblocks(std::size_t e) {
     const std::size_t bar = location_[e].id;
-    setPresent(bar, false);
-    const std::vector<char> bridge = graph_.bridges(present_);
+    live_.remove(bar);
+    const std::vector<char> bridge = graph_.bridges(live_.presentMask());
     bool found = false;
     const std::vector<std::size_t> open = openTargets();
     for (std::size_t other = 0; other < location_.size() && !found; ++other) {
@@ -451,7 +439,7 @@ class Orderer {
         }
       }
     }
-    setPresent(bar, true);
+    live_.add(bar);
     return found;
   }
 
@@ -474,17 +462,13 @@ class Orderer {
   TrussGraph graph_;
   TrussSearch search_{graph_};       // through present bars
   TrussSearch unionSearch_{graph_};  // through all bars
-  std::vector<char> present_;
+  LiveStructure live_;                // the present bars and stored elements, over graph_'s bars
   std::vector<std::size_t> occupant_;  // element at each bar
   std::vector<std::size_t> owner_;     // element assigned to each target bar
   std::vector<char> isTarget_;
-  std::vector<int> degree_;            // present bars at each node
   std::vector<char> permanent_;        // node touched by a bar that never leaves
-  std::vector<std::vector<std::size_t>> storedAt_;
   std::vector<Place> location_;
   std::vector<std::size_t> target_;    // destination bar of each element, kNone for leftovers
-  long presentCount_ = 0;
-  long groundCount_ = 0;
   std::vector<OwnDistance> ownDistance_;       // per element, see unionDistance
   std::vector<std::vector<int>> targetDistances_;  // per bar, empty until asked for
   std::vector<Move> moves_;
