@@ -4,7 +4,6 @@ add_library(trussmorph_agents
   robot.cpp
   trace.cpp
   bar_index.cpp
-  structure_state.cpp
   route_planner.cpp
   start_positions.cpp
   task.cpp

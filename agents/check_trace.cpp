@@ -7,7 +7,7 @@
 #include <tuple>
 
 #include "agents/hinge_timing.hpp"
-#include "planning/bar_search.hpp"
+#include "planning/live_structure.hpp"
 #include "planning/structure.hpp"
 
 namespace trussmorph::agents {
@@ -51,11 +51,9 @@ struct RobotState {
 
 class Replay {
  public:
-  Replay(const Trace& trace, const planning::Plan& plan) : trace_(trace), plan_(plan) {
-    for (std::size_t e = 0; e < plan.source.bars.size(); ++e) {
-      place(plan.source.bars[e]);
-      occupant_[plan.source.bars[e]] = e;
-    }
+  Replay(const Trace& trace, const planning::Plan& plan)
+      : trace_(trace), plan_(plan), live_(planning::LiveStructure::ofPlan(plan)) {
+    for (std::size_t e = 0; e < plan.source.bars.size(); ++e) occupant_[plan.source.bars[e]] = e;
     movesOf_.resize(plan.source.bars.size());
     for (std::size_t m = 0; m < plan.moves.size(); ++m) {
       if (plan.moves[m].element < movesOf_.size()) movesOf_[plan.moves[m].element].push_back(m);
@@ -170,7 +168,7 @@ class Replay {
 
   void holdsNeighbour(const RobotState& s, const Bar& bar, const std::string& what) const {
     for (const Bar& g : s.grips) {
-      if (g != bar && present_.count(g) && planning::touches(g, s.node)) return;
+      if (g != bar && present(g) && planning::touches(g, s.node)) return;
     }
     broken(what + " " + planning::toString(bar) + " while gripping no present bar at " + planning::toString(s.node));
   }
@@ -181,7 +179,7 @@ class Replay {
     switch (r.action) {
       case Action::start:
         if (!bar) return;
-        if (!present_.count(*bar)) broken("starts on " + planning::toString(*bar) + ", which is not in the structure");
+        if (!present(*bar)) broken("starts on " + planning::toString(*bar) + ", which is not in the structure");
         if (r.a->z != 0) broken("starts on " + planning::toString(*bar) + " away from the ground");
         reserve(*bar, r.robot);
         s = RobotState{true, *r.a, {*bar}, std::nullopt, std::nullopt, std::nullopt, {}};
@@ -195,13 +193,13 @@ class Replay {
         const Bar held = soleGrip(s, "a step");
         if (held == *bar || !planning::touches(*bar, s.node)) broken("steps onto a bar that does not meet its bar at its hinge");
         if (!hingeReaches(held, *bar, s.node)) broken("the hinge cannot reach that angle");
-        if (!present_.count(*bar) && !s.carrying) broken("steps onto " + planning::toString(*bar) + ", which is not present");
+        if (!present(*bar) && !s.carrying) broken("steps onto " + planning::toString(*bar) + ", which is not present");
         reserve(*bar, r.robot);
         s.swungOnto = *bar;
         return;
       }
       case Action::grip:
-        if (!present_.count(*bar)) broken("grips " + planning::toString(*bar) + ", which is not present");
+        if (!present(*bar)) broken("grips " + planning::toString(*bar) + ", which is not present");
         if (!s.onStructure) {
           if (r.a->z != 0) broken("climbs on away from the ground");
           s.onStructure = true;
@@ -301,7 +299,7 @@ class Replay {
         }
         return;
       case Action::detach: {
-        if (!present_.count(*bar)) broken("detaches " + planning::toString(*bar) + ", which is not present");
+        if (!present(*bar)) broken("detaches " + planning::toString(*bar) + ", which is not present");
         const auto owner = reservedBy_.find(*bar);
         if (owner != reservedBy_.end() && owner->second != r.robot) {
           broken("detaches " + planning::toString(*bar) + " while robot " + std::to_string(owner->second) + " holds it");
@@ -312,31 +310,36 @@ class Replay {
         }
         holdsNeighbour(s, *bar, "detaches");
         pickUp(s, r, *bar);
-        takeAway(*bar);
+        live_.remove(*live_.findBar(*bar));
         occupant_.erase(*bar);
         s.grips.erase(*bar);
         unreserve(*bar, r.robot);
-        structureHolds("after detaching element " + std::to_string(*r.element), *bar, false);
+        structureHolds("after detaching element " + std::to_string(*r.element));
         return;
       }
       case Action::attach: {
-        if (present_.count(*bar)) broken("attaches at " + planning::toString(*bar) + ", which is occupied");
+        if (present(*bar)) broken("attaches at " + planning::toString(*bar) + ", which is occupied");
         const auto owner = reservedBy_.find(*bar);
         if (owner != reservedBy_.end() && owner->second != r.robot) {
           broken("attaches at " + planning::toString(*bar) + " reserved by robot " + std::to_string(owner->second));
         }
         holdsNeighbour(s, *bar, "attaches");
         putDown(s, r, *bar);
-        place(*bar);
+        live_.add(*live_.findBar(*bar));
         occupant_[*bar] = *r.element;
         unreserve(*bar, r.robot);
-        structureHolds("after attaching element " + std::to_string(*r.element), *bar, true);
+        structureHolds("after attaching element " + std::to_string(*r.element));
         return;
       }
       case Action::store:
         putDown(s, r, *r.a);
         stored_[*r.a].insert(*r.element);
-        if (!nodeOnStructure(*r.a)) broken("stores at " + planning::toString(*r.a) + ", which no present bar touches");
+        if (const auto node = live_.findNode(*r.a); node && live_.touched(*node)) {
+          live_.store(*node);
+          structureHolds("after storing element " + std::to_string(*r.element));
+        } else {
+          broken("stores at " + planning::toString(*r.a) + ", which no present bar touches");
+        }
         return;
       case Action::retrieve: {
         auto it = stored_.find(*r.a);
@@ -346,6 +349,8 @@ class Replay {
         pickUp(s, r, *r.a);
         it->second.erase(*r.element);
         if (it->second.empty()) stored_.erase(it);
+        live_.unstore(*live_.findNode(*r.a));
+        structureHolds("after retrieving element " + std::to_string(*r.element));
         return;
       }
       default:
@@ -353,56 +358,26 @@ class Replay {
     }
   }
 
-  void place(const Bar& bar) {
-    if (!present_.insert(bar).second) return;
-    ++degree_[bar.a];
-    ++degree_[bar.b];
-    if (planning::touchesGround(bar)) ++groundBars_;
+  bool present(const Bar& bar) const {
+    const auto id = live_.findBar(bar);
+    return id && live_.present(*id);
   }
 
-  void takeAway(const Bar& bar) {
-    if (present_.erase(bar) == 0) return;
-    if (--degree_[bar.a] == 0) degree_.erase(bar.a);
-    if (--degree_[bar.b] == 0) degree_.erase(bar.b);
-    if (planning::touchesGround(bar)) --groundBars_;
-  }
-
-  std::size_t degree(const Node& n) const {
-    const auto it = degree_.find(n);
-    return it == degree_.end() ? 0 : it->second;
-  }
-
-  bool nodeOnStructure(const Node& n) const { return degree(n) > 0; }
-
-  // Whether the structure, connected and grounded before `changed` was added or taken away,
-  // still is; false when that cannot be told from the change's surroundings alone.
-  bool stillSound(const Bar& changed, bool added) const {
-    if (!soundBefore_) return false;
-    if (added) return degree(changed.a) > 1 || degree(changed.b) > 1;
-    if (present_.empty() || groundBars_ == 0) return false;
-    return degree(changed.a) == 0 || degree(changed.b) == 0 || planning::joinedByBars(changed.a, changed.b, [&](const planning::Bar& b) { return present_.count(b) > 0; });
-  }
-
-  // After a detach or an attach: connected and grounded (from the change alone when the
-  // structure was before it, otherwise over every bar), grips present, stored elements on it.
-  void structureHolds(const std::string& when, const Bar& changed, bool added) {
-    if (!stillSound(changed, added)) {
-      soundBefore_ = false;
-      const std::vector<Bar> bars(present_.begin(), present_.end());
-      const planning::Connectivity c = planning::analyse(bars);
-      if (!c.connectedAndGrounded()) {
-        broken("the structure is " + std::string(c.grounded ? "disconnected" : "not grounded") + " " + when + " (" +
-               std::to_string(c.components) + " components)");
+  // After a change of the structure: its rules (LiveStructure::check, which looks at the change
+  // alone when it can), and every gripped bar present.
+  void structureHolds(const std::string& when) {
+    if (const planning::Breach b = live_.check()) {
+      using Kind = planning::Breach::Kind;
+      if (b.kind == Kind::storedOff) {
+        broken("elements stored at " + planning::toString(live_.node(b.at)) + " are off the structure " + when);
       }
+      broken("the structure is " + std::string(b.kind == Kind::apart ? "disconnected" : "not grounded") + " " + when +
+             " (" + std::to_string(b.kind == Kind::apart ? b.components : live_.count() > 0 ? 1 : 0) + " components)");
     }
-    soundBefore_ = true;
     for (std::size_t i = 0; i < robots_.size(); ++i) {
       for (const Bar& g : robots_[i].grips) {
-        if (!present_.count(g)) broken("robot " + std::to_string(i) + " grips " + planning::toString(g) + ", gone " + when);
+        if (!present(g)) broken("robot " + std::to_string(i) + " grips " + planning::toString(g) + ", gone " + when);
       }
-    }
-    for (const auto& [node, elements] : stored_) {
-      if (!nodeOnStructure(node)) broken("elements stored at " + planning::toString(node) + " are off the structure " + when);
     }
   }
 
@@ -413,17 +388,13 @@ class Replay {
     for (std::size_t e = 0; e < movesOf_.size(); ++e) {
       if (!movesOf_[e].empty()) broken("move " + std::to_string(movesOf_[e].front()) + " (element " + std::to_string(e) + ") never happened");
     }
-    const std::vector<Bar> bars(present_.begin(), present_.end());
-    if (bars != planning::finalBars(plan_)) broken("the final structure differs from the plan's");
+    if (planning::sortedBars(live_.bars()) != planning::finalBars(plan_)) broken("the final structure differs from the plan's");
   }
 
   const Trace& trace_;
   const planning::Plan& plan_;
   std::vector<RobotState> robots_;
-  std::set<Bar> present_;
-  std::map<Node, std::size_t> degree_;   // present bars at each node they touch
-  std::size_t groundBars_ = 0;           // present bars touching the ground
-  bool soundBefore_ = false;             // connected and grounded at the last detach or attach
+  planning::LiveStructure live_;         // the plan's bars; present ones, stored elements
   std::map<Bar, std::size_t> occupant_;
   std::map<Bar, std::size_t> reservedBy_;
   std::map<Node, std::set<std::size_t>> stored_;

@@ -31,8 +31,28 @@ std::vector<std::size_t> pendingDetaches(std::span<const Pending> pending, std::
   return bars;
 }
 
+std::string describe(const planning::LiveStructure& structure, const planning::Breach& breach) {
+  using Kind = planning::Breach::Kind;
+  switch (breach.kind) {
+    case Kind::none:
+      return {};
+    case Kind::empty:
+      return "no bar would remain";
+    case Kind::apart:
+      return "the structure would fall apart (bar " + planning::toString(structure.bar(breach.at)) + " cut off)";
+    case Kind::ungrounded:
+      return "the structure would leave the ground";
+    case Kind::barOff:
+      return "bar " + planning::toString(structure.bar(breach.at)) + " would not touch the remaining structure";
+    case Kind::storedOff:
+    case Kind::nodeOff:
+      return "node " + planning::toString(structure.node(breach.at)) + " would not be on the structure";
+  }
+  return {};
+}
+
 std::string admission(DispatchPolicy policy, const Task& next, std::span<const Pending> pending,
-                      RemovalSeries& structure, std::span<const std::size_t> storage) {
+                      planning::RemovalSeries& structure) {
   if (policy == DispatchPolicy::sequential) {
     for (const Pending& p : pending) {
       if (p.started) return "waits for move " + std::to_string(p.task->move) + " (sequential)";
@@ -41,7 +61,7 @@ std::string admission(DispatchPolicy policy, const Task& next, std::span<const P
   }
   std::vector<std::size_t> detaches;
   std::vector<std::size_t> touching;
-  std::vector<std::size_t> nodes(storage.begin(), storage.end());
+  std::vector<std::size_t> nodes;
   auto open = [&](const Task& t, bool detached) {
     if (t.fromBar && !detached) {
       detaches.push_back(*t.fromBar);
@@ -58,8 +78,8 @@ std::string admission(DispatchPolicy policy, const Task& next, std::span<const P
   }
   for (const Pending& p : pending) open(*p.task, p.detached);
   open(next, false);
-  if (std::string why = structure.problemWithout(detaches, touching, nodes); !why.empty()) {
-    return "waits for the moves in flight: " + why;
+  if (const planning::Breach b = structure.without(detaches, touching, nodes)) {
+    return "waits for the moves in flight: " + describe(structure.structure(), b);
   }
   return {};
 }

@@ -1,7 +1,7 @@
 // Dispatch policies: which plan moves may start while others are in flight. Which robot takes
 // a move is the executor's choice.
 //   auto policy = policyFromString("parallel");                 // nullopt for unknown names
-//   std::string why = admission(*policy, move, earlier, structure, storage);  // "" = may start
+//   std::string why = admission(*policy, move, earlier, structure);  // "" = may start
 #pragma once
 
 #include <cstddef>
@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "agents/structure_state.hpp"
+#include "planning/live_structure.hpp"
 #include "agents/task.hpp"
 
 namespace trussmorph::agents {
@@ -43,10 +43,13 @@ std::size_t lookahead(DispatchPolicy policy, std::size_t robots);
 std::vector<std::size_t> pendingDetaches(std::span<const Pending> pending, std::span<const Task* const> offered);
 
 // Empty when `move` may start now; otherwise why not, naming the move it waits for.
-// `pending` holds every move in flight and every unstarted move before `move`; `storage` the
-// node ids where elements are stored now; `structure` the present bars, prepared for
-// pendingDetaches() of the attempt.
+// `pending` holds every move in flight and every unstarted move before `move`; `structure` the
+// present bars and stored elements, prepared for pendingDetaches() of the attempt.
 std::string admission(DispatchPolicy policy, const Task& move, std::span<const Pending> pending,
-                      RemovalSeries& structure, std::span<const std::size_t> storage);
+                      planning::RemovalSeries& structure);
+
+// A breach of the structure in the executor's words ("the structure would fall apart (bar … cut
+// off)", "node … would not be on the structure", …).
+std::string describe(const planning::LiveStructure& structure, const planning::Breach& breach);
 
 }  // namespace trussmorph::agents

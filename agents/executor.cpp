@@ -9,7 +9,6 @@
 #include "agents/reservations.hpp"
 #include "agents/robot.hpp"
 #include "agents/route_planner.hpp"
-#include "agents/structure_state.hpp"
 #include "agents/task.hpp"
 #include "engine/simulation.hpp"
 #include "planning/check_plan.hpp"
@@ -65,6 +64,17 @@ struct InFlight {
 
 bool contains(const std::vector<std::size_t>& v, std::size_t x) { return std::find(v.begin(), v.end(), x) != v.end(); }
 
+// The plan's bars as a LiveStructure with the index's bar and node ids, the source bars present.
+planning::LiveStructure sourceStructure(const BarIndex& index, const planning::Plan& plan) {
+  std::vector<planning::Bar> bars;
+  std::vector<planning::Node> nodes;
+  for (std::size_t id = 0; id < index.size(); ++id) bars.push_back(index.bar(id));
+  for (std::size_t id = 0; id < index.nodeCount(); ++id) nodes.push_back(index.node(id));
+  planning::LiveStructure live(bars, nodes);
+  for (const planning::Bar& b : plan.source.bars) live.add(index.id(b));
+  return live;
+}
+
 class Executor {
  public:
   Executor(const planning::Plan& plan, const SimOptions& options, const StartPositions& starts)
@@ -72,7 +82,7 @@ class Executor {
         options_(options),
         timing_(options.timing),
         index_(plan),
-        structure_(index_, plan.source.bars),
+        structure_(sourceStructure(index_, plan)),
         routes_(index_, timing_),
         tasks_(tasksFromPlan(plan, index_)),
         reservations_(index_.size()),
@@ -119,9 +129,9 @@ class Executor {
                       describeRobots();
     }
     if (result.status == SimStatus::completed && options_.check) {
-      if (std::string why = structure_.problem(); !why.empty()) {
+      if (const planning::Breach b = structure_.check()) {
         result.status = SimStatus::violation;
-        result.reason = "at the end: " + why;
+        result.reason = "at the end: " + describe(structure_, b);
       } else if (structure_.bars() != planning::finalBars(plan_)) {
         result.status = SimStatus::violation;
         result.reason = "at the end: the structure differs from the plan's final structure";
@@ -388,14 +398,6 @@ class Executor {
 
   // ---- dispatch -------------------------------------------------------------------------
 
-  std::vector<std::size_t> storageNodes() const {
-    std::vector<std::size_t> nodes;
-    for (const auto& [node, count] : storage_) {
-      if (count > 0) nodes.push_back(node);
-    }
-    return nodes;
-  }
-
   // The first `window` unstarted moves, the ones dispatch() may offer.
   std::vector<const Task*> offerable(std::size_t window) const {
     std::vector<const Task*> moves;
@@ -419,15 +421,14 @@ class Executor {
     std::vector<Pending> pending;
     for (const InFlight& f : inFlight_) pending.push_back(Pending{f.task, true, f.detached});
     const std::size_t window = lookahead(options_.policy, robots_.size());
-    const std::vector<std::size_t> storage = storageNodes();
     const std::vector<const Task*> offer = offerable(window);
-    RemovalSeries structure(structure_, pendingDetaches(pending, offer));
+    planning::RemovalSeries structure(structure_, pendingDetaches(pending, offer));
     for (const Task* move : offer) {
       if (!robotAvailable()) break;
       const Task& t = *move;
       const std::size_t m = t.move;
       const bool open = taskOpen(t, false);
-      std::string why = open ? admission(options_.policy, t, pending, structure, storage)
+      std::string why = open ? admission(options_.policy, t, pending, structure)
                              : "waits: its element or a bar of its path is held";
       if (!open && m == nextMove_) evictFor(t);
       if (why.empty()) {
@@ -588,7 +589,7 @@ class Executor {
         structureChanged("robot " + std::to_string(r.id) + " detached element " + std::to_string(*op.element));
         break;
       case Action::retrieve:
-        --storage_[index_.nodeId(op.node)];
+        structure_.unstore(index_.nodeId(op.node));
         r.carrying = op.element;
         markDetached(r);
         break;
@@ -598,7 +599,7 @@ class Executor {
         structureChanged("robot " + std::to_string(r.id) + " attached element " + std::to_string(*op.element));
         break;
       case Action::store:
-        ++storage_[index_.nodeId(op.node)];
+        structure_.store(index_.nodeId(op.node));
         finishMove(r);
         break;
       default:
@@ -627,7 +628,12 @@ class Executor {
   void structureChanged(const std::string& what) {
     changed_ = true;
     if (!options_.check) return;
-    if (std::string why = structure_.problem(); !why.empty()) return fail(what + ": " + why);
+    if (const planning::Breach b = structure_.check()) {
+      if (b.kind == planning::Breach::Kind::storedOff) {
+        return fail(what + ": elements stored at " + planning::toString(index_.node(b.at)) + " are off the structure");
+      }
+      return fail(what + ": " + describe(structure_, b));
+    }
     for (const Robot& robot : robots_) {
       for (std::size_t bar : robot.grips) {
         if (!structure_.present(bar)) {
@@ -640,11 +646,6 @@ class Executor {
         }
       }
       if (robot.pose && robot.grips.empty()) return fail(what + ": robot " + std::to_string(robot.id) + " grips nothing");
-    }
-    for (const auto& [node, count] : storage_) {
-      if (count > 0 && !structure_.nodeTouched(node)) {
-        return fail(what + ": elements stored at " + planning::toString(index_.node(node)) + " are off the structure");
-      }
     }
   }
 
@@ -668,12 +669,11 @@ class Executor {
   const SimOptions& options_;
   const HingeTiming& timing_;
   BarIndex index_;
-  StructureState structure_;
+  planning::LiveStructure structure_;  // over index_'s bar and node ids
   RoutePlanner routes_;
   std::vector<Task> tasks_;
   Reservations reservations_;
   std::vector<Robot> robots_;
-  std::map<std::size_t, std::size_t> storage_;  // node id -> stored elements
   std::vector<InFlight> inFlight_;
   std::vector<char> started_;
   // scratch for nearestApproach: the idle robot on each bar, empty between calls

@@ -17,23 +17,12 @@ std::string describe(const Location& where) {
   return "node " + toString(std::get<Node>(where));
 }
 
-// Source bars first (element i starts at bar i), then every move's destination bar not among them.
-std::vector<Bar> universeOf(const Plan& plan) {
-  std::vector<Bar> bars = plan.source.bars;
-  std::unordered_set<Bar, BarHash> seen(bars.begin(), bars.end());
-  for (const Move& m : plan.moves) {
-    if (const Bar* to = std::get_if<Bar>(&m.to); to && seen.insert(*to).second) bars.push_back(*to);
-  }
-  return bars;
-}
-
 // The replayed world: which element is at which bar, which are stored where; the structure and its
 // rules are a LiveStructure's, asked after every detach, attach, store and retrieve.
 class World {
  public:
-  explicit World(const Plan& plan) : plan_(plan), live_(universeOf(plan)), occupant_(live_.barCount(), kNone) {
+  explicit World(const Plan& plan) : plan_(plan), live_(LiveStructure::ofPlan(plan)), occupant_(live_.barCount(), kNone) {
     for (std::size_t i = 0; i < plan.source.bars.size(); ++i) {
-      live_.add(i);
       occupant_[i] = i;
       where_.push_back(plan.source.bars[i]);
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <unordered_set>
 
 #include <boost/graph/breadth_first_search.hpp>
 #include <boost/graph/filtered_graph.hpp>
@@ -84,6 +85,17 @@ LiveStructure::LiveStructure(std::span<const Bar> bars, std::span<const Node> no
   parent_.assign(nodes_.size(), 0);
   barsAtRoot_.assign(nodes_.size(), 0);
   removed_.assign(bars_.size(), 0);
+}
+
+LiveStructure LiveStructure::ofPlan(const Plan& plan) {
+  std::vector<Bar> bars = plan.source.bars;
+  std::unordered_set<Bar, BarHash> seen(bars.begin(), bars.end());
+  for (const Move& m : plan.moves) {
+    if (const Bar* to = std::get_if<Bar>(&m.to); to && seen.insert(*to).second) bars.push_back(*to);
+  }
+  LiveStructure live(bars);
+  for (std::size_t i = 0; i < plan.source.bars.size(); ++i) live.add(i);
+  return live;
 }
 
 std::optional<std::size_t> LiveStructure::findBar(const Bar& bar) const {

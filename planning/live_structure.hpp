@@ -17,6 +17,7 @@
 #include <boost/property_map/property_map.hpp>
 
 #include "planning/lattice.hpp"
+#include "planning/plan.hpp"
 
 namespace trussmorph::planning {
 
@@ -67,6 +68,9 @@ class LiveStructure {
   // a bar, or, when empty, the ends in order of first appearance (a then b of bar 0, bar 1, ...,
   // as TrussGraph numbers them). Nothing is present.
   explicit LiveStructure(std::span<const Bar> bars, std::span<const Node> nodes = {});
+  // The universe of a plan as its replay sees it: the source bars (bar i holds element i), then
+  // every move's destination bar not among them; the source bars present.
+  static LiveStructure ofPlan(const Plan& plan);
 
   std::size_t barCount() const { return bars_.size(); }
   std::size_t nodeCount() const { return nodes_.size(); }
@@ -175,6 +179,7 @@ class RemovalSeries {
  public:
   RemovalSeries(const LiveStructure& structure, std::vector<std::size_t> order);
 
+  const LiveStructure& structure() const { return structure_; }
   // Exactly structure.without(without, touching, nodes).
   Breach without(std::span<const std::size_t> without, std::span<const std::size_t> touching = {},
                  std::span<const std::size_t> nodes = {});

@@ -3,7 +3,6 @@ trussmorph_add_test(agents_tests
     timing_test.cpp
     trace_test.cpp
     reservations_test.cpp
-    structure_state_test.cpp
     start_positions_test.cpp
     executor_test.cpp
     check_trace_test.cpp

@@ -2,7 +2,6 @@ trussmorph_add_test(planning_tests
   SOURCES
     assignment_test.cpp
     grid_graph_test.cpp
-    bar_search_test.cpp
     transport_test.cpp
     matcher_test.cpp
     planner_test.cpp
