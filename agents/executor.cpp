@@ -10,9 +10,9 @@
 #include "agents/robot.hpp"
 #include "agents/route_planner.hpp"
 #include "agents/task.hpp"
+#include "core/errors.hpp"
 #include "engine/simulation.hpp"
 #include "planning/check_plan.hpp"
-#include "planning/errors.hpp"
 
 namespace trussmorph::agents {
 
