@@ -8,7 +8,6 @@ add_library(trussmorph_cli
   cmd_demo.cpp
   cmd_sweep.cpp
   cmd_merge.cpp
-  sweep_structures.cpp
   sweep_spec.cpp
   sweep_grid.cpp
   sweep_shard.cpp

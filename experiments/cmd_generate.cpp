@@ -1,12 +1,9 @@
 #include <algorithm>
-#include <cstdint>
 #include <string>
 
 #include "core/errors.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/options.hpp"
-#include "experiments/parse_integer.hpp"
-#include "planning/generate.hpp"
 #include "planning/structure_io.hpp"
 
 namespace trussmorph::experiments {
@@ -16,34 +13,25 @@ namespace {
 using planning::Structure;
 
 const std::string kSynopsis =
-    "generate (box WxDxH | tower H | random --cubes N [--seed S]) [-o FILE]";
+    "generate (box WxDxH | tower H | random --cubes N [--seed S] | box:WxDxH | tower:H | random:cubes=N,seed=S) "
+    "[-o FILE]";
 
-Structure generateBoxFrom(const std::string& size) {
-  const std::size_t first = size.find('x');
-  const std::size_t second = first == std::string::npos ? first : size.find('x', first + 1);
-  if (second == std::string::npos || size.find('x', second + 1) != std::string::npos) {
-    throw UsageError("box size: expected WxDxH, e.g. 3x2x2, got '" + size + "'");
-  }
-  const auto side = [&](std::size_t from, std::size_t to) {
-    return parseInteger<int>(size.substr(from, to - from), "box size '" + size + "'");
-  };
-  return planning::generateBox(side(0, first), side(first + 1, second), side(second + 1, size.size()));
-}
-
-Structure generateFrom(const po::variables_map& vm) {
+// The generator reference the arguments spell: "box 3x2x2" is box:3x2x2, "tower 4" is tower:4,
+// "random --cubes 40 --seed 7" is random:cubes=40,seed=7; a generator reference stands for itself.
+std::string generatorRef(const po::variables_map& vm) {
   const std::string kind = requiredArg(vm, "kind", kSynopsis);
   const bool random = kind == "random";
   if (random && vm.count("size")) throw UsageError("random takes --cubes N, not a size");
   if (!random && (vm.count("cubes") || !vm["seed"].defaulted())) throw UsageError("--cubes and --seed apply to random only");
-  if (kind == "box") return generateBoxFrom(requiredArg(vm, "size", kSynopsis));
-  if (kind == "tower") return planning::generateTower(parseInteger<int>(requiredArg(vm, "size", kSynopsis), "tower height"));
+  if (kind == "box" || kind == "tower") return kind + ":" + requiredArg(vm, "size", kSynopsis);
   if (random) {
     if (!vm.count("cubes")) throw UsageError("random needs --cubes N (usage: trussmorph " + kSynopsis + ")");
-    const int cubes = parseInteger<int>(vm["cubes"].as<std::string>(), "--cubes");
-    const std::uint64_t seed = parseInteger<std::uint64_t>(vm["seed"].as<std::string>(), "--seed");
-    return planning::generateRandomPolycube(cubes, seed);
+    return "random:cubes=" + vm["cubes"].as<std::string>() + ",seed=" + vm["seed"].as<std::string>();
   }
-  throw UsageError("unknown structure kind '" + kind + "' (expected box, tower or random)");
+  if (vm.count("size")) throw UsageError("a generator reference '" + kind + "' takes no size");
+  const bool generator = kind.starts_with("box:") || kind.starts_with("tower:") || kind.starts_with("random:");
+  if (!generator) throw UsageError("unknown structure kind '" + kind + "' (expected box, tower, random or a generator reference)");
+  return kind;
 }
 
 std::size_t countOfType(const Structure& s, planning::BarType type) {
@@ -55,7 +43,7 @@ std::size_t countOfType(const Structure& s, planning::BarType type) {
 
 int runGenerateCommand(const Args& args, std::ostream& out) {
   po::options_description options("generate options");
-  options.add_options()("kind", po::value<std::string>(), "box, tower or random (positional)")(
+  options.add_options()("kind", po::value<std::string>(), "box, tower or random, or a generator reference such as box:3x2x2 (positional)")(
       "size", po::value<std::string>(), "WxDxH for box, H for tower (positional)")(
       "cubes", po::value<std::string>(), "random: the number of cubes")(
       "seed", po::value<std::string>()->default_value("1"), "random: the seed")(
@@ -65,7 +53,7 @@ int runGenerateCommand(const Args& args, std::ostream& out) {
   const auto vm = parseCommandLine(args, options, positional, kSynopsis, out);
   if (!vm) return 0;
 
-  const Structure structure = generateFrom(*vm);
+  const Structure structure = structureArg(generatorRef(*vm), "generate");
   const std::string output = (*vm)["output"].as<std::string>();
   if (output == "-") {
     out << planning::structureText(structure);

@@ -7,15 +7,15 @@
 #include "planning/check_plan.hpp"
 #include "planning/plan_io.hpp"
 #include "planning/planner.hpp"
-#include "planning/structure_io.hpp"
+#include "planning/structure_ref.hpp"
 
 namespace trussmorph::experiments {
 
 int runPlanCommand(const Args& args, std::ostream& out) {
   const std::string synopsis = "plan SOURCE TARGET [-o PLAN.json] [--matcher pruned|baseline]";
   po::options_description options("plan options");
-  options.add_options()("source", po::value<std::string>(), "source structure: a file or a built-in name (G1..G6)")(
-      "target", po::value<std::string>(), "target structure: a file or a built-in name")(
+  options.add_options()("source", po::value<std::string>(), ("source structure: " + planning::structureRefGrammar()).c_str())(
+      "target", po::value<std::string>(), "target structure, the same forms")(
       "output,o", po::value<std::string>(), "write the plan file here")(
       "matcher", po::value<std::string>()->default_value("pruned"),
       "pruned (default; exact, skips placements by a proven lower bound) or baseline (the paper's method)");
@@ -27,8 +27,8 @@ int runPlanCommand(const Args& args, std::ostream& out) {
   const std::string targetName = requiredArg(*vm, "target", synopsis);
   const auto matcher = planning::matcherFromString((*vm)["matcher"].as<std::string>());
   if (!matcher) throw UsageError("--matcher: expected pruned or baseline, got '" + (*vm)["matcher"].as<std::string>() + "'");
-  const planning::Structure source = planning::loadStructure(sourceName);
-  const planning::Structure target = planning::loadStructure(targetName);
+  const planning::Structure source = structureArg(sourceName, "source");
+  const planning::Structure target = structureArg(targetName, "target");
   const planning::PlanOutcome outcome = planning::plan(source, target, planning::PlanOptions{*matcher});
   if (outcome.status != planning::PlanStatus::ok) {
     std::cerr << "trussmorph plan: " << source.name << " -> " << target.name << ": " << outcome.reason << "\n";

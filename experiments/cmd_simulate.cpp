@@ -9,10 +9,10 @@
 #include "core/text_io.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/options.hpp"
-#include "experiments/parse_integer.hpp"
+#include "core/parse_integer.hpp"
 #include "planning/plan_io.hpp"
 #include "planning/planner.hpp"
-#include "planning/structure_io.hpp"
+#include "planning/structure_ref.hpp"
 
 namespace trussmorph::experiments {
 
@@ -24,7 +24,7 @@ const std::string kSynopsis =
 
 template <typename T>
 T integerOption(const po::variables_map& vm, const std::string& name) {
-  return parseInteger<T>(vm[name].as<std::string>(), "--" + name);
+  return core::parseInteger<T>(vm[name].as<std::string>(), "--" + name);
 }
 
 agents::HingeTiming timingFrom(const po::variables_map& vm) {
@@ -46,8 +46,8 @@ agents::HingeTiming timingFrom(const po::variables_map& vm) {
 planning::Plan planFrom(const std::vector<std::string>& inputs) {
   if (inputs.size() == 1) return planning::readPlan(inputs.front());
   if (inputs.size() != 2) throw UsageError("expected a plan file or SOURCE TARGET (usage: trussmorph " + kSynopsis + ")");
-  const planning::Structure source = planning::loadStructure(inputs[0]);
-  const planning::Structure target = planning::loadStructure(inputs[1]);
+  const planning::Structure source = structureArg(inputs[0], "source");
+  const planning::Structure target = structureArg(inputs[1], "target");
   planning::PlanOutcome outcome = planning::plan(source, target);
   if (outcome.status != planning::PlanStatus::ok) {
     throw DataError(source.name + " -> " + target.name + ": no valid plan: " + outcome.reason);
@@ -59,7 +59,7 @@ planning::Plan planFrom(const std::vector<std::string>& inputs) {
 
 int runSimulateCommand(const Args& args, std::ostream& out) {
   po::options_description options("simulate options");
-  options.add_options()("input", po::value<std::vector<std::string>>(), "a plan file, or SOURCE TARGET (positional)")(
+  options.add_options()("input", po::value<std::vector<std::string>>(), ("a plan file, or SOURCE TARGET (positional), each " + planning::structureRefGrammar()).c_str())(
       "robots,k", po::value<std::string>()->default_value("1"), "number of hinge robots K (>= 1)")(
       "policy", po::value<std::string>()->default_value("sequential"), "dispatch policy: sequential or parallel")(
       "timing", po::value<std::string>(), "timing parameters, INI syntax (see --print-timing)")(

@@ -6,7 +6,7 @@
 #include "core/text_io.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/options.hpp"
-#include "experiments/parse_integer.hpp"
+#include "core/parse_integer.hpp"
 #include "experiments/sweep_execute.hpp"
 #include "experiments/sweep_grid.hpp"
 #include "experiments/sweep_spec.hpp"
@@ -23,7 +23,7 @@ const std::string kSynopsis =
     "[-o runs.csv] [-j N] [--resume|--overwrite] [--shard I/N] [--traces DIR] [--list] [--quiet]";
 
 std::uint64_t unsignedFlag(const std::string& text, const std::string& flag) {
-  return parseInteger<std::uint64_t>(text, "--" + flag);
+  return core::parseInteger<std::uint64_t>(text, "--" + flag);
 }
 
 std::vector<std::string> commaList(const std::string& text) {

@@ -4,8 +4,19 @@
 #include <spdlog/spdlog.h>
 
 #include "core/errors.hpp"
+#include "planning/structure_ref.hpp"
 
 namespace trussmorph::experiments {
+
+planning::Structure structureArg(const std::string& ref, const std::string& what) {
+  planning::StructureRef parsed;
+  try {
+    parsed = planning::parseStructureRef(ref, what);
+  } catch (const DataError& e) {
+    throw UsageError(e.what());
+  }
+  return planning::loadStructure(parsed);
+}
 
 std::optional<po::variables_map> parseCommandLine(const Args& args, po::options_description options,
                                                   const po::positional_options_description& positional,

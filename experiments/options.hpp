@@ -10,6 +10,7 @@
 #include <boost/program_options.hpp>
 
 #include "experiments/commands.hpp"
+#include "planning/structure.hpp"
 
 namespace trussmorph::experiments {
 
@@ -20,6 +21,10 @@ namespace po = boost::program_options;
 std::optional<po::variables_map> parseCommandLine(const Args& args, po::options_description options,
                                                   const po::positional_options_description& positional,
                                                   const std::string& synopsis, std::ostream& out);
+
+// The structure a command-line reference names (planning/structure_ref.hpp); a malformed
+// reference is a UsageError naming `what`, an unreadable or malformed file as loadStructure.
+planning::Structure structureArg(const std::string& ref, const std::string& what);
 
 // The value of a required positional argument, or UsageError naming it.
 std::string requiredArg(const po::variables_map& vm, const std::string& name, const std::string& synopsis);

@@ -9,7 +9,6 @@
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/text_io.hpp"
-#include "experiments/sweep_structures.hpp"
 #include "planning/structure_io.hpp"
 
 namespace trussmorph::experiments {
@@ -43,8 +42,8 @@ ResolvedTiming resolveTiming(const TimingVariant& variant) {
 PlannedPair planPair(const SweepPair& pair, planning::MatcherKind matcher) {
   PlannedPair planned;
   try {
-    planned.source = loadStructureRef(pair.source);
-    planned.target = loadStructureRef(pair.target);
+    planned.source = planning::loadStructure(pair.source);
+    planned.target = planning::loadStructure(pair.target);
   } catch (const Error& e) {
     planned.status = RunStatus::input_error;
     planned.reason = oneLine(e.what());

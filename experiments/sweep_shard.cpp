@@ -3,13 +3,13 @@
 #include <filesystem>
 
 #include "core/errors.hpp"
-#include "experiments/parse_integer.hpp"
+#include "core/parse_integer.hpp"
 
 namespace trussmorph::experiments {
 
 namespace {
 
-std::size_t count(const std::string& text, const std::string& what) { return parseInteger<std::size_t>(text, what); }
+std::size_t count(const std::string& text, const std::string& what) { return core::parseInteger<std::size_t>(text, what); }
 
 Shard checked(std::size_t index, std::size_t total, const std::string& what) {
   if (total < 1 || index >= total) {

@@ -6,8 +6,8 @@
 
 #include "agents/hinge_timing.hpp"
 #include "core/errors.hpp"
-#include "experiments/sweep_structures.hpp"
 #include "planning/builtin.hpp"
+#include "planning/structure_ref.hpp"
 
 namespace trussmorph::experiments {
 
@@ -39,13 +39,10 @@ const json& arrayAt(const json& value, const std::string& where) {
   return value;
 }
 
-bool isBuiltin(const std::string& ref) { return planning::builtinStructure(ref).has_value(); }
-
 // A structure reference, checked, with a relative file path resolved against `baseDir`.
 std::string structureRef(const std::string& ref, const std::string& where, const std::filesystem::path& baseDir) {
   if (ref.empty()) fail(where, "empty structure reference");
-  checkStructureRef(ref, where);
-  if (isBuiltin(ref) || ref.find(':') != std::string::npos) return ref;
+  if (planning::parseStructureRef(ref, where).kind != planning::StructureRef::Kind::file) return ref;
   const std::filesystem::path path(ref);
   if (path.is_absolute() || baseDir.empty()) return ref;
   return (baseDir / path).lexically_normal().string();
@@ -70,8 +67,8 @@ void addPairs(std::vector<SweepPair>& pairs, const json& item, const std::string
     }
     return;
   }
-  if (const auto family = expandRandomFamily(text, where)) {
-    for (const auto& [source, target] : *family) pairs.push_back({source, target});
+  if (const auto family = planning::parseRandomFamily(text, where)) {
+    for (const auto& [source, target] : *family) pairs.push_back({source.text, target.text});
     return;
   }
   const std::size_t arrow = text.find("->");

@@ -17,7 +17,7 @@
 
 namespace trussmorph::experiments {
 
-// Structure references as in sweep_structures.hpp; relative file paths already resolved against
+// Structure references as in planning/structure_ref.hpp; relative file paths already resolved against
 // the sweep file's directory.
 struct SweepPair {
   std::string source;

@@ -7,6 +7,7 @@ add_library(trussmorph_planning
   builtin.cpp
   json_lattice.cpp
   structure_io.cpp
+  structure_ref.cpp
   generate.cpp
   truss_graph.cpp
   lattice_box.cpp

@@ -8,8 +8,6 @@
 
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
-#include "core/text_io.hpp"
-#include "planning/builtin.hpp"
 #include "planning/json_lattice.hpp"
 #include "planning/log.hpp"
 
@@ -127,11 +125,6 @@ std::string structureText(const Structure& structure) {
   }
   text += structure.bars.empty() ? "]\n}\n" : "\n  ]\n}\n";
   return text;
-}
-
-Structure loadStructure(const std::string& nameOrPath) {
-  if (std::optional<Structure> builtin = builtinStructure(nameOrPath)) return *std::move(builtin);
-  return structureFromJson(core::parseJsonText(core::readTextFile(nameOrPath), nameOrPath), nameOrPath);
 }
 
 void writeStructure(const Structure& structure, const std::string& path) {

@@ -1,5 +1,5 @@
 // Structure files (JSON) and built-in names, read and written.
-//   Structure s = loadStructure("G3");            // built-in, or a path to a .json file
+//   Structure s = loadStructure("G3");            // any structure reference (structure_ref.hpp)
 //   writeStructure(s, "tower.json");              // atomically: complete file or none
 #pragma once
 
@@ -19,8 +19,9 @@ nlohmann::json toJson(const Structure& structure);
 // same bytes.
 std::string structureText(const Structure& structure);
 
-// A built-in name (G1..G6) or a file path. Throws MissingInputError / DataError.
-Structure loadStructure(const std::string& nameOrPath);
+// The structure a reference names (structure_ref.hpp: built-in, generator or file). Throws
+// DataError for a malformed reference or file, MissingInputError for a file it cannot open.
+Structure loadStructure(const std::string& ref);
 void writeStructure(const Structure& structure, const std::string& path);
 
 }  // namespace trussmorph::planning

@@ -9,6 +9,7 @@ trussmorph_add_test(planning_tests
     check_plan_test.cpp
     plan_io_test.cpp
     structure_io_test.cpp
+    structure_ref_test.cpp
     generate_test.cpp
     truss_graph_test.cpp
     live_structure_test.cpp

@@ -12,7 +12,7 @@
 
 #include "core/errors.hpp"
 
-namespace trussmorph::experiments {
+namespace trussmorph::core {
 
 template <typename T, typename Error = UsageError>
 T parseInteger(std::string_view text, const std::string& what) {
@@ -27,4 +27,4 @@ T parseInteger(std::string_view text, const std::string& what) {
   return value;
 }
 
-}  // namespace trussmorph::experiments
+}  // namespace trussmorph::core
