@@ -9,7 +9,7 @@ cd "$(dirname "$0")"
 
 PACKAGES=(build-essential cmake git pkg-config
           libeigen3-dev libboost-program-options-dev libboost-graph-dev
-          libspdlog-dev nlohmann-json3-dev catch2 libbenchmark-dev
+          libspdlog-dev nlohmann-json3-dev catch2
           python3 python3-matplotlib python3-pandas)
 
 as_root() {

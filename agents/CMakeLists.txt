@@ -14,6 +14,8 @@ add_library(trussmorph_agents
   summary.cpp
   check_trace.cpp
 )
+add_library(trussmorph::agents ALIAS trussmorph_agents)
 target_include_directories(trussmorph_agents PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(trussmorph_agents
-  PUBLIC trussmorph_planning trussmorph_engine Eigen3::Eigen Boost::program_options spdlog::spdlog)
+  PUBLIC trussmorph::planning trussmorph::engine trussmorph::core Eigen3::Eigen spdlog::spdlog
+  PRIVATE Boost::program_options)

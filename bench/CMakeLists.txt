@@ -17,6 +17,6 @@ target_compile_definitions(trussmorph-bench PRIVATE
   TRUSSMORPH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   TRUSSMORPH_GIT_DESCRIBE="${TRUSSMORPH_GIT_DESCRIBE}"
   TRUSSMORPH_CLI_PATH="$<TARGET_FILE:trussmorph>")
-target_link_libraries(trussmorph-bench PRIVATE trussmorph_planning trussmorph_agents trussmorph_engine)
+target_link_libraries(trussmorph-bench PRIVATE trussmorph::agents trussmorph::planning trussmorph::engine trussmorph::core)
 # The sweep part runs the CLI binary, so building the bench builds it too.
 add_dependencies(trussmorph-bench trussmorph)

@@ -25,9 +25,9 @@ add_library(trussmorph_cli
   plan_report.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
 )
+add_library(trussmorph::cli ALIAS trussmorph_cli)
 target_include_directories(trussmorph_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(trussmorph_cli PRIVATE TRUSSMORPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(trussmorph_cli PUBLIC trussmorph_planning trussmorph_agents Boost::program_options spdlog::spdlog)
+target_link_libraries(trussmorph_cli PUBLIC trussmorph::agents trussmorph::planning trussmorph::core Boost::program_options spdlog::spdlog)
 
 add_executable(trussmorph main.cpp)
-target_link_libraries(trussmorph PRIVATE trussmorph_cli)
+target_link_libraries(trussmorph PRIVATE trussmorph::cli)

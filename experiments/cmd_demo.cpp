@@ -50,11 +50,11 @@ class RunsTable {
 };
 
 void printTableOne(const SweepSpec& spec, const RunsTable& runs, const std::vector<PaperRow>& paper,
-                   const std::string& paperPath, std::ostream& out) {
+                   const std::string& paperNote, std::ostream& out) {
   out << "Table I: the paper (Yun et al., ICRA 2009) vs this build, reconstructed structures.\n"
       << "The paper's G1..G6 geometry is unpublished; the built-ins are reconstructions of the same classes,\n"
       << "so compare the shape of the results (moving counts of the same order, zero queue), not exact numbers.\n";
-  if (paper.empty()) out << "(paper table not found at " << paperPath << ")\n";
+  if (!paperNote.empty()) out << "(" << paperNote << ")\n";
   out << "\n" << std::left << std::setw(10) << "" << std::right << std::setw(24) << "paper" << "  |" << std::setw(40)
       << "this build, reconstructed structures\n";
   out << std::left << std::setw(10) << "pair" << std::right << std::setw(8) << "moving" << std::setw(8) << "cost"
@@ -140,11 +140,25 @@ int runDemoCommand(const Args& args, std::ostream& out) {
   options.add_options()("out", po::value<std::string>()->default_value("results"),
                         "directory for runs.csv and runs.meta.json (replaced)")(
       "jobs,j", po::value<unsigned>()->default_value(defaultJobs()), "threads")(
-      "paper", po::value<std::string>()->default_value(defaultPaperTablePath()), "the paper's Table I as CSV")(
+      "paper", po::value<std::string>(),
+      "the paper's Table I as CSV (default: ../shared/reference/table1.csv from the working directory, or "
+      "shared/reference/table1.csv beside a directory above the executable)")(
       "quiet,q", "no progress on stderr");
   const auto vm = parseCommandLine(args, options, {}, synopsis, out);
   if (!vm) return 0;
-  const std::vector<PaperRow> paper = readPaperTable((*vm)["paper"].as<std::string>());
+  std::vector<PaperRow> paper;
+  std::string paperNote;
+  if (vm->count("paper")) {
+    paper = readPaperTable((*vm)["paper"].as<std::string>());
+  } else {
+    std::vector<std::string> tried;
+    if (const auto found = findPaperTable(tried)) {
+      paper = readPaperTable(*found);
+    } else {
+      paperNote = "the paper's Table I was not found (looked at " + tried.front() + " and " +
+                  std::to_string(tried.size() - 1) + " places above the executable); pass --paper FILE";
+    }
+  }
   const SweepSpec spec = defaultSweep();
   SweepSettings settings;
   settings.csvPath = (*vm)["out"].as<std::string>() + "/runs.csv";
@@ -155,7 +169,7 @@ int runDemoCommand(const Args& args, std::ostream& out) {
   const SweepReport report = runSweep(spec, settings);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const RunsTable runs(report.csvPath);
-  printTableOne(spec, runs, paper, (*vm)["paper"].as<std::string>(), out);
+  printTableOne(spec, runs, paper, paperNote, out);
   printMakespans(spec, runs, out);
   std::size_t failed = 0;
   out << "\nwrote " << report.csvPath << ": " << report.runs << " runs in " << std::fixed << std::setprecision(1)

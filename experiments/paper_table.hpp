@@ -1,8 +1,11 @@
 // The paper's Table I (shared/reference/table1.csv): moving trusses, cost and queue per pair.
-//   auto rows = readPaperTable(defaultPaperTablePath());   // empty when the file is absent
+//   std::vector<std::string> tried;
+//   std::optional<std::string> path = findPaperTable(tried);   // ../shared/reference/table1.csv
+//   auto rows = readPaperTable(*path);                          // DataError when malformed
 //   const PaperRow* r = findPaperRow(rows, "G1", "G2");
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,9 +19,11 @@ struct PaperRow {
   long queue = 0;
 };
 
-// The path next to the source tree: ../shared/reference/table1.csv.
-std::string defaultPaperTablePath();
-// Empty when the file does not exist; DataError when it exists but is malformed.
+// The first existing shared/reference/table1.csv seen from a checkout at run time: ../shared/...
+// from the working directory, then beside each directory above the executable. Appends every
+// path looked at to `tried`; nullopt when none exists.
+std::optional<std::string> findPaperTable(std::vector<std::string>& tried);
+// Throws MissingInputError when the file cannot be read, DataError when it is malformed.
 std::vector<PaperRow> readPaperTable(const std::string& path);
 const PaperRow* findPaperRow(const std::vector<PaperRow>& rows, const std::string& source, const std::string& target);
 

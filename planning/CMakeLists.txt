@@ -21,6 +21,7 @@ add_library(trussmorph_planning
   check_plan.cpp
   plan_io.cpp
 )
+add_library(trussmorph::planning ALIAS trussmorph_planning)
 target_include_directories(trussmorph_planning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(trussmorph_planning
-  PUBLIC trussmorph_core Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog Boost::headers)
+  PUBLIC trussmorph::core nlohmann_json::nlohmann_json spdlog::spdlog Boost::headers)

@@ -8,4 +8,4 @@ trussmorph_add_test(agents_tests
     executor_test.cpp
     check_trace_test.cpp
     cli_test.cpp
-  LIBS trussmorph_agents)
+  LIBS trussmorph::agents)

@@ -1,4 +1,4 @@
 find_package(Threads REQUIRED)
 trussmorph_add_test(engine_tests
   SOURCES simulation_test.cpp event_queue_test.cpp cancel_memory_test.cpp
-  LIBS trussmorph_engine Threads::Threads)
+  LIBS trussmorph::engine Threads::Threads)

@@ -8,4 +8,4 @@ trussmorph_add_test(experiments_tests
     sweep_resume_test.cpp
     sweep_shard_test.cpp
     sweep_plot_test.cpp
-  LIBS trussmorph_cli)
+  LIBS trussmorph::cli)

@@ -13,4 +13,4 @@ trussmorph_add_test(planning_tests
     generate_test.cpp
     truss_graph_test.cpp
     live_structure_test.cpp
-  LIBS trussmorph_planning)
+  LIBS trussmorph::planning)
