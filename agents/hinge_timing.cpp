@@ -87,6 +87,12 @@ double HingeTiming::barLengthM(const planning::Bar& bar) const {
   return side_length_m * std::sqrt(static_cast<double>(static_cast<int>(planning::typeOf(bar))));
 }
 
+double HingeTiming::value(std::string_view key) const {
+  const KeyInfo* info = findKey(key);
+  if (!info) throw DataError("unknown timing key '" + std::string(key) + "' (known: " + knownKeys() + ")");
+  return info->real ? this->*(info->real) : static_cast<double>(capacity);
+}
+
 double HingeTiming::translateSeconds(const planning::Bar& bar) const { return barLengthM(bar) / translate_speed_m_s; }
 
 double HingeTiming::rotateSeconds(double degrees) const { return degrees / rotate_rate_deg_s; }
@@ -103,9 +109,7 @@ const std::vector<TimingKey>& timingKeys() {
 }
 
 void validate(const HingeTiming& timing, const std::string& origin) {
-  for (const KeyInfo& info : keyInfos()) {
-    checkValue(info, info.real ? timing.*info.real : static_cast<double>(timing.capacity), origin);
-  }
+  for (const KeyInfo& info : keyInfos()) checkValue(info, timing.value(info.key.name), origin);
 }
 
 void setTimingValue(HingeTiming& timing, const std::string& key, const std::string& value, const std::string& origin) {
@@ -150,8 +154,8 @@ std::string timingToIni(const HingeTiming& timing) {
   std::ostringstream out;
   out << "# trussmorph hinge-robot timing (Boost.Program_options INI syntax); see docs/timing.md\n";
   for (const KeyInfo& info : keyInfos()) {
-    const double value = info.real ? timing.*info.real : static_cast<double>(timing.capacity);
-    out << "# " << info.key.meaning << "\n" << info.key.name << " = " << core::shortestDouble(value) << "\n";
+    out << "# " << info.key.meaning << "\n" << info.key.name << " = " << core::shortestDouble(timing.value(info.key.name))
+        << "\n";
   }
   return out.str();
 }

@@ -2,6 +2,7 @@
 // derived from the parameters and the lattice geometry (angles and bar lengths, with Eigen).
 //   HingeTiming t = timingFromIni(text, "robot.ini");  setTimingValue(t, "grip_s", "3", "--set");
 //   double s = t.translateSeconds(bar);   double deg = angleAtNodeDeg(held, next, node);
+//   double g = t.value("grip_s");          // any key of timingKeys(), by name
 #pragma once
 
 #include <string>
@@ -31,6 +32,9 @@ struct HingeTiming {
   double store_s = 4.0;              // fasten a carried element to a free connector of a node
   double retrieve_s = 4.0;
   int capacity = 1;                  // elements a pod carries
+
+  // A parameter by its key in timingKeys() (the capacity as a double); DataError on an unknown key.
+  double value(std::string_view key) const;
 
   double barLengthM(const planning::Bar& bar) const;
   double translateSeconds(const planning::Bar& bar) const;  // one end to the other

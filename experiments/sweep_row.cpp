@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <map>
 #include <numeric>
-#include <sstream>
 #include <type_traits>
 
 #include "agents/robot.hpp"
@@ -17,19 +16,6 @@ namespace {
 constexpr std::size_t kActions = std::tuple_size_v<decltype(agents::SimSummary::actions)>;
 
 std::string actionName(std::size_t i) { return std::string(agents::toString(static_cast<agents::Action>(i))); }
-
-// The parameters by name as HingeTiming prints them (shortest round-trip numbers). agents/ has
-// no per-key getter, so the INI text is the one place the values are exposed by name.
-std::map<std::string, std::string> timingValues(const agents::HingeTiming& timing) {
-  std::map<std::string, std::string> values;
-  std::istringstream lines(agents::timingToIni(timing));
-  for (std::string line; std::getline(lines, line);) {
-    const std::size_t equals = line.find(" = ");
-    if (line.empty() || line[0] == '#' || equals == std::string::npos) continue;
-    values[line.substr(0, equals)] = line.substr(equals + 3);
-  }
-  return values;
-}
 
 core::CsvRecord buildColumns() {
   core::CsvRecord c = {"run_id", "spec_id", "status", "reason", "pair", "source", "target", "source_name", "target_name",
@@ -145,7 +131,9 @@ core::CsvRecord runRow(const SweepSpec& spec, const std::string& specId, const S
   row.set("target", pair.target);
   row.set("timing", spec.timings.at(run.timing).name);
   if (outcome.timing && outcome.timing->timing) {
-    for (const auto& [key, value] : timingValues(*outcome.timing->timing)) row.set(key, value);
+    for (const agents::TimingKey& key : agents::timingKeys()) {
+      row.set(std::string(key.name), outcome.timing->timing->value(key.name));
+    }
   }
   row.set("policy", agents::toString(run.policy));
   row.set("robots", run.robots);

@@ -58,6 +58,25 @@ TEST_CASE("timing files: INI syntax, overrides and printing round trip", "[timin
   CHECK(back.translate_speed_m_s == 0.1);
 }
 
+TEST_CASE("every timing key reads back by name the value that was set under it", "[timing]") {
+  const HingeTiming defaults;
+  CHECK(defaults.value("side_length_m") == defaults.side_length_m);
+  CHECK(defaults.value("translate_speed_m_s") == defaults.translate_speed_m_s);
+  CHECK(defaults.value("capacity") == 1);
+  double next = 3;
+  for (const TimingKey& key : timingKeys()) {
+    INFO(key.name);
+    HingeTiming t;
+    setTimingValue(t, std::string(key.name), std::to_string(static_cast<int>(next)), "--set");
+    CHECK(t.value(key.name) == next);
+    for (const TimingKey& other : timingKeys()) {
+      if (other.name != key.name) CHECK(t.value(other.name) == defaults.value(other.name));
+    }
+    next += 1;
+  }
+  CHECK_THROWS_WITH(defaults.value("grip"), Catch::Contains("unknown timing key 'grip'"));
+}
+
 TEST_CASE("bad timing values are data errors naming the key", "[timing][errors]") {
   HingeTiming t;
   CHECK_THROWS_WITH(timingFromIni("grip_speed = 4\n", "t.ini"), Catch::Contains("t.ini: unknown timing key 'grip_speed'"));
