@@ -31,3 +31,5 @@ target_link_libraries(trussmorph_cli PUBLIC trussmorph::agents trussmorph::plann
 
 add_executable(trussmorph main.cpp)
 target_link_libraries(trussmorph PRIVATE trussmorph::cli)
+
+add_subdirectory(viewer)
