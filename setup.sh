@@ -10,7 +10,8 @@ cd "$(dirname "$0")"
 PACKAGES=(build-essential cmake git pkg-config
           libeigen3-dev libboost-program-options-dev
           libspdlog-dev nlohmann-json3-dev catch2 libbenchmark-dev
-          python3 python3-matplotlib python3-pandas)
+          python3 python3-matplotlib python3-pandas
+          slurm-wlm munge)
 
 as_root() {
   if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
