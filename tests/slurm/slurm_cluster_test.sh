@@ -296,6 +296,21 @@ submit_merge() {
     "$TRUSSMORPH_BIN merge out/runs.shard-*-of-$SHARDS.csv -o out/runs.csv"
 }
 
+# submit_with_merge ARRAY [SHARDS]: sets ARRAY to the array job and MERGE to the merge chained on it.
+submit_with_merge() {
+  ARRAY=$(submit_array "$@")
+  MERGE=$(submit_merge "$ARRAY")
+}
+
+# Waits for each job in turn; every task of it must have COMPLETED.
+wait_completed() {
+  local job
+  for job in "$@"; do
+    wait_job "$job"
+    expect_states "$job" COMPLETED
+  done
+}
+
 # A new directory per scenario: the sweep file, then sbatch from there (the job's working directory).
 scenario_dir() {
   mkdir -p "$WORK/$1"
@@ -320,13 +335,9 @@ say "unsharded reference: $RUNS runs in whole/runs.csv ($PER_SHARD per shard of 
 
 # 1. The recipe: the array, the merge chained on it with afterok.
 scenario_dir array
-ARRAY=$(submit_array 0-$((SHARDS - 1)))
-MERGE=$(submit_merge "$ARRAY")
+submit_with_merge 0-$((SHARDS - 1))
 say "1. submitted array job $ARRAY (--array=0-$((SHARDS - 1))) and merge job $MERGE (--dependency=afterok:$ARRAY)"
-wait_job "$ARRAY"
-expect_states "$ARRAY" COMPLETED
-wait_job "$MERGE" 60
-expect_states "$MERGE" COMPLETED
+wait_completed "$ARRAY" "$MERGE"
 grep -q "wrote out/runs.csv: $RUNS runs from $SHARDS parts" merge-"$MERGE".out ||
   fail "merge job $MERGE: $(cat merge-"$MERGE".out)"
 for i in $(seq 0 $((SHARDS - 1))); do
@@ -337,8 +348,7 @@ check_equal "$WORK/array/out/runs.csv"
 # 2. Task 1 killed in mid-run: the chained merge never runs, a merge by hand refuses naming the
 #    missing runs, the task resubmitted alone (with the shard count) resumes its shard.
 scenario_dir kill
-ARRAY=$(submit_array 0-$((SHARDS - 1)))
-MERGE=$(submit_merge "$ARRAY")
+submit_with_merge 0-$((SHARDS - 1))
 say "2. submitted array job $ARRAY and merge job $MERGE (afterok)"
 PARTIAL=out/runs.shard-1-of-$SHARDS.csv.partial
 wait_rows "${ARRAY}_1" 5 "$PARTIAL"
@@ -364,33 +374,26 @@ say "merge before task 1 finished: exit $EARLY_STATUS: $EARLY"
 echo "$EARLY" | grep -qF "$PER_SHARD of $RUNS runs missing (run_id $FIRST_MISSING, ...)" ||
   fail "merge did not name shard 1's runs as missing (expected run_id $FIRST_MISSING, ...)"
 [ ! -f out/runs.csv ] || fail "the refused merge wrote out/runs.csv"
-RESUBMIT=$(submit_array 1 "$SHARDS")
-MERGE=$(submit_merge "$RESUBMIT")
-say "resubmitted task 1 alone as job $RESUBMIT (--array=1 ... $SHARDS), merge job $MERGE (afterok:$RESUBMIT)"
-wait_job "$RESUBMIT"
-expect_states "$RESUBMIT" COMPLETED
-wait_job "$MERGE" 60
-expect_states "$MERGE" COMPLETED
-grep -q "wrote out/runs.shard-1-of-$SHARDS.csv: $PER_SHARD runs ($KEPT resumed)" slurm-"$RESUBMIT"_1.out ||
-  fail "task ${RESUBMIT}_1 did not resume the $KEPT rows: $(tail -n 2 slurm-"$RESUBMIT"_1.out)"
-say "task ${RESUBMIT}_1: $(tail -n 1 slurm-"$RESUBMIT"_1.out)"
+submit_with_merge 1 "$SHARDS"
+say "resubmitted task 1 alone as job $ARRAY (--array=1 ... $SHARDS), merge job $MERGE (afterok:$ARRAY)"
+wait_completed "$ARRAY" "$MERGE"
+grep -q "wrote out/runs.shard-1-of-$SHARDS.csv: $PER_SHARD runs ($KEPT resumed)" slurm-"$ARRAY"_1.out ||
+  fail "task ${ARRAY}_1 did not resume the $KEPT rows: $(tail -n 2 slurm-"$ARRAY"_1.out)"
+say "task ${ARRAY}_1: $(tail -n 1 slurm-"$ARRAY"_1.out)"
 check_equal "$WORK/kill/out/runs.csv"
 
 # 3. Task 2's node "fails": scontrol requeue while it runs; Slurm starts it again, it resumes, and
 #    the merge chained on the array runs once the requeued task completed.
 scenario_dir requeue
-ARRAY=$(submit_array 0-$((SHARDS - 1)))
-MERGE=$(submit_merge "$ARRAY")
+submit_with_merge 0-$((SHARDS - 1))
 say "3. submitted array job $ARRAY and merge job $MERGE (afterok)"
 PARTIAL=out/runs.shard-2-of-$SHARDS.csv.partial
 wait_rows "${ARRAY}_2" 5 "$PARTIAL"
 scontrol requeue "${ARRAY}_2"
 say "scontrol requeue ${ARRAY}_2 at $(rows_in "$PARTIAL") of $PER_SHARD rows: $(job_field "${ARRAY}_2" JobState)"
-wait_job "$ARRAY"
-expect_states "$ARRAY" COMPLETED
+wait_completed "$ARRAY"
 [ "$(job_field "${ARRAY}_2" Restarts)" = 1 ] || fail "task ${ARRAY}_2 was not restarted: Restarts=$(job_field "${ARRAY}_2" Restarts)"
-wait_job "$MERGE" 60
-expect_states "$MERGE" COMPLETED
+wait_completed "$MERGE"
 grep -qE "wrote out/runs.shard-2-of-$SHARDS.csv: $PER_SHARD runs \([1-9][0-9]* resumed\)" slurm-"$ARRAY"_2.out ||
   fail "requeued task ${ARRAY}_2 did not resume: $(tail -n 2 slurm-"$ARRAY"_2.out)"
 say "task ${ARRAY}_2 after requeue (Restarts=1): $(tail -n 1 slurm-"$ARRAY"_2.out)"
