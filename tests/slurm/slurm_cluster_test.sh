@@ -318,6 +318,20 @@ scenario_dir() {
   cd "$WORK/$1"
 }
 
+# interrupted_array DIR TASK COMMAND...: in scenario DIR, the array and its chained merge; once task
+# TASK's .partial holds 5 rows, COMMAND... TASK's job id. Sets ARRAY, MERGE, PARTIAL.
+interrupted_array() {
+  local dir=$1 task=$2
+  shift 2
+  scenario_dir "$dir"
+  submit_with_merge 0-$((SHARDS - 1))
+  say "submitted array job $ARRAY and merge job $MERGE (afterok)"
+  PARTIAL=out/runs.shard-$task-of-$SHARDS.csv.partial
+  wait_rows "${ARRAY}_$task" 5 "$PARTIAL"
+  "$@" "${ARRAY}_$task"
+  say "$* ${ARRAY}_$task at $(rows_in "$PARTIAL") of $PER_SHARD rows: $(job_field "${ARRAY}_$task" JobState)"
+}
+
 start_munge
 start_slurm
 export TRUSSMORPH=$TRUSSMORPH_BIN
@@ -333,10 +347,10 @@ PER_SHARD=$((RUNS / SHARDS))
 "$TRUSSMORPH_BIN" sweep "$WORK/sweep.json" -o "$WORK/whole/runs.csv" -j 2 --quiet >/dev/null
 say "unsharded reference: $RUNS runs in whole/runs.csv ($PER_SHARD per shard of $SHARDS)"
 
-# 1. The recipe: the array, the merge chained on it with afterok.
+# The recipe: the array, the merge chained on it with afterok.
 scenario_dir array
 submit_with_merge 0-$((SHARDS - 1))
-say "1. submitted array job $ARRAY (--array=0-$((SHARDS - 1))) and merge job $MERGE (--dependency=afterok:$ARRAY)"
+say "1. the recipe: submitted array job $ARRAY (--array=0-$((SHARDS - 1))) and merge job $MERGE (--dependency=afterok:$ARRAY)"
 wait_completed "$ARRAY" "$MERGE"
 grep -q "wrote out/runs.csv: $RUNS runs from $SHARDS parts" merge-"$MERGE".out ||
   fail "merge job $MERGE: $(cat merge-"$MERGE".out)"
@@ -345,15 +359,10 @@ for i in $(seq 0 $((SHARDS - 1))); do
 done
 check_equal "$WORK/array/out/runs.csv"
 
-# 2. Task 1 killed in mid-run: the chained merge never runs, a merge by hand refuses naming the
-#    missing runs, the task resubmitted alone (with the shard count) resumes its shard.
-scenario_dir kill
-submit_with_merge 0-$((SHARDS - 1))
-say "2. submitted array job $ARRAY and merge job $MERGE (afterok)"
-PARTIAL=out/runs.shard-1-of-$SHARDS.csv.partial
-wait_rows "${ARRAY}_1" 5 "$PARTIAL"
-scancel --signal=KILL "${ARRAY}_1"
-say "scancel --signal=KILL ${ARRAY}_1 at $(rows_in "$PARTIAL") of $PER_SHARD rows"
+say "2. task 1 killed in mid-run"
+# Task 1 killed in mid-run: the chained merge never runs, a merge by hand refuses naming the
+#  missing runs, the task resubmitted alone (with the shard count) resumes its shard.
+interrupted_array kill 1 scancel --signal=KILL
 wait_job "$ARRAY"
 [ "$(job_field "${ARRAY}_1" JobState)" = CANCELLED ] || fail "task ${ARRAY}_1 is $(job_field "${ARRAY}_1" JobState), not CANCELLED"
 [ ! -f out/runs.shard-1-of-$SHARDS.csv ] || fail "the killed task 1 finished its part anyway"
@@ -382,15 +391,10 @@ grep -q "wrote out/runs.shard-1-of-$SHARDS.csv: $PER_SHARD runs ($KEPT resumed)"
 say "task ${ARRAY}_1: $(tail -n 1 slurm-"$ARRAY"_1.out)"
 check_equal "$WORK/kill/out/runs.csv"
 
-# 3. Task 2's node "fails": scontrol requeue while it runs; Slurm starts it again, it resumes, and
-#    the merge chained on the array runs once the requeued task completed.
-scenario_dir requeue
-submit_with_merge 0-$((SHARDS - 1))
-say "3. submitted array job $ARRAY and merge job $MERGE (afterok)"
-PARTIAL=out/runs.shard-2-of-$SHARDS.csv.partial
-wait_rows "${ARRAY}_2" 5 "$PARTIAL"
-scontrol requeue "${ARRAY}_2"
-say "scontrol requeue ${ARRAY}_2 at $(rows_in "$PARTIAL") of $PER_SHARD rows: $(job_field "${ARRAY}_2" JobState)"
+say "3. task 2 requeued in mid-run"
+# Task 2's node "fails": scontrol requeue while it runs; Slurm starts it again, it resumes, and
+#  the merge chained on the array runs once the requeued task completed.
+interrupted_array requeue 2 scontrol requeue
 wait_completed "$ARRAY"
 [ "$(job_field "${ARRAY}_2" Restarts)" = 1 ] || fail "task ${ARRAY}_2 was not restarted: Restarts=$(job_field "${ARRAY}_2" Restarts)"
 wait_completed "$MERGE"
