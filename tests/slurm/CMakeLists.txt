@@ -11,5 +11,6 @@ if(NOT TRUSSMORPH_SANITIZE)
   set(slurm_cluster_test "slurm-cluster: a job-array sweep under a real single-node Slurm merges to the unsharded runs, through a killed task resubmitted, a requeued task and an early merge")
   add_test(NAME "${slurm_cluster_test}"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_cluster_test.sh $<TARGET_FILE:trussmorph> ${PROJECT_SOURCE_DIR})
-  set_tests_properties("${slurm_cluster_test}" PROPERTIES TIMEOUT 600)
+  # COST: started first, so that its waits on the scheduler overlap with the other tests.
+  set_tests_properties("${slurm_cluster_test}" PROPERTIES TIMEOUT 600 COST 1000)
 endif()

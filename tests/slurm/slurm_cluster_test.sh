@@ -69,7 +69,8 @@ stop_pid() {
 cleanup() {
   local status=$? pid left i
   trap - EXIT INT TERM
-  if [ "${#DAEMON_PIDS[@]}" -gt 0 ] && kill -0 "${DAEMON_PIDS[1]:-0}" 2>/dev/null; then
+  # Jobs first, while slurmctld (DAEMON_PIDS[1]) is there to cancel them.
+  if [ "${#DAEMON_PIDS[@]}" -ge 3 ] && kill -0 "${DAEMON_PIDS[1]}" 2>/dev/null; then
     scancel --full --quiet --user="$(id -un)" 2>/dev/null || true
     for i in $(seq 50); do
       [ -z "$(squeue -h -o %i 2>/dev/null)" ] && break
@@ -181,7 +182,7 @@ start_munge() {
     kill -0 "${DAEMON_PIDS[0]}" 2>/dev/null || break
     sleep 0.1
   done
-  fail "cannot run Slurm here: munged did not start: $(grep -m1 -E 'Error|Fatal' "$WORK/log/munged.log" || echo 'no error logged')"
+  fail "cannot run Slurm here: munged did not start: $(first_line 'error|fatal' "$WORK/log/munged.log")"
 }
 
 # slurmctld and slurmd in the foreground (-D) so that their ids are ours; up when the node is idle.
@@ -208,13 +209,21 @@ start_slurm() {
     stop_pid "${DAEMON_PIDS[1]}"
     wait "${DAEMON_PIDS[2]}" "${DAEMON_PIDS[1]}" 2>/dev/null || true
     DAEMON_PIDS=("${DAEMON_PIDS[0]}")
-    if ! cat "$WORK"/log/slurm*.out "$WORK"/log/slurm*.log 2>/dev/null | grep -q 'Address already in use'; then break; fi
+    grep -qs 'Address already in use' "$WORK"/log/slurm* && [ "$attempt" -lt 3 ] || break
     say "ports $ports were taken meanwhile; trying others"
     rm -f "$WORK"/log/slurm*
   done
   fail "cannot run Slurm here: slurmctld/slurmd did not bring the node up (node state '${state:-none}'): $(
-    cat "$WORK"/log/slurmd.out "$WORK"/log/slurmctld.out "$WORK"/log/slurmd.log "$WORK"/log/slurmctld.log 2>/dev/null |
-      grep -m1 -iE 'fatal|error: (unable|cannot|could not|bind)' || echo 'no error logged')"
+    first_line 'fatal|error: (unable|cannot|could not|bind)' "$WORK"/log/slurmd.out "$WORK"/log/slurmctld.out \
+      "$WORK"/log/slurmd.log "$WORK"/log/slurmctld.log)"
+}
+
+# first_line PATTERN FILE...: the first line matching PATTERN (case-insensitive) in the files that exist.
+first_line() {
+  local pattern=$1 line
+  shift
+  line=$(grep -h -iE "$pattern" "$@" 2>/dev/null | head -n 1 || true)
+  echo "${line:-no error logged}"
 }
 
 # "TASK STATE" per job (array tasks one per line, -r), while slurmctld keeps the records.
@@ -224,7 +233,7 @@ job_field() { scontrol show job -o "$1" | tr ' ' '\n' | sed -n "s/^$2=//p" | hea
 TERMINAL='COMPLETED|FAILED|CANCELLED|TIMEOUT|NODE_FAIL|PREEMPTED|OUT_OF_MEMORY|BOOT_FAIL|DEADLINE'
 # Waits until every task of the job is in a terminal state, logging each change of states.
 wait_job() {
-  local job=$1 limit=${2:-180} states last="" deadline=$((SECONDS + ${2:-180}))
+  local job=$1 states last="" deadline=$((SECONDS + 180))
   [ "$deadline" -lt "$GIVE_UP" ] || deadline=$GIVE_UP
   while :; do
     states=$(job_states "$job")
@@ -233,7 +242,7 @@ wait_job() {
       last=$states
     fi
     if [ -n "$states" ] && ! echo "$states" | awk '{print $2}' | grep -vqxE "$TERMINAL"; then return 0; fi
-    [ "$SECONDS" -lt "$deadline" ] || fail "job $job not finished in time (limit $limit s): $states"
+    [ "$SECONDS" -lt "$deadline" ] || fail "job $job not finished in time: $states"
     sleep 0.3
   done
 }
