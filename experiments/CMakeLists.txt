@@ -8,7 +8,6 @@ add_library(trussmorph_cli
   cmd_demo.cpp
   cmd_sweep.cpp
   cmd_merge.cpp
-  sweep_csv.cpp
   sweep_structures.cpp
   sweep_spec.cpp
   sweep_grid.cpp
@@ -33,3 +32,5 @@ target_link_libraries(trussmorph_cli PUBLIC trussmorph_planning trussmorph_agent
 
 add_executable(trussmorph main.cpp)
 target_link_libraries(trussmorph PRIVATE trussmorph_cli)
+
+add_subdirectory(viewer)
