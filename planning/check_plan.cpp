@@ -154,7 +154,8 @@ class World {
 
   std::size_t firstStoredAt(const Node& node) const {
     for (std::size_t e = 0; e < where_.size(); ++e) {
-      if (where_[e] == Location{node}) return e;
+      const Node* stored = std::get_if<Node>(&where_[e]);
+      if (stored && *stored == node) return e;
     }
     return kNone;
   }
