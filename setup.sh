@@ -10,9 +10,10 @@ cd "$(dirname "$0")"
 
 PACKAGES=(build-essential cmake git pkg-config
           libeigen3-dev libboost-program-options-dev libboost-graph-dev
-          libspdlog-dev nlohmann-json3-dev catch2 libbenchmark-dev
+          libspdlog-dev nlohmann-json3-dev catch2
           python3 python3-matplotlib python3-pandas
-          chromium libjs-three)
+          chromium libjs-three
+          slurm-wlm munge)
 
 as_root() {
   if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi

@@ -8,8 +8,8 @@
 #include "agents/start_positions.hpp"
 #include "core/errors.hpp"
 #include "core/excerpt.hpp"
-#include "experiments/sweep_structures.hpp"
 #include "planning/builtin.hpp"
+#include "planning/structure_ref.hpp"
 
 namespace trussmorph::experiments {
 
@@ -41,8 +41,6 @@ const json& arrayAt(const json& value, const std::string& where) {
   return value;
 }
 
-bool isBuiltin(const std::string& ref) { return planning::builtinStructure(ref).has_value(); }
-
 // A file path as one spelling: absolute, symbolic links and "." / ".." resolved against the file
 // system as far as it exists (relative paths against `baseDir`, or the working directory).
 std::string canonicalPath(const std::string& text, const std::string& where, const std::filesystem::path& baseDir) {
@@ -56,8 +54,7 @@ std::string canonicalPath(const std::string& text, const std::string& where, con
 // A structure reference, checked, with a file path made canonical.
 std::string structureRef(const std::string& ref, const std::string& where, const std::filesystem::path& baseDir) {
   if (ref.empty()) fail(where, "empty structure reference");
-  checkStructureRef(ref, where);
-  if (isBuiltin(ref) || ref.find(':') != std::string::npos) return ref;
+  if (planning::parseStructureRef(ref, where).kind != planning::StructureRef::Kind::file) return ref;
   return canonicalPath(ref, where, baseDir);
 }
 
@@ -80,8 +77,8 @@ void addPairs(std::vector<SweepPair>& pairs, const json& item, const std::string
     }
     return;
   }
-  if (const auto family = expandRandomFamily(text, where)) {
-    for (const auto& [source, target] : *family) pairs.push_back({source, target});
+  if (const auto family = planning::parseRandomFamily(text, where)) {
+    for (const auto& [source, target] : *family) pairs.push_back({source.text, target.text});
     return;
   }
   const std::size_t arrow = text.find("->");

@@ -4,7 +4,7 @@ set(TRUSSMORPH_FUZZ_TARGETS
   sweep_spec_fuzz sweep_meta_fuzz structure_ref_fuzz)
 foreach(target IN LISTS TRUSSMORPH_FUZZ_TARGETS)
   add_executable(${target} ${target}.cpp)
-  target_link_libraries(${target} PRIVATE trussmorph_cli)
+  target_link_libraries(${target} PRIVATE trussmorph::cli)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
 add_custom_target(fuzzers DEPENDS ${TRUSSMORPH_FUZZ_TARGETS})

@@ -2,14 +2,14 @@ trussmorph_add_test(planning_tests
   SOURCES
     assignment_test.cpp
     grid_graph_test.cpp
-    bar_search_test.cpp
     transport_test.cpp
     matcher_test.cpp
     planner_test.cpp
     check_plan_test.cpp
     plan_io_test.cpp
     structure_io_test.cpp
+    structure_ref_test.cpp
     generate_test.cpp
     truss_graph_test.cpp
     live_structure_test.cpp
-  LIBS trussmorph_planning)
+  LIBS trussmorph::planning)
