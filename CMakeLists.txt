@@ -17,7 +17,7 @@ if(TRUSSMORPH_SANITIZE)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED CONFIG)
-find_package(Boost 1.74 REQUIRED CONFIG COMPONENTS program_options)
+find_package(Boost 1.74 REQUIRED CONFIG COMPONENTS graph program_options)
 find_package(spdlog REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 

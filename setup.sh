@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(build-essential cmake git pkg-config
-          libeigen3-dev libboost-program-options-dev
+          libeigen3-dev libboost-graph-dev libboost-program-options-dev
           libspdlog-dev nlohmann-json3-dev catch2 libbenchmark-dev
           python3 python3-matplotlib python3-pandas)
 

@@ -22,4 +22,4 @@ add_library(trussmorph_planning
 )
 target_include_directories(trussmorph_planning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(trussmorph_planning
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog)
+  PUBLIC Eigen3::Eigen Boost::graph nlohmann_json::nlohmann_json spdlog::spdlog)

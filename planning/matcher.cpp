@@ -30,38 +30,18 @@ Bar shifted(const Bar& b, int dx, int dy) { return Bar{shifted(b.a, dx, dy), shi
 using Key = std::tuple<long, std::size_t, int, int, int>;
 
 // Chebyshev distances from every node of a box (its unpadded part) to the nearest end of a set of
-// bars, by a BFS over all 26 neighbours. A bar changes each coordinate by at most one per hop, so
-// these distances never exceed hop distances.
+// bars: hop distances in the box's full 26-neighbour lattice. A bar changes each coordinate by at
+// most one per hop, so these distances never exceed hop distances.
 class DistanceField {
  public:
-  DistanceField(const LatticeBox& box, const std::vector<Bar>& bars, BarType type)
-      : box_(box), dist_(box.cells(), kPadding) {
-    const Node lo = box.lo();
-    const Node hi = box.hi();
-    for (int z = lo.z; z <= hi.z; ++z) {
-      for (int y = lo.y; y <= hi.y; ++y) {
-        const std::size_t row = box.cell(Node{lo.x, y, z});
-        std::fill_n(dist_.begin() + static_cast<std::ptrdiff_t>(row), hi.x - lo.x + 1, kUnseen);
-      }
-    }
-    std::vector<std::size_t> queue;
+  DistanceField(const GridGraph& lattice, const std::vector<Bar>& bars, BarType type) : box_(lattice.box()) {
+    std::vector<std::size_t> ends;
     for (const Bar& b : bars) {
       if (typeOf(b) != type) continue;
-      for (const Node& n : {b.a, b.b}) {
-        if (dist_[box.cell(n)] == kUnseen) dist_[box.cell(n)] = 0, queue.push_back(box.cell(n));
-      }
+      ends.push_back(box_.cell(b.a));
+      ends.push_back(box_.cell(b.b));
     }
-    std::array<std::ptrdiff_t, 2 * kDirections> steps{};
-    for (std::size_t d = 0; d < kDirections; ++d) steps[2 * d] = box.offset(d), steps[2 * d + 1] = -box.offset(d);
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      const std::size_t u = queue[head];
-      for (const std::ptrdiff_t step : steps) {
-        const auto v = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(u) + step);
-        if (dist_[v] != kUnseen) continue;
-        dist_[v] = dist_[u] + 1;
-        queue.push_back(v);
-      }
-    }
+    dist_ = lattice.distances(ends);
   }
 
   // A lower bound on the distance from n (anywhere) to the set: exact inside the box; outside, the
@@ -72,14 +52,12 @@ class DistanceField {
     const Node q{std::clamp(n.x, lo.x, hi.x), std::clamp(n.y, lo.y, hi.y), std::clamp(n.z, lo.z, hi.z)};
     const int out = std::max({std::abs(n.x - q.x), std::abs(n.y - q.y), std::abs(n.z - q.z)});
     const int inside = dist_[box_.cell(q)];
-    if (inside == kUnseen) return out;  // no bar of the type
+    if (inside == GridGraph::unreachable) return out;  // no bar of the type
     return std::max(out, inside - out);
   }
   long atLeast(const Bar& b) const { return std::min(atLeast(b.a), atLeast(b.b)); }
 
  private:
-  static constexpr int kPadding = -2;
-  static constexpr int kUnseen = -1;
   LatticeBox box_;
   std::vector<int> dist_;
 };
@@ -399,12 +377,16 @@ class ProjectionBound {
 class FieldBounds {
  public:
   explicit FieldBounds(const Workspace& w) {
+    const GridGraph lattice = GridGraph::filled(w.box());
     for (std::size_t t = 0; t < kTypeCount; ++t) {
-      sourceFields_.emplace_back(w.box(), w.source().bars, static_cast<BarType>(t + 1));
+      sourceFields_.emplace_back(lattice, w.source().bars, static_cast<BarType>(t + 1));
     }
     for (const Orientation& o : w.orientations()) {
+      const GridGraph orientationLattice = GridGraph::filled(o.box);
       auto& fields = targetFields_.emplace_back();
-      for (std::size_t t = 0; t < kTypeCount; ++t) fields.emplace_back(o.box, o.bars, static_cast<BarType>(t + 1));
+      for (std::size_t t = 0; t < kTypeCount; ++t) {
+        fields.emplace_back(orientationLattice, o.bars, static_cast<BarType>(t + 1));
+      }
     }
   }
 

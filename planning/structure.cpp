@@ -1,8 +1,8 @@
 #include "planning/structure.hpp"
 
 #include <algorithm>
+#include <boost/pending/disjoint_sets.hpp>
 #include <array>
-#include <numeric>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -20,19 +20,6 @@ Node offset(Node n, int axis, int amount) {
 }
 
 Bar mustBar(Node p, Node q) { return *makeBar(p, q); }
-
-// Plain union-find over node ids.
-struct DisjointSets {
-  std::vector<std::size_t> parent;
-  std::size_t find(std::size_t i) {
-    while (parent[i] != i) {
-      parent[i] = parent[parent[i]];
-      i = parent[i];
-    }
-    return i;
-  }
-  void unite(std::size_t a, std::size_t b) { parent[find(a)] = find(b); }
-};
 
 }  // namespace
 
@@ -92,14 +79,15 @@ Connectivity analyse(std::span<const Bar> bars) {
     edges.emplace_back(ia, ib);
     result.grounded = result.grounded || touchesGround(b);
   }
-  DisjointSets sets;
-  sets.parent.resize(ids.size());
-  std::iota(sets.parent.begin(), sets.parent.end(), std::size_t{0});
-  for (const auto& [a, b] : edges) sets.unite(a, b);
+  std::vector<std::size_t> rank(ids.size());
+  std::vector<std::size_t> parent(ids.size());
+  boost::disjoint_sets<std::size_t*, std::size_t*> sets(rank.data(), parent.data());
+  for (std::size_t n = 0; n < ids.size(); ++n) sets.make_set(n);
+  for (const auto& [a, b] : edges) sets.union_set(a, b);
   std::unordered_map<std::size_t, std::size_t> barsPerRoot;
   for (const auto& [a, b] : edges) {
     (void)b;
-    ++barsPerRoot[sets.find(a)];
+    ++barsPerRoot[sets.find_set(a)];
   }
   result.components = barsPerRoot.size();
   for (const auto& [root, count] : barsPerRoot) {

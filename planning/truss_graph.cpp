@@ -4,6 +4,12 @@
 
 namespace trussmorph::planning {
 
+namespace {
+
+constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+
+}  // namespace
+
 TrussGraph::TrussGraph(std::span<const Bar> bars) : bars_(bars.begin(), bars.end()) {
   ids_.reserve(bars.size() * 2);
   auto id = [&](const Node& n) {
@@ -17,18 +23,18 @@ TrussGraph::TrussGraph(std::span<const Bar> bars) : bars_(bars.begin(), bars.end
     const std::size_t c = id(b.b);
     ends_.emplace_back(a, c);
   }
-  offsets_.assign(nodes_.size() + 1, 0);
+  firstArc_.assign(nodes_.size() + 1, 0);
   for (const auto& [a, c] : ends_) {
-    ++offsets_[a + 1];
-    ++offsets_[c + 1];
+    ++firstArc_[a + 1];
+    ++firstArc_[c + 1];
   }
-  for (std::size_t n = 0; n < nodes_.size(); ++n) offsets_[n + 1] += offsets_[n];
-  adjacency_.resize(2 * ends_.size());
-  std::vector<std::size_t> next(offsets_.begin(), offsets_.end() - 1);
+  for (std::size_t n = 0; n < nodes_.size(); ++n) firstArc_[n + 1] += firstArc_[n];
+  arcs_.resize(2 * ends_.size());
+  std::vector<std::size_t> next(firstArc_.begin(), firstArc_.end() - 1);
   for (std::size_t i = 0; i < ends_.size(); ++i) {
     const auto [a, c] = ends_[i];
-    adjacency_[next[a]++] = {c, i};
-    adjacency_[next[c]++] = {a, i};
+    arcs_[next[a]++] = TrussArc{c, i};
+    arcs_[next[c]++] = TrussArc{a, i};
   }
 }
 
@@ -63,23 +69,23 @@ std::vector<char> TrussGraph::bridges(std::span<const char> present) const {
   int counter = 0;
   struct Frame {
     std::size_t node;
-    std::size_t viaBar;  // bar used to enter the node, or barCount() for a root
-    std::size_t next;    // next incident entry to look at
+    std::size_t viaBar;  // bar used to enter the node, or kNone for a root
+    std::size_t next;    // next arc to look at
   };
   std::vector<Frame> stack;
   auto isPresent = [&](std::size_t bar) { return present.empty() || present[bar] != 0; };
   for (std::size_t root = 0; root < n; ++root) {
     if (order[root] != -1) continue;
     order[root] = low[root] = counter++;
-    stack.push_back({root, bars_.size(), offsets_[root]});
+    stack.push_back({root, kNone, firstArc_[root]});
     while (!stack.empty()) {
       Frame& f = stack.back();
-      if (f.next < offsets_[f.node + 1]) {
-        const auto [other, bar] = adjacency_[f.next++];
+      if (f.next < firstArc_[f.node + 1]) {
+        const auto [other, bar] = arcs_[f.next++];
         if (!isPresent(bar) || bar == f.viaBar) continue;
         if (order[other] == -1) {
           order[other] = low[other] = counter++;
-          stack.push_back({other, bar, offsets_[other]});
+          stack.push_back({other, bar, firstArc_[other]});
         } else {
           low[f.node] = std::min(low[f.node], order[other]);
         }
@@ -126,7 +132,7 @@ void TrussSearch::run(std::span<const std::size_t> from, std::span<const char> p
     const std::size_t u = queue_[head];
     const int d = dist_[u];
     if (d >= stop) break;
-    for (const auto& [v, bar] : graph_->incident(u)) {
+    for (const auto& [v, bar] : graph_->arcs(u)) {
       if (dist_[v] != TrussGraph::unreachable || (!present.empty() && present[bar] == 0)) continue;
       parent_[v] = u;
       queue_.push_back(v);

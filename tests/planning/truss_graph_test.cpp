@@ -1,7 +1,10 @@
 #include <catch2/catch.hpp>
 
+#include <boost/graph/breadth_first_search.hpp>
+#include <boost/graph/visitors.hpp>
+#include <boost/pending/queue.hpp>
+
 #include <algorithm>
-#include <deque>
 #include <optional>
 #include <random>
 #include <vector>
@@ -13,7 +16,8 @@ using namespace trussmorph::planning;
 
 namespace {
 
-// A plain full BFS: sources by node id, bars in incident() order, parents set on discovery.
+// The reference: Boost.Graph's own breadth_first_visit over the present bars, from the sources by
+// node id, recording distances and parents on tree edges.
 struct Reference {
   std::vector<int> dist;
   std::vector<std::size_t> parent;
@@ -22,21 +26,15 @@ struct Reference {
 Reference plainBfs(const TrussGraph& g, std::vector<std::size_t> from, const std::vector<char>& present) {
   Reference r{std::vector<int>(g.nodeCount(), TrussGraph::unreachable), std::vector<std::size_t>(g.nodeCount(), 0)};
   std::sort(from.begin(), from.end());
-  std::deque<std::size_t> queue;
-  for (std::size_t s : from) {
-    if (r.dist[s] == TrussGraph::unreachable) queue.push_back(s);
-    r.dist[s] = 0;
-  }
-  while (!queue.empty()) {
-    const std::size_t u = queue.front();
-    queue.pop_front();
-    for (const auto& [v, bar] : g.incident(u)) {
-      if (!present[bar] || r.dist[v] != TrussGraph::unreachable) continue;
-      r.dist[v] = r.dist[u] + 1;
-      r.parent[v] = u;
-      queue.push_back(v);
-    }
-  }
+  from.erase(std::unique(from.begin(), from.end()), from.end());
+  for (std::size_t s : from) r.dist[s] = 0;
+  std::vector<boost::default_color_type> colour(g.nodeCount(), boost::white_color);
+  boost::queue<std::size_t> queue;
+  boost::breadth_first_visit(g.present(present), from.begin(), from.end(), queue,
+                             boost::make_bfs_visitor(std::make_pair(
+                                 boost::record_distances(r.dist.data(), boost::on_tree_edge()),
+                                 boost::record_predecessors(r.parent.data(), boost::on_tree_edge()))),
+                             colour.data());
   return r;
 }
 
@@ -80,6 +78,26 @@ TEST_CASE("a reused, early-stopping TrussSearch agrees with a plain full BFS") {
         if (maxHops == TrussSearch::unlimited) REQUIRE(g.shortestPath(from, to, present) == path);
       }
       REQUIRE(g.distances(from, present) == ref.dist);
+    }
+  }
+}
+
+TEST_CASE("bridges are exactly the present bars whose removal disconnects their two ends") {
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Structure s = testing::randomBarStructure(rng, testing::pick(rng, 1, 40), 3);
+    const TrussGraph g(s.bars);
+    std::vector<char> present(g.barCount());
+    for (char& p : present) p = testing::pick(rng, 0, 5) != 0;
+    const std::vector<char> bridge = g.bridges(present);
+    INFO("trial " << trial);
+    REQUIRE(bridge.size() == g.barCount());
+    for (std::size_t bar = 0; bar < g.barCount(); ++bar) {
+      std::vector<char> without = present;
+      without[bar] = 0;
+      const auto [a, b] = g.ends(bar);
+      const bool cut = plainBfs(g, {a}, without).dist[b] == TrussGraph::unreachable;
+      REQUIRE(static_cast<bool>(bridge[bar]) == (present[bar] && cut));
     }
   }
 }

@@ -1,0 +1,165 @@
+#!/usr/bin/python3
+"""Diffs the plans and traces of two trussmorph binaries (before/after a change) on the bench's pairs.
+
+    bench/diff_outputs.py OLD_TRUSSMORPH NEW_TRUSSMORPH [--sizes builtin,random,1k,10k] [-j 2] [--work DIR]
+
+Pairs: the 15 built-in pairs Gi->Gj (i<j), 32 random polycube pairs (6..21 cubes, seeds 2k+1 ->
+2k+2), and bench/pairs.cpp's box, tower and random pairs of ~1,000 and ~10,000 bars. Each binary
+plans each pair (its own plan file); then simulates its plan with K in {1, 4, 16, 64} robots under
+both policies (sequential, parallel), writing the trace and the JSON summary.
+
+Verdict per case: "same" when the plan files, traces and summaries (less wall_time_s) are
+byte-identical; "equal" when the bytes differ but placement, matching cost, plan cost and makespan
+agree (the documented tie rule of docs/decisions.md "#9 graph layer"); "DIFFERENT" otherwise.
+Exit status 1 when any case is DIFFERENT or a run fails, 0 otherwise. Needs nothing but python3.
+"""
+import argparse
+import concurrent.futures
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+ROBOTS = (1, 4, 16, 64)
+POLICIES = ("sequential", "parallel")
+# bench/pairs.cpp: per size class (box from, box to, tower height, random cubes).
+SIZE_CLASSES = {"1k": ((8, 8, 2), (8, 4, 4), 80, 110), "10k": ((24, 16, 4), (16, 16, 6), 768, 1150)}
+
+
+def run(cmd):
+    done = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if done.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)}: exit {done.returncode}: {done.stderr.strip()[:300]}")
+    return done.stdout
+
+
+def generated_pairs(binary, sizes, work):
+    """(name, source ref, target ref) per pair; generated structures are written under work/."""
+    pairs = []
+    if "builtin" in sizes:
+        names = [f"G{i}" for i in range(1, 7)]
+        pairs += [(f"{a}-{b}", a, b) for i, a in enumerate(names) for b in names[i + 1:]]
+
+    def generate(name, *args):
+        path = os.path.join(work, name + ".json")
+        if not os.path.exists(path):
+            run([binary, "generate", *args, "-o", path])
+        return path
+
+    if "random" in sizes:
+        for k in range(32):
+            cubes = 6 + k % 16
+            a = generate(f"random-{cubes}-s{2 * k + 1}", "random", "--cubes", str(cubes), "--seed", str(2 * k + 1))
+            b = generate(f"random-{cubes}-s{2 * k + 2}", "random", "--cubes", str(cubes), "--seed", str(2 * k + 2))
+            pairs.append((f"random{k}", a, b))
+    for size, (box_from, box_to, tower, cubes) in SIZE_CLASSES.items():
+        if size not in sizes:
+            continue
+        box = lambda d: generate("box-" + "x".join(map(str, d)), "box", "x".join(map(str, d)))
+        pairs.append((f"box-{size}", box(box_from), box(box_to)))
+        pairs.append((f"tower-{size}", generate(f"tower-{tower}", "tower", str(tower)),
+                      box((2, 2, tower // 4))))
+        pairs.append((f"random-{size}", generate(f"random-{cubes}-s1", "random", "--cubes", str(cubes), "--seed", "1"),
+                      generate(f"random-{cubes}-s2", "random", "--cubes", str(cubes), "--seed", "2")))
+    return pairs
+
+
+def read(path):
+    with open(path, "rb") as f:
+        return f.read()
+
+
+def plan_key(path):
+    plan = json.loads(read(path))
+    s = plan["summary"]
+    return (plan["placement"]["rotation_deg"], tuple(plan["placement"]["translation"]), s["matching_cost"], s["cost"])
+
+
+def plan_case(binaries, work, name, source, target):
+    """A refused pair (both binaries exit non-zero with the same message) is "same" and not simulated."""
+    paths, refusals = [], []
+    for tag, binary in binaries.items():
+        path = os.path.join(work, f"{name}.{tag}.plan.json")
+        done = subprocess.run([binary, "plan", source, target, "-o", path], stdout=subprocess.DEVNULL,
+                              stderr=subprocess.PIPE, text=True)
+        paths.append(path)
+        refusals.append((done.returncode, done.stderr) if done.returncode != 0 else None)
+    if refusals[0] or refusals[1]:
+        if refusals[0] == refusals[1]:
+            return "same", "", False
+        return "DIFFERENT", f"plan exit/stderr old {refusals[0]} new {refusals[1]}", False
+    if read(paths[0]) == read(paths[1]):
+        return "same", "", True
+    a, b = plan_key(paths[0]), plan_key(paths[1])
+    if a == b:
+        return "equal", "plans differ in bytes; placement, matching cost and plan cost agree", True
+    return "DIFFERENT", f"(rotation, translation, matching cost, cost) old {a} new {b}", True
+
+
+def simulate_case(binaries, work, name, robots, policy):
+    outputs = []
+    for tag, binary in binaries.items():
+        plan = os.path.join(work, f"{name}.{tag}.plan.json")
+        trace = os.path.join(work, f"{name}.{tag}.k{robots}.{policy}.csv")
+        summary = json.loads(run([binary, "simulate", plan, "--robots", str(robots), "--policy", policy,
+                                  "--trace", trace, "--json"]))
+        summary.pop("wall_time_s", None)
+        outputs.append((read(trace), summary))
+        os.remove(trace)
+    (trace_a, sum_a), (trace_b, sum_b) = outputs
+    if trace_a == trace_b and sum_a == sum_b:
+        return "same", "", True
+    if sum_a.get("status") == sum_b.get("status") and sum_a.get("makespan_s") == sum_b.get("makespan_s"):
+        return "equal", "traces differ in bytes; status and makespan agree", True
+    return "DIFFERENT", f"status/makespan old {sum_a.get('status')}/{sum_a.get('makespan_s')} " \
+                        f"new {sum_b.get('status')}/{sum_b.get('makespan_s')}", True
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("old")
+    parser.add_argument("new")
+    parser.add_argument("--sizes", default="builtin,random,1k,10k", help="comma list of builtin, random, 1k, 10k")
+    parser.add_argument("-j", "--jobs", type=int, default=2)
+    parser.add_argument("--work", help="directory for the plans and structures (default: a temporary one)")
+    args = parser.parse_args()
+    sizes = set(args.sizes.split(","))
+    unknown = sizes - {"builtin", "random", "1k", "10k"}
+    if unknown:
+        parser.error(f"--sizes: unknown {', '.join(sorted(unknown))}")
+    binaries = {"old": os.path.abspath(args.old), "new": os.path.abspath(args.new)}
+    work = args.work or tempfile.mkdtemp(prefix="trussmorph-diff-")
+    os.makedirs(work, exist_ok=True)
+    pairs = generated_pairs(binaries["old"], sizes, work)
+
+    counts = {"same": 0, "equal": 0, "DIFFERENT": 0, "failed": 0}
+
+    def report(label, future):
+        try:
+            verdict, detail, planned = future.result()
+        except RuntimeError as e:
+            verdict, detail, planned = "failed", str(e), False
+        counts[verdict] += 1
+        if verdict != "same":
+            print(f"{verdict:9} {label}  {detail}", flush=True)
+        return planned
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        plans = {name: pool.submit(plan_case, binaries, work, name, s, t) for name, s, t in pairs}
+        planned = []
+        for name, future in plans.items():
+            if report(f"plan {name}", future):
+                planned.append(name)
+        sims = [(f"simulate {name} K={k} {policy}", pool.submit(simulate_case, binaries, work, name, k, policy))
+                for name in planned for k in ROBOTS for policy in POLICIES]
+        for label, future in sims:
+            report(label, future)
+    total = sum(counts.values())
+    print(f"{total} cases over {len(pairs)} pairs: {counts['same']} byte-identical, {counts['equal']} equal "
+          f"(documented tie rule), {counts['DIFFERENT']} different, {counts['failed']} failed")
+    return 1 if counts["DIFFERENT"] or counts["failed"] else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
