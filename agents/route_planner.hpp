@@ -1,11 +1,18 @@
-// Shortest-time robot routes over the bars: Dijkstra on (bar, end) states, where moving to the
-// other end of a bar is a translate and moving to another bar at the same node a step.
+// Shortest-time robot routes over the bars: Dijkstra (Boost.Graph) on (bar, end) states, where
+// moving to the other end of a bar is a translate and moving to another bar at the same node a step.
 //   RoutePlanner routes(index, timing);
 //   auto r = routes.shortest(sources, [&](const RouteState& s) { return usable(s.bar); }, isGoal);  // nullopt: none
 #pragma once
 
+#include <boost/graph/breadth_first_search.hpp>
+#include <boost/graph/compressed_sparse_row_graph.hpp>
+#include <boost/graph/detail/d_ary_heap.hpp>
+#include <boost/graph/filtered_graph.hpp>
+#include <boost/graph/properties.hpp>
+#include <boost/graph/relax.hpp>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <span>
@@ -36,8 +43,10 @@ class RoutePlanner {
   // states for which `usable` holds (unusable sources are skipped); reaching a goal state g
   // costs `extra(g)` seconds more. The route starts at the source it used. The search stops
   // once no state left can beat the best goal, and costs O(states visited), not O(all states).
-  // Among equally cheap routes it picks the one Boost.Graph's dijkstra_shortest_paths (4-ary
-  // heap, the same arc order) picked, which the simulator used first: traces stay the same.
+  // It is Dijkstra as Boost.Graph runs it (breadth_first_visit over the graph filtered by
+  // `usable`, a 4-ary d_ary_heap_indirect, relax_target on tree and gray-target edges), with the
+  // heap, colour, distance, predecessor and heap-position maps owned here and reset through the
+  // vertices the search touched; ties go as dijkstra_shortest_paths breaks them.
   template <class Usable, class Goal, class Extra>
   std::optional<Route> shortest(std::span<const RouteState> sources, Usable usable, Goal goal, Extra extra) const;
   template <class Usable, class Goal>
@@ -46,81 +55,159 @@ class RoutePlanner {
   }
 
  private:
+  using Vertex = std::uint32_t;
   struct Arc {
-    std::uint32_t to = 0;
     double seconds = 0;
   };
-  enum Colour : char { white, grey, black };
-  static constexpr std::uint32_t kNotInHeap = static_cast<std::uint32_t>(-1);
-  // One vertex's search state, in one place (the search is bound by memory accesses).
+  // States 2 * bar + end; each vertex's arcs in the order its edges were made.
+  using Graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, Arc, boost::no_property,
+                                                   Vertex, Vertex>;
+  static constexpr Vertex kNotInHeap = std::numeric_limits<Vertex>::max();
+  // One vertex's search state in one record (the search is bound by memory accesses).
   struct Visit {
     double distance = std::numeric_limits<double>::infinity();
-    std::uint32_t predecessor = 0;
-    std::uint32_t position = kNotInHeap;  // in heap_
-    Colour colour = white;
+    Vertex predecessor = 0;
+    Vertex position = kNotInHeap;  // in the heap
+    boost::default_color_type colour = boost::white_color;
   };
-  struct HeapEntry {
-    double distance = 0;
-    std::uint32_t vertex = 0;
+  // A property map onto one member of the visits.
+  template <class T, T Visit::*Member>
+  struct VisitMap {
+    using key_type = Vertex;
+    using value_type = T;
+    using reference = T&;
+    using category = boost::lvalue_property_map_tag;
+    Visit* visits = nullptr;
+    T& operator[](Vertex v) const { return visits[v].*Member; }
+    friend T get(const VisitMap& m, Vertex v) { return m[v]; }
+    friend void put(const VisitMap& m, Vertex v, T value) { m[v] = value; }
+  };
+  using DistanceMap = VisitMap<double, &Visit::distance>;
+  using PredecessorMap = VisitMap<Vertex, &Visit::predecessor>;
+  using ColourMap = VisitMap<boost::default_color_type, &Visit::colour>;
+  // The heap's index map, as std::size_t with -1 for "not in the heap".
+  struct PositionMap {
+    using key_type = Vertex;
+    using value_type = std::size_t;
+    using reference = std::size_t;
+    using category = boost::read_write_property_map_tag;
+    Visit* visits = nullptr;
+    std::size_t at(Vertex v) const {
+      const Vertex p = visits[v].position;
+      return p == kNotInHeap ? static_cast<std::size_t>(-1) : p;
+    }
+    void set(Vertex v, std::size_t p) const { visits[v].position = static_cast<Vertex>(p); }
+    friend std::size_t get(const PositionMap& m, Vertex v) { return m.at(v); }
+    friend void put(const PositionMap& m, Vertex v, std::size_t p) { m.set(v, p); }
+  };
+  // The heap's storage: the planner's vector, kept (with its capacity) between searches.
+  struct HeapStore {
+    using size_type = std::size_t;
+    using value_type = Vertex;
+    std::vector<Vertex>* data = nullptr;
+    size_type size() const { return data->size(); }
+    bool empty() const { return data->empty(); }
+    void push_back(Vertex v) const { data->push_back(v); }
+    void pop_back() const { data->pop_back(); }
+    Vertex& back() const { return data->back(); }
+    Vertex& operator[](size_type i) const { return (*data)[i]; }
+  };
+  using Weights = boost::property_map<Graph, double Arc::*>::const_type;
+  using Heap = boost::d_ary_heap_indirect<Vertex, 4, PositionMap, DistanceMap, std::less<double>, HeapStore>;
+  // The cheapest goal reached so far (cost = distance + extra).
+  struct Best {
+    std::optional<Vertex> vertex;
+    double cost = std::numeric_limits<double>::infinity();
+  };
+  // The search's buffer: the heap, read as empty once no state left can beat the best goal.
+  struct StoppingQueue {
+    Heap& heap;
+    const Best& best;
+    const Visit* visits;
+    bool empty() const { return heap.empty() || (best.vertex && visits[heap.top()].distance >= best.cost); }
+    Vertex top() const { return heap.top(); }
+    void pop() { heap.pop(); }
+    void push(Vertex v) { heap.push(v); }
+  };
+  // Keeps the arcs into usable states (filtered_graph's vertex predicate looks at targets).
+  template <class Usable>
+  struct UsableTarget {
+    const Usable* usable = nullptr;
+    bool operator()(Vertex v) const { return (*usable)(stateOf(v)); }
+  };
+  // Dijkstra's relaxation on the BFS events, the touched list, and the goal test on examination.
+  template <class Goal, class Extra>
+  struct Search : boost::default_bfs_visitor {
+    Heap* heap;
+    Best* best;
+    std::vector<Vertex>* touched;
+    const Goal* goal;
+    const Extra* extra;
+    DistanceMap distance;
+    PredecessorMap predecessor;
+    Weights weights;
+    template <class Edge, class G>
+    void tree_edge(Edge e, const G& g) const {
+      boost::relax_target(e, g, weights, predecessor, distance, std::plus<double>(), std::less<double>());
+    }
+    template <class Edge, class G>
+    void gray_target(Edge e, const G& g) const {
+      if (boost::relax_target(e, g, weights, predecessor, distance, std::plus<double>(), std::less<double>())) {
+        heap->update(target(e, g));
+      }
+    }
+    template <class G>
+    void discover_vertex(Vertex v, const G&) const {
+      touched->push_back(v);
+    }
+    template <class G>
+    void examine_vertex(Vertex u, const G&) const {
+      const RouteState at = stateOf(u);
+      if (!(*goal)(at)) return;
+      const double cost = get(distance, u) + (*extra)(at);
+      if (!best->vertex || cost < best->cost) {
+        best->vertex = u;
+        best->cost = cost;
+      }
+    }
   };
 
-  static std::size_t vertexOf(const RouteState& s) { return 2 * s.bar + static_cast<std::size_t>(s.end); }
-  static RouteState stateOf(std::size_t v) { return RouteState{v / 2, static_cast<int>(v % 2)}; }
+  static Vertex vertexOf(const RouteState& s) { return static_cast<Vertex>(2 * s.bar + static_cast<std::size_t>(s.end)); }
+  static RouteState stateOf(Vertex v) { return RouteState{v / 2, static_cast<int>(v % 2)}; }
 
-  void discover(std::size_t v, double distance, std::size_t predecessor) const;
-  void push(std::size_t v) const;
-  std::size_t pop() const;
-  void decrease(std::size_t v, double distance, std::size_t predecessor) const;
-  void siftUp(std::size_t position) const;
-  void siftDown() const;
   // The route to `v` back from its source, if any; every search state is reset for the next search.
-  std::optional<Route> finish(std::optional<std::size_t> v) const;
+  std::optional<Route> finish(std::optional<Vertex> v) const;
 
-  std::vector<std::size_t> first_;  // arcs of vertex v: arcs_[first_[v], first_[v + 1])
-  std::vector<Arc> arcs_;
+  Graph graph_;
   // search state, white / infinite outside a search
   mutable std::vector<Visit> visits_;
-  mutable std::vector<HeapEntry> heap_;        // 4-ary min-heap on distance
-  mutable std::vector<std::size_t> touched_;   // vertices discovered in this search
+  mutable std::vector<Vertex> heap_;
+  mutable std::vector<Vertex> sources_;
+  mutable std::vector<Vertex> touched_;  // vertices discovered in this search
 };
 
 template <class Usable, class Goal, class Extra>
 std::optional<Route> RoutePlanner::shortest(std::span<const RouteState> sources, Usable usable, Goal goal,
                                             Extra extra) const {
+  sources_.clear();
   for (const RouteState& s : sources) {
-    if (usable(s)) discover(vertexOf(s), 0.0, vertexOf(s));
+    if (!usable(s)) continue;
+    const Vertex v = vertexOf(s);
+    visits_[v].distance = 0.0;
+    visits_[v].predecessor = v;
+    sources_.push_back(v);
   }
-  if (touched_.empty()) return std::nullopt;
-  for (std::size_t v : touched_) push(v);
-  std::optional<std::size_t> best;
-  double bestCost = std::numeric_limits<double>::infinity();
-  while (!heap_.empty()) {
-    const std::size_t u = pop();
-    const double d = visits_[u].distance;
-    if (best && d >= bestCost) break;
-    const RouteState at = stateOf(u);
-    if (goal(at)) {
-      const double cost = d + extra(at);
-      if (!best || cost < bestCost) {
-        best = u;
-        bestCost = cost;
-      }
-    }
-    for (std::size_t a = first_[u]; a < first_[u + 1]; ++a) {
-      const std::size_t v = arcs_[a].to;
-      const Colour c = visits_[v].colour;
-      if (c == black || !usable(stateOf(v))) continue;
-      const double through = d + arcs_[a].seconds;
-      if (c == white) {
-        discover(v, through, u);
-        push(v);
-      } else if (through < visits_[v].distance) {
-        decrease(v, through, u);
-      }
-    }
-    visits_[u].colour = black;
-  }
-  return finish(best);
+  if (sources_.empty()) return std::nullopt;
+  Visit* visits = visits_.data();
+  const boost::filtered_graph<Graph, boost::keep_all, UsableTarget<Usable>> g(graph_, boost::keep_all(),
+                                                                             UsableTarget<Usable>{&usable});
+  Heap heap(DistanceMap{visits}, PositionMap{visits}, std::less<double>(), HeapStore{&heap_});
+  Best best;
+  StoppingQueue queue{heap, best, visits};
+  const Search<Goal, Extra> search{{}, &heap, &best, &touched_, &goal, &extra, DistanceMap{visits}, PredecessorMap{visits},
+                                    get(&Arc::seconds, graph_)};
+  boost::breadth_first_visit(g, sources_.begin(), sources_.end(), queue, search, ColourMap{visits});
+  return finish(best.vertex);
 }
 
 }  // namespace trussmorph::agents
