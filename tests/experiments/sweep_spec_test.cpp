@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <set>
 
 #include "core/csv.hpp"
@@ -59,11 +60,13 @@ TEST_CASE("sweep pair items: all-builtin, SOURCE->TARGET, objects, random famili
   CHECK(spec.pairs[0].name() == "G1->G2");
   CHECK(spec.pairs[14].name() == "G5->G6");
   CHECK(spec.pairs[15].name() == "box:3x3x2->tower:4");
-  CHECK(spec.pairs[16].source == "a.json");
+  // File references are made absolute and canonical (the same sweep however a path is spelled).
+  const std::filesystem::path cwd = std::filesystem::current_path();
+  CHECK(spec.pairs[16].source == (cwd / "a.json").string());
   CHECK(spec.pairs[17].name() == "random:cubes=40,seed=7->random:cubes=40,seed=8");
   CHECK(spec.pairs[19].source == "random:cubes=40,seed=11");
   const SweepSpec relative = parseSweepSpec({{"pairs", {"sub/a.json->G1"}}}, "d/s.json", "d");
-  CHECK(relative.pairs[0].source == "d/sub/a.json");
+  CHECK(relative.pairs[0].source == (cwd / "d" / "sub" / "a.json").string());
 }
 
 TEST_CASE("the canonical spec parses back to the same spec and id, any change changes the id") {
