@@ -9,6 +9,9 @@ add_library(trussmorph_agents
   task.cpp
   reservations.cpp
   dispatch_policy.cpp
+  dispatch_policies.cpp
+  sequential_policy.cpp
+  parallel_policy.cpp
   executor.cpp
   summary.cpp
   check_trace.cpp

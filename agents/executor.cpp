@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <deque>
 #include <map>
+#include <memory>
 
 #include "agents/bar_index.hpp"
 #include "agents/log.hpp"
@@ -80,6 +81,7 @@ class Executor {
   Executor(const planning::Plan& plan, const SimOptions& options, const StartPositions& starts)
       : plan_(plan),
         options_(options),
+        policy_(options.policy->make()),
         timing_(options.timing),
         index_(plan),
         structure_(sourceStructure(index_, plan)),
@@ -420,7 +422,7 @@ class Executor {
     sendHome();
     std::vector<Pending> pending;
     for (const InFlight& f : inFlight_) pending.push_back(Pending{f.task, true, f.detached});
-    const std::size_t window = lookahead(options_.policy, robots_.size());
+    const std::size_t window = policy_->lookahead(robots_.size());
     const std::vector<const Task*> offer = offerable(window);
     planning::RemovalSeries structure(structure_, pendingDetaches(pending, offer));
     for (const Task* move : offer) {
@@ -428,7 +430,7 @@ class Executor {
       const Task& t = *move;
       const std::size_t m = t.move;
       const bool open = taskOpen(t, false);
-      std::string why = open ? admission(options_.policy, t, pending, structure)
+      std::string why = open ? policy_->admission(t, pending, structure)
                              : "waits: its element or a bar of its path is held";
       if (!open && m == nextMove_) evictFor(t);
       if (why.empty()) {
@@ -667,6 +669,7 @@ class Executor {
 
   const planning::Plan& plan_;
   const SimOptions& options_;
+  const std::unique_ptr<const DispatchPolicy> policy_;
   const HingeTiming& timing_;
   BarIndex index_;
   planning::LiveStructure structure_;  // over index_'s bar and node ids

@@ -1,6 +1,6 @@
 // The executor: K hinge robots carry out a plan on the discrete-event engine, moving in plan
 // order under a dispatch policy, on routes that lock their bars, checking the rules as it goes.
-//   SimOptions o;  o.robots = 4;  o.policy = DispatchPolicy::parallel;
+//   SimOptions o;  o.robots = 4;  o.policy = findDispatchPolicy("parallel");
 //   SimResult r = simulate(plan, o);   // r.status, r.makespan, r.trace
 #pragma once
 
@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "agents/dispatch_policy.hpp"
+#include "agents/dispatch_policies.hpp"
 #include "agents/hinge_timing.hpp"
 #include "agents/start_positions.hpp"
 #include "agents/trace.hpp"
@@ -21,7 +21,7 @@ namespace trussmorph::agents {
 
 struct SimOptions {
   int robots = 1;
-  DispatchPolicy policy = DispatchPolicy::sequential;
+  const DispatchPolicyEntry* policy = &defaultDispatchPolicy();  // never null: an entry of dispatchPolicies()
   HingeTiming timing;
   std::uint64_t seed = 0;                 // start spread and ties between equally good robots
   std::optional<StartPositions> starts;   // default spread (defaultStartPositions) when absent

@@ -8,7 +8,7 @@ SimSummary summarize(const SimResult& result, const SimOptions& options, std::si
   SimSummary s;
   s.status = std::string(toString(result.status));
   s.reason = result.reason;
-  s.policy = std::string(toString(options.policy));
+  s.policy = std::string(options.policy->name);
   s.robots = options.robots;
   s.seed = options.seed;
   s.makespan = result.makespan;

@@ -18,7 +18,7 @@ constexpr int kRobotCounts[] = {1, 4, 16, 64};
 std::vector<double> simulateOnce(const planning::Plan& plan, int robots) {
   agents::SimOptions options;
   options.robots = robots;
-  options.policy = agents::DispatchPolicy::parallel;
+  options.policy = agents::findDispatchPolicy("parallel");
   const agents::SimResult r = agents::simulate(plan, options);
   return {static_cast<double>(r.events), r.makespan, static_cast<double>(r.status), static_cast<double>(r.movesDone)};
 }

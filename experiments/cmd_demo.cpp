@@ -23,7 +23,7 @@ const std::vector<int> kRobots = {1, 2, 4, 8};
 SweepSpec defaultSweep() {
   SweepSpec spec = parseSweepSpec({{"pairs", {"all-builtin"}}}, "demo", {});
   spec.policies.clear();
-  for (const std::string& name : agents::policyNames()) spec.policies.push_back(*agents::policyFromString(name));
+  for (const agents::DispatchPolicyEntry& policy : agents::dispatchPolicies()) spec.policies.push_back(&policy);
   spec.robots = kRobots;
   return spec;
 }
@@ -68,7 +68,7 @@ void printTableOne(const SweepSpec& spec, const RunsTable& runs, const std::vect
       out << std::setw(8) << "-" << std::setw(8) << "-" << std::setw(8) << "-";
     }
     out << "  |";
-    const core::CsvRecord* row = runs.find(pair.name(), std::string(agents::toString(spec.policies.front())), kRobots.front());
+    const core::CsvRecord* row = runs.find(pair.name(), std::string(spec.policies.front()->name), kRobots.front());
     if (row == nullptr) {
       out << "  (no run)\n";
       continue;
@@ -84,7 +84,7 @@ void printTableOne(const SweepSpec& spec, const RunsTable& runs, const std::vect
 
 void printMakespans(const SweepSpec& spec, const RunsTable& runs, std::ostream& out) {
   out << "\nMakespan (s) by robots K";
-  for (agents::DispatchPolicy policy : spec.policies) out << (policy == spec.policies.front() ? ": " : " | ") << agents::toString(policy);
+  for (const agents::DispatchPolicyEntry* policy : spec.policies) out << (policy == spec.policies.front() ? ": " : " | ") << policy->name;
   out << "\n" << std::left << std::setw(10) << "pair" << std::right;
   for (std::size_t p = 0; p < spec.policies.size(); ++p) {
     out << (p == 0 ? "" : "  |");
@@ -96,7 +96,7 @@ void printMakespans(const SweepSpec& spec, const RunsTable& runs, std::ostream& 
     out << std::left << std::setw(10) << pair.name() << std::right;
     for (std::size_t p = 0; p < spec.policies.size(); ++p) {
       out << (p == 0 ? "" : "  |");
-      const std::string policy(agents::toString(spec.policies[p]));
+      const std::string policy(spec.policies[p]->name);
       const core::CsvRecord* single = runs.find(pair.name(), policy, 1);
       const std::string& base = single ? runs.at(*single, "makespan_s") : std::string();
       for (int k : kRobots) {

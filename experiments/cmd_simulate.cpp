@@ -2,6 +2,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "agents/dispatch_policies.hpp"
 #include "agents/executor.hpp"
 #include "agents/summary.hpp"
 #include "core/atomic_file.hpp"
@@ -18,9 +19,11 @@ namespace trussmorph::experiments {
 
 namespace {
 
-const std::string kSynopsis =
-    "simulate (PLAN | SOURCE TARGET) --robots K [--policy sequential|parallel] [--timing FILE] [--set KEY=VALUE]... "
-    "[--starts FILE] [--seed N] [--trace trace.csv] [--json] [--check] [--print-timing]";
+std::string synopsis() {
+  return "simulate (PLAN | SOURCE TARGET) --robots K [--policy " + core::joinedNames(agents::dispatchPolicies(), "|") +
+         "] [--timing FILE] [--set KEY=VALUE]... [--starts FILE] [--seed N] [--trace trace.csv] [--json] [--check] "
+         "[--print-timing]";
+}
 
 template <typename T>
 T integerOption(const po::variables_map& vm, const std::string& name) {
@@ -45,7 +48,7 @@ agents::HingeTiming timingFrom(const po::variables_map& vm) {
 
 planning::Plan planFrom(const std::vector<std::string>& inputs) {
   if (inputs.size() == 1) return planning::readPlan(inputs.front());
-  if (inputs.size() != 2) throw UsageError("expected a plan file or SOURCE TARGET (usage: trussmorph " + kSynopsis + ")");
+  if (inputs.size() != 2) throw UsageError("expected a plan file or SOURCE TARGET (usage: trussmorph " + synopsis() + ")");
   const planning::Structure source = structureArg(inputs[0], "source");
   const planning::Structure target = structureArg(inputs[1], "target");
   planning::PlanOutcome outcome = planning::plan(source, target);
@@ -61,7 +64,8 @@ int runSimulateCommand(const Args& args, std::ostream& out) {
   po::options_description options("simulate options");
   options.add_options()("input", po::value<std::vector<std::string>>(), ("a plan file, or SOURCE TARGET (positional), each " + planning::structureRefGrammar()).c_str())(
       "robots,k", po::value<std::string>()->default_value("1"), "number of hinge robots K (>= 1)")(
-      "policy", po::value<std::string>()->default_value("sequential"), "dispatch policy: sequential or parallel")(
+      "policy", po::value<std::string>()->default_value(std::string(agents::defaultDispatchPolicy().name)),
+      ("dispatch policy: " + core::described(agents::dispatchPolicies())).c_str())(
       "timing", po::value<std::string>(), "timing parameters, INI syntax (see --print-timing)")(
       "set", po::value<std::vector<std::string>>(), "override one timing parameter: KEY=VALUE (repeatable)")(
       "print-timing", "print the effective timing parameters in INI syntax and exit")(
@@ -73,7 +77,7 @@ int runSimulateCommand(const Args& args, std::ostream& out) {
       "max-events", po::value<std::string>()->default_value("0"), "hard cap on simulated events (0: from the plan size)");
   po::positional_options_description positional;
   positional.add("input", 2);
-  const auto vm = parseCommandLine(args, options, positional, kSynopsis, out);
+  const auto vm = parseCommandLine(args, options, positional, synopsis(), out);
   if (!vm) return 0;
 
   agents::SimOptions sim;
@@ -82,13 +86,14 @@ int runSimulateCommand(const Args& args, std::ostream& out) {
     out << agents::timingToIni(sim.timing);
     return 0;
   }
-  if (!vm->count("input")) throw UsageError("missing PLAN or SOURCE TARGET (usage: trussmorph " + kSynopsis + ")");
+  if (!vm->count("input")) throw UsageError("missing PLAN or SOURCE TARGET (usage: trussmorph " + synopsis() + ")");
   sim.robots = integerOption<int>(*vm, "robots");
   if (sim.robots < 1) throw UsageError("--robots must be at least 1, got " + std::to_string(sim.robots));
   const std::string policyName = (*vm)["policy"].as<std::string>();
-  const auto policy = agents::policyFromString(policyName);
-  if (!policy) throw UsageError("--policy: expected sequential or parallel, got '" + policyName + "'");
-  sim.policy = *policy;
+  sim.policy = agents::findDispatchPolicy(policyName);
+  if (!sim.policy) {
+    throw UsageError("--policy: expected " + core::alternatives(agents::dispatchPolicies()) + ", got '" + policyName + "'");
+  }
   sim.seed = integerOption<std::uint64_t>(*vm, "seed");
   sim.maxEvents = integerOption<std::uint64_t>(*vm, "max-events");
   sim.check = vm->count("check") > 0;

@@ -2,6 +2,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "agents/dispatch_policies.hpp"
 #include "core/errors.hpp"
 #include "core/text_io.hpp"
 #include "experiments/commands.hpp"
@@ -17,10 +18,12 @@ namespace {
 
 using nlohmann::json;
 
-const std::string kSynopsis =
-    "sweep [SWEEP.json] [--pair SRC->TGT|all-builtin|random:cubes=N,count=C,seed=S]... [--robots 1,2,4] "
-    "[--policies sequential,parallel] [--timing FILE]... [--set KEY=VALUE]... [--replicates N] [--base-seed S] "
-    "[-o runs.csv] [-j N] [--resume|--overwrite] [--shard I/N] [--traces DIR] [--list] [--quiet]";
+std::string synopsis() {
+  return "sweep [SWEEP.json] [--pair SRC->TGT|all-builtin|random:cubes=N,count=C,seed=S]... [--robots 1,2,4] "
+         "[--policies " + core::joinedNames(agents::dispatchPolicies(), ",") +
+         "] [--timing FILE]... [--set KEY=VALUE]... [--replicates N] [--base-seed S] "
+         "[-o runs.csv] [-j N] [--resume|--overwrite] [--shard I/N] [--traces DIR] [--list] [--quiet]";
+}
 
 std::uint64_t unsignedFlag(const std::string& text, const std::string& flag) {
   return core::parseInteger<std::uint64_t>(text, "--" + flag);
@@ -79,7 +82,7 @@ json specDocument(const po::variables_map& vm) {
 
 SweepSpec specFrom(const po::variables_map& vm) {
   if (!vm.count("spec") && !vm.count("pair")) {
-    throw UsageError("give a sweep file or --pair (usage: trussmorph " + kSynopsis + ")");
+    throw UsageError("give a sweep file or --pair (usage: trussmorph " + synopsis() + ")");
   }
   const std::string origin = vm.count("spec") ? vm["spec"].as<std::string>() : "command line";
   const std::filesystem::path baseDir =
@@ -97,7 +100,7 @@ void listRuns(const SweepSpec& spec, const Shard& shard, std::ostream& out) {
   for (const SweepRun& run : expandRuns(spec)) {
     if (!shard.contains(run.id)) continue;
     out << run.id << "\t" << spec.pairs[run.pair].name() << "\t" << spec.timings[run.timing].name << "\t"
-        << agents::toString(run.policy) << "\t" << run.robots << "\t" << run.replicate << "\t" << run.seed << "\n";
+        << run.policy->name << "\t" << run.robots << "\t" << run.replicate << "\t" << run.seed << "\n";
   }
 }
 
@@ -108,7 +111,9 @@ int runSweepCommand(const Args& args, std::ostream& out) {
   options.add_options()("spec", po::value<std::string>(), "sweep file (JSON, docs/csv-columns.md); flags override its keys")(
       "pair", po::value<std::vector<std::string>>(), "a pair SRC->TGT, all-builtin, or random:cubes=N,count=C,seed=S (repeatable)")(
       "robots", po::value<std::string>(), "robot counts, comma-separated (default 1)")(
-      "policies", po::value<std::string>(), "dispatch policies, comma-separated: sequential, parallel (default sequential)")(
+      "policies", po::value<std::string>(),
+      ("dispatch policies, comma-separated: " + core::described(agents::dispatchPolicies()) + " (default " +
+       std::string(agents::defaultDispatchPolicy().name) + ")").c_str())(
       "timing", po::value<std::vector<std::string>>(), "a timing file (INI), one variant each (repeatable)")(
       "set", po::value<std::vector<std::string>>(), "timing override KEY=VALUE for every variant (repeatable)")(
       "replicates", po::value<std::string>(), "runs per configuration, each with its own seed (default 1)")(
@@ -128,7 +133,7 @@ int runSweepCommand(const Args& args, std::ostream& out) {
       "seconds between progress log lines when stderr is not a terminal");
   po::positional_options_description positional;
   positional.add("spec", 1);
-  const auto vm = parseCommandLine(args, options, positional, kSynopsis, out);
+  const auto vm = parseCommandLine(args, options, positional, synopsis(), out);
   if (!vm) return 0;
   if (vm->count("resume") && vm->count("overwrite")) throw UsageError("--resume and --overwrite exclude each other");
   const SweepSpec spec = specFrom(*vm);

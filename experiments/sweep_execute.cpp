@@ -107,7 +107,7 @@ SweepReport runSweep(const SweepSpec& spec, const SweepSettings& settings) {
     const RunOutcome outcome = executeRun(spec, run, inputs, settings.tracesDir);
     if (outcome.status != RunStatus::ok) {
       spdlog::info("run {} ({}, {} robots, {}): {}: {}", run.id, spec.pairs[run.pair].name(), run.robots,
-                   agents::toString(run.policy), toString(outcome.status), outcome.reason);
+                   run.policy->name, toString(outcome.status), outcome.reason);
     }
     journal.append(run.id, runRow(spec, id, run, outcome));
     progress.runFinished(outcome.status != RunStatus::ok);

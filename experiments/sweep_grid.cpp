@@ -6,7 +6,7 @@ std::vector<SweepRun> expandRuns(const SweepSpec& spec) {
   std::vector<SweepRun> runs;
   for (std::size_t pair = 0; pair < spec.pairs.size(); ++pair) {
     for (std::size_t timing = 0; timing < spec.timings.size(); ++timing) {
-      for (agents::DispatchPolicy policy : spec.policies) {
+      for (const agents::DispatchPolicyEntry* policy : spec.policies) {
         for (int robots : spec.robots) {
           for (int replicate = 0; replicate < spec.replicates; ++replicate) {
             const std::size_t id = runs.size();

@@ -16,7 +16,7 @@ struct SweepRun {
   std::size_t id = 0;
   std::size_t pair = 0;     // index into spec.pairs
   std::size_t timing = 0;   // index into spec.timings
-  agents::DispatchPolicy policy = agents::DispatchPolicy::sequential;
+  const agents::DispatchPolicyEntry* policy = &agents::defaultDispatchPolicy();
   int robots = 1;
   int replicate = 0;
   std::uint64_t seed = 0;

@@ -135,7 +135,7 @@ core::CsvRecord runRow(const SweepSpec& spec, const std::string& specId, const S
       row.set(std::string(key.name), outcome.timing->timing->value(key.name));
     }
   }
-  row.set("policy", agents::toString(run.policy));
+  row.set("policy", run.policy->name);
   row.set("robots", run.robots);
   row.set("replicate", run.replicate);
   row.set("seed", run.seed);

@@ -147,10 +147,10 @@ SweepSpec parseSweepSpec(const json& doc, const std::string& origin, const std::
   }
   for (TimingVariant& t : spec.timings) std::sort(t.set.begin(), t.set.end());
   if (doc.contains("policies")) {
-    spec.policies = parseList<agents::DispatchPolicy>(doc["policies"], origin + ": policies", [](const json& v, const std::string& w) {
-      const auto policy = agents::policyFromString(stringAt(v, w));
-      if (!policy) fail(w, "unknown policy " + v.dump() + " (expected sequential or parallel)");
-      return *policy;
+    spec.policies = parseList<const agents::DispatchPolicyEntry*>(doc["policies"], origin + ": policies", [](const json& v, const std::string& w) {
+      const agents::DispatchPolicyEntry* policy = agents::findDispatchPolicy(stringAt(v, w));
+      if (!policy) fail(w, "unknown policy " + v.dump() + " (expected " + core::alternatives(agents::dispatchPolicies()) + ")");
+      return policy;
     });
   }
   if (doc.contains("robots")) {
@@ -191,7 +191,7 @@ json toJson(const SweepSpec& spec) {
     timings.push_back(variant);
   }
   json policies = json::array();
-  for (agents::DispatchPolicy p : spec.policies) policies.push_back(std::string(agents::toString(p)));
+  for (const agents::DispatchPolicyEntry* p : spec.policies) policies.push_back(std::string(p->name));
   return {{"format", kFormat},         {"version", kVersion},
           {"pairs", pairs},            {"timings", timings},
           {"policies", policies},      {"robots", spec.robots},

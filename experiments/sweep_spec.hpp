@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "agents/dispatch_policy.hpp"
+#include "agents/dispatch_policies.hpp"
 #include "planning/matcher.hpp"
 
 namespace trussmorph::experiments {
@@ -35,7 +35,7 @@ struct TimingVariant {
 struct SweepSpec {
   std::vector<SweepPair> pairs;
   std::vector<TimingVariant> timings{{"default", "", {}}};
-  std::vector<agents::DispatchPolicy> policies{agents::DispatchPolicy::sequential};
+  std::vector<const agents::DispatchPolicyEntry*> policies{&agents::defaultDispatchPolicy()};
   std::vector<int> robots{1};
   int replicates = 1;
   std::uint64_t baseSeed = 1;

@@ -7,4 +7,5 @@ trussmorph_add_test(agents_tests
     executor_test.cpp
     check_trace_test.cpp
     cli_test.cpp
+    dispatch_policies_test.cpp
   LIBS trussmorph::agents)

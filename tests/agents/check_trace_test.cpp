@@ -13,7 +13,7 @@ namespace {
 // A good multi-robot trace to corrupt.
 const Trace& goodTrace() {
   static const Trace trace = [] {
-    const CheckedRun run = simulateChecked(builtinPlan("G1", "G3"), 4, DispatchPolicy::parallel);
+    const CheckedRun run = simulateChecked(builtinPlan("G1", "G3"), 4, "parallel");
     requireGoodRun(run, builtinPlan("G1", "G3"));
     return run.result.trace;
   }();
@@ -137,7 +137,7 @@ TEST_CASE("the checker rejects a detach that cuts off part of a structure that w
   const planning::Plan plan =
       handPlan(source, {move(source, bar({0, 0, 1}, {0, 1, 1}), bar({1, 0, 1}, {2, 0, 1}), {{0, 0, 1}, {1, 0, 1}}),
                         move(source, bar({1, 1, 1}, {2, 1, 1}), bar({1, 1, 1}, {1, 1, 2}), {{1, 1, 1}})});
-  const CheckedRun run = simulateChecked(plan, 1, DispatchPolicy::sequential);
+  const CheckedRun run = simulateChecked(plan, 1, "sequential");
   requireGoodRun(run, plan);
   // Checked against a source with one more bar hanging off the pendant's outer end, the structure
   // is whole through the first move and in two parts after the pendant's detach: the second

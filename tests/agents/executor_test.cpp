@@ -29,15 +29,13 @@ std::vector<std::size_t> pickUpOrder(const Trace& trace) {
   return order;
 }
 
-const std::vector<DispatchPolicy> kPolicies{DispatchPolicy::sequential, DispatchPolicy::parallel};
-
 }  // namespace
 
 TEST_CASE("one robot carries a side one hop along the plan's path", "[executor]") {
   const planning::Structure cube = unitCube();
   const planning::Plan plan = handPlan(
       cube, {move(cube, bar({0, 0, 1}, {0, 1, 1}), bar({1, 0, 1}, {2, 0, 1}), {{0, 0, 1}, {1, 0, 1}})});
-  const CheckedRun run = simulateChecked(plan, 1, DispatchPolicy::sequential);
+  const CheckedRun run = simulateChecked(plan, 1, "sequential");
   requireGoodRun(run, plan);
   CHECK(loadedHops(run.result.trace) == 1);
   CHECK(run.check.loadedHops == 1);
@@ -50,7 +48,7 @@ TEST_CASE("a move without hops is done from a bar at the shared node", "[executo
   const planning::Plan plan =
       handPlan(cube, {move(cube, bar({0, 1, 1}, {1, 1, 1}), bar({1, 1, 1}, {2, 1, 1}), {{1, 1, 1}})});
   for (int k : {1, 2}) {
-    const CheckedRun run = simulateChecked(plan, k, DispatchPolicy::parallel);
+    const CheckedRun run = simulateChecked(plan, k, "parallel");
     requireGoodRun(run, plan);
     CHECK(loadedHops(run.result.trace) == 0);
   }
@@ -63,9 +61,9 @@ TEST_CASE("an element stored at a node and retrieved later", "[executor]") {
   planning::Move store = move(cube, from, Node{1, 0, 1}, {{0, 0, 1}, {1, 0, 1}});
   planning::Move retrieve{e, planning::BarType::side, Node{1, 0, 1}, bar({1, 0, 1}, {2, 0, 1}), {{1, 0, 1}}};
   const planning::Plan plan = handPlan(cube, {store, retrieve});
-  for (DispatchPolicy policy : kPolicies) {
+  for (const DispatchPolicyEntry& policy : dispatchPolicies()) {
     for (int k : {1, 3}) {
-      const CheckedRun run = simulateChecked(plan, k, policy);
+      const CheckedRun run = simulateChecked(plan, k, policy.name);
       requireGoodRun(run, plan);
       const SimSummary s = summarize(run.result, SimOptions{}, plan.moves.size());
       CHECK(s.actions[static_cast<std::size_t>(Action::store)].count == 1);
@@ -74,15 +72,15 @@ TEST_CASE("an element stored at a node and retrieved later", "[executor]") {
   }
 }
 
-TEST_CASE("every built-in pair, K in {1,2,4,8,16}, both policies: completes and checks", "[executor][builtin]") {
+TEST_CASE("every built-in pair, K in {1,2,4,8,16}, every policy: completes and checks", "[executor][builtin]") {
   const std::vector<std::string> names = planning::builtinNames();
   for (std::size_t i = 0; i < names.size(); ++i) {
     for (std::size_t j = i + 1; j < names.size(); ++j) {
       const planning::Plan& plan = builtinPlan(names[i], names[j]);
-      for (DispatchPolicy policy : kPolicies) {
+      for (const DispatchPolicyEntry& policy : dispatchPolicies()) {
         for (int k : {1, 2, 4, 8, 16}) {
-          INFO(names[i] << "->" << names[j] << " K=" << k << " " << toString(policy));
-          requireGoodRun(simulateChecked(plan, k, policy), plan);
+          INFO(names[i] << "->" << names[j] << " K=" << k << " " << policy.name);
+          requireGoodRun(simulateChecked(plan, k, policy.name), plan);
         }
       }
     }
@@ -94,9 +92,9 @@ TEST_CASE("with K = 1 moves run in plan order and loaded hops equal the plan's c
     const planning::Plan& plan = builtinPlan(s, t);
     std::vector<std::size_t> planOrder;
     for (const planning::Move& m : plan.moves) planOrder.push_back(m.element);
-    for (DispatchPolicy policy : kPolicies) {
-      INFO(s << "->" << t << " " << toString(policy));
-      const CheckedRun run = simulateChecked(plan, 1, policy);
+    for (const DispatchPolicyEntry& policy : dispatchPolicies()) {
+      INFO(s << "->" << t << " " << policy.name);
+      const CheckedRun run = simulateChecked(plan, 1, policy.name);
       requireGoodRun(run, plan);
       CHECK(static_cast<long>(loadedHops(run.result.trace)) == plan.summary.cost);
       CHECK(pickUpOrder(run.result.trace) == planOrder);
@@ -109,8 +107,8 @@ TEST_CASE("the parallel policy beats sequential on makespan for every built-in p
   for (std::size_t i = 0; i < names.size(); ++i) {
     for (std::size_t j = i + 1; j < names.size(); ++j) {
       const planning::Plan& plan = builtinPlan(names[i], names[j]);
-      const CheckedRun sequential = simulateChecked(plan, 4, DispatchPolicy::sequential);
-      const CheckedRun parallel = simulateChecked(plan, 4, DispatchPolicy::parallel);
+      const CheckedRun sequential = simulateChecked(plan, 4, "sequential");
+      const CheckedRun parallel = simulateChecked(plan, 4, "parallel");
       INFO(names[i] << "->" << names[j] << ": sequential " << sequential.result.makespan << " s, parallel "
                     << parallel.result.makespan << " s");
       CHECK(parallel.result.makespan < sequential.result.makespan);
@@ -121,14 +119,14 @@ TEST_CASE("the parallel policy beats sequential on makespan for every built-in p
 TEST_CASE("same plan, options and seed give the identical trace", "[executor][determinism]") {
   const planning::Plan& plan = builtinPlan("G1", "G3");
   for (std::uint64_t seed : {0u, 5u}) {
-    const CheckedRun a = simulateChecked(plan, 8, DispatchPolicy::parallel, seed);
-    const CheckedRun b = simulateChecked(plan, 8, DispatchPolicy::parallel, seed);
+    const CheckedRun a = simulateChecked(plan, 8, "parallel", seed);
+    const CheckedRun b = simulateChecked(plan, 8, "parallel", seed);
     CHECK(traceCsv(a.result.trace) == traceCsv(b.result.trace));
     CHECK(toJson(summarize(a.result, SimOptions{}, 0)) == toJson(summarize(b.result, SimOptions{}, 0)));
   }
 }
 
-TEST_CASE("property: random pairs x K in {1,3,8}, both policies", "[executor][property]") {
+TEST_CASE("property: random pairs x K in {1,3,8}, every policy", "[executor][property]") {
   std::mt19937_64 rng(2024);
   int pairs = 0;
   for (int attempt = 0; pairs < 60 && attempt < 400; ++attempt) {
@@ -142,10 +140,10 @@ TEST_CASE("property: random pairs x K in {1,3,8}, both policies", "[executor][pr
     const planning::PlanOutcome out = planning::plan(source, target);
     if (out.status != planning::PlanStatus::ok || out.plan.moves.empty()) continue;
     ++pairs;
-    for (DispatchPolicy policy : kPolicies) {
+    for (const DispatchPolicyEntry& policy : dispatchPolicies()) {
       for (int k : {1, 3, 8}) {
-        INFO("attempt " << attempt << " K=" << k << " " << toString(policy) << " moves " << out.plan.moves.size());
-        const CheckedRun run = simulateChecked(out.plan, k, policy, static_cast<std::uint64_t>(attempt));
+        INFO("attempt " << attempt << " K=" << k << " " << policy.name << " moves " << out.plan.moves.size());
+        const CheckedRun run = simulateChecked(out.plan, k, policy.name, static_cast<std::uint64_t>(attempt));
         requireGoodRun(run, out.plan);
         if (k == 1) CHECK(static_cast<long>(loadedHops(run.result.trace)) == out.plan.summary.cost);
       }
@@ -179,7 +177,7 @@ TEST_CASE("a robot starting on the bar to detach is sent out of the way", "[exec
   const planning::Plan plan = handPlan(cube, {move(cube, ground, bar({1, 0, 1}, {2, 0, 1}), {{1, 0, 0}, {1, 0, 1}})});
   SimOptions options;
   options.robots = 2;
-  options.policy = DispatchPolicy::parallel;
+  options.policy = findDispatchPolicy("parallel");
   options.starts = StartPositions{ground, bar({0, 0, 0}, {0, 1, 0})};
   const SimResult result = simulate(plan, options);
   INFO(result.reason);

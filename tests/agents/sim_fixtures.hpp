@@ -1,11 +1,12 @@
 // Plans for the agents tests: hand-made ones on a single cube and the planner's built-in pairs,
 // plus a helper that simulates a plan and checks its trace with the independent checker.
 //   planning::Plan p = handPlan(planning::fromCubes("cube", cube), {oneHopMove()});
-//   CheckedRun run = simulateChecked(p, 4, agents::DispatchPolicy::parallel);
+//   CheckedRun run = simulateChecked(p, 4, "parallel");   // a policy of agents/dispatch_policies.hpp
 #pragma once
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -74,10 +75,11 @@ struct CheckedRun {
   TraceCheck check;
 };
 
-inline CheckedRun simulateChecked(const planning::Plan& plan, int robots, DispatchPolicy policy, std::uint64_t seed = 0) {
+inline CheckedRun simulateChecked(const planning::Plan& plan, int robots, std::string_view policy, std::uint64_t seed = 0) {
   SimOptions options;
   options.robots = robots;
-  options.policy = policy;
+  options.policy = findDispatchPolicy(policy);
+  REQUIRE(options.policy != nullptr);
   options.seed = seed;
   options.check = true;
   CheckedRun run{simulate(plan, options), {}};

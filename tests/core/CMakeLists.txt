@@ -2,4 +2,5 @@ trussmorph_add_test(core_tests
   SOURCES
     csv_test.cpp
     number_format_test.cpp
+    registry_test.cpp
   LIBS trussmorph::core)

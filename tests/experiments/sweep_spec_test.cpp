@@ -41,7 +41,7 @@ TEST_CASE("a sweep expands into runs in the documented order, seeds mixed from b
   }
   CHECK(runs[1].replicate == 1);
   CHECK(runs[2].robots == 4);
-  CHECK(runs[4].policy == trussmorph::agents::DispatchPolicy::parallel);
+  CHECK(runs[4].policy->name == "parallel");
   CHECK(runs[8].pair == 1);
   std::set<std::uint64_t> seeds;
   for (const SweepRun& r : runs) seeds.insert(r.seed);
