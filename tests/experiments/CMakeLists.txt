@@ -9,4 +9,5 @@ trussmorph_add_test(experiments_tests
     sweep_shard_test.cpp
     sweep_plot_test.cpp
     hostile_input_test.cpp
+    registry_cli_test.cpp
   LIBS trussmorph::cli)
