@@ -28,21 +28,21 @@ struct KeyInfo {
 
 const std::vector<KeyInfo>& keyInfos() {
   static const std::vector<KeyInfo> infos{
-      {{"side_length_m", "length of a side bar in metres (diagonals sqrt(2), body bars sqrt(3) times)"},
+      {{"side_length_m", "m", "length of a side bar in metres (diagonals sqrt(2), body bars sqrt(3) times)"},
        Kind::positive, &HingeTiming::side_length_m},
-      {{"hinge_rate_deg_s", "hinge swing rate, degrees per second"}, Kind::positive, &HingeTiming::hinge_rate_deg_s},
-      {{"rotate_rate_deg_s", "rotation about the gripped bar, degrees per second"}, Kind::positive,
+      {{"hinge_rate_deg_s", "°/s", "hinge swing rate, degrees per second"}, Kind::positive, &HingeTiming::hinge_rate_deg_s},
+      {{"rotate_rate_deg_s", "°/s", "rotation about the gripped bar, degrees per second"}, Kind::positive,
        &HingeTiming::rotate_rate_deg_s},
-      {{"translate_speed_m_s", "travel along the gripped bar, metres per second"}, Kind::positive,
+      {{"translate_speed_m_s", "m/s", "travel along the gripped bar, metres per second"}, Kind::positive,
        &HingeTiming::translate_speed_m_s},
-      {{"grip_s", "close a gripper on a bar, seconds"}, Kind::duration, &HingeTiming::grip_s},
-      {{"release_s", "open a gripper, seconds"}, Kind::duration, &HingeTiming::release_s},
-      {{"detach_s", "unscrew an element into the pod, seconds"}, Kind::duration, &HingeTiming::detach_s},
-      {{"attach_s", "screw an element from the pod into its location, seconds"}, Kind::duration,
+      {{"grip_s", "s", "close a gripper on a bar, seconds"}, Kind::duration, &HingeTiming::grip_s},
+      {{"release_s", "s", "open a gripper, seconds"}, Kind::duration, &HingeTiming::release_s},
+      {{"detach_s", "s", "unscrew an element into the pod, seconds"}, Kind::duration, &HingeTiming::detach_s},
+      {{"attach_s", "s", "screw an element from the pod into its location, seconds"}, Kind::duration,
        &HingeTiming::attach_s},
-      {{"store_s", "leave a carried element at a node connector, seconds"}, Kind::duration, &HingeTiming::store_s},
-      {{"retrieve_s", "take an element from a node connector, seconds"}, Kind::duration, &HingeTiming::retrieve_s},
-      {{"capacity", "elements the pod carries (integer >= 1)"}, Kind::capacity, nullptr},
+      {{"store_s", "s", "leave a carried element at a node connector, seconds"}, Kind::duration, &HingeTiming::store_s},
+      {{"retrieve_s", "s", "take an element from a node connector, seconds"}, Kind::duration, &HingeTiming::retrieve_s},
+      {{"capacity", "elements", "elements the pod carries (integer >= 1)"}, Kind::capacity, nullptr},
   };
   return infos;
 }

@@ -45,6 +45,7 @@ struct HingeTiming {
 // One parameter's name and meaning, in print order.
 struct TimingKey {
   std::string_view name;
+  std::string_view unit;  // as in docs/timing.md and docs/csv-columns.md
   std::string_view meaning;
 };
 const std::vector<TimingKey>& timingKeys();

@@ -1,9 +1,9 @@
 #include <chrono>
-#include <cstdlib>
 #include <iomanip>
 #include <map>
+#include <optional>
+#include <string_view>
 
-#include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/text_io.hpp"
 #include "experiments/commands.hpp"
@@ -11,7 +11,6 @@
 #include "experiments/paper_table.hpp"
 #include "experiments/sweep_execute.hpp"
 #include "experiments/sweep_journal.hpp"
-#include "experiments/sweep_row.hpp"
 
 namespace trussmorph::experiments {
 
@@ -28,26 +27,26 @@ SweepSpec defaultSweep() {
   return spec;
 }
 
-// runs.csv read back: fields by column name.
+// runs.csv read back.
 class RunsTable {
  public:
-  explicit RunsTable(const std::string& path)
-      : rows_(readRunRows(core::readTextFile(path), path, runColumns(), false)) {
-    for (std::size_t i = 0; i < runColumns().size(); ++i) index_[runColumns()[i]] = i;
-  }
-  const std::string& at(const core::CsvRecord& row, const std::string& column) const { return row.at(index_.at(column)); }
+  explicit RunsTable(const std::string& path) : rows_(readRunRecords(core::readTextFile(path), path, false)) {}
   // The first row of `pair` with `policy` and `robots`, or null.
-  const core::CsvRecord* find(const std::string& pair, const std::string& policy, int robots) const {
+  const RunRecord* find(const std::string& pair, const std::string& policy, int robots) const {
     for (const auto& [id, row] : rows_) {
-      if (at(row, "pair") == pair && at(row, "policy") == policy && at(row, "robots") == std::to_string(robots)) return &row;
+      if (row.pair == pair && row.policy == policy && row.robots == robots) return &row;
     }
     return nullptr;
   }
 
  private:
-  std::map<std::size_t, core::CsvRecord> rows_;
-  std::map<std::string, std::size_t> index_;
+  std::map<std::size_t, RunRecord> rows_;
 };
+
+template <typename T>
+std::string shown(const std::optional<T>& value) {
+  return value ? std::to_string(*value) : std::string();
+}
 
 void printTableOne(const SweepSpec& spec, const RunsTable& runs, const std::vector<PaperRow>& paper,
                    const std::string& paperNote, std::ostream& out) {
@@ -68,17 +67,16 @@ void printTableOne(const SweepSpec& spec, const RunsTable& runs, const std::vect
       out << std::setw(8) << "-" << std::setw(8) << "-" << std::setw(8) << "-";
     }
     out << "  |";
-    const core::CsvRecord* row = runs.find(pair.name(), std::string(agents::toString(spec.policies.front())), kRobots.front());
+    const RunRecord* row = runs.find(pair.name(), std::string(agents::toString(spec.policies.front())), kRobots.front());
     if (row == nullptr) {
       out << "  (no run)\n";
       continue;
     }
-    const bool planned = !runs.at(*row, "cost_hops").empty();
-    const std::string& wall = runs.at(*row, "plan_wall_s");
-    out << std::setw(8) << runs.at(*row, "moving") << std::setw(8) << runs.at(*row, "cost_hops") << std::setw(9)
-        << runs.at(*row, "matching_cost_hops") << std::setw(8) << runs.at(*row, "queued") << std::setw(12)
-        << (planned ? "ok" : runs.at(*row, "status")) << std::setw(10) << std::fixed << std::setprecision(1)
-        << (wall.empty() ? 0.0 : 1000 * std::strtod(wall.c_str(), nullptr)) << "\n";
+    const bool planned = row->costHops.has_value();
+    out << std::setw(8) << shown(row->moving) << std::setw(8) << shown(row->costHops) << std::setw(9)
+        << shown(row->matchingCostHops) << std::setw(8) << shown(row->queued) << std::setw(12)
+        << (planned ? std::string_view("ok") : toString(row->status)) << std::setw(10) << std::fixed
+        << std::setprecision(1) << 1000 * row->planWallS.value_or(0.0) << "\n";
   }
 }
 
@@ -97,20 +95,20 @@ void printMakespans(const SweepSpec& spec, const RunsTable& runs, std::ostream& 
     for (std::size_t p = 0; p < spec.policies.size(); ++p) {
       out << (p == 0 ? "" : "  |");
       const std::string policy(agents::toString(spec.policies[p]));
-      const core::CsvRecord* single = runs.find(pair.name(), policy, 1);
-      const std::string& base = single ? runs.at(*single, "makespan_s") : std::string();
+      const RunRecord* single = runs.find(pair.name(), policy, 1);
+      const bool hasBase = single && single->makespanS;
+      const double base = hasBase ? *single->makespanS : 0.0;
       for (int k : kRobots) {
-        const core::CsvRecord* row = runs.find(pair.name(), policy, k);
-        const std::string makespan = row ? runs.at(*row, "makespan_s") : std::string();
-        if (makespan.empty()) {
-          out << std::setw(9) << (row ? runs.at(*row, "status") : "-");
+        const RunRecord* row = runs.find(pair.name(), policy, k);
+        if (!row || !row->makespanS) {
+          out << std::setw(9) << (row ? toString(row->status) : std::string_view("-"));
           continue;
         }
-        const double seconds = std::strtod(makespan.c_str(), nullptr);
+        const double seconds = *row->makespanS;
         out << std::setw(9) << std::fixed << std::setprecision(0) << seconds;
-        if (!base.empty() && seconds > 0) {
+        if (hasBase && seconds > 0) {
           auto& [sum, count] = speedups[{p, k}];
-          sum += std::strtod(base.c_str(), nullptr) / seconds;
+          sum += base / seconds;
           ++count;
         }
       }

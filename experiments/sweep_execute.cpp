@@ -10,7 +10,6 @@
 
 #include <spdlog/spdlog.h>
 
-#include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "experiments/sweep_grid.hpp"
 #include "experiments/sweep_journal.hpp"
@@ -83,7 +82,7 @@ SweepReport runSweep(const SweepSpec& spec, const SweepSettings& settings) {
     if (settings.shard.contains(run.id)) mine.push_back(run);
   }
   const SweepPaths paths = sweepPaths(partPath(settings.csvPath, settings.shard));
-  std::map<std::size_t, core::CsvRecord> previous;
+  std::map<std::size_t, RunRecord> previous;
   if (settings.resume) {
     previous = previousRows(paths, spec, settings.shard, all.size());
   } else if (!settings.overwrite) {
@@ -99,7 +98,7 @@ SweepReport runSweep(const SweepSpec& spec, const SweepSettings& settings) {
     if (!previous.count(run.id)) todo.push_back(run);
   }
   SweepReport report{paths.csv, mine.size(), mine.size() - todo.size(), {}};
-  RowJournal journal(paths, runColumns(), std::move(previous));
+  RowJournal journal(paths, std::move(previous));
   SweepProgress progress(mine.size(), report.resumed, settings.progress, settings.progressInterval);
   SweepInputs inputs(spec);
   const std::string id = specId(spec);
@@ -109,12 +108,12 @@ SweepReport runSweep(const SweepSpec& spec, const SweepSettings& settings) {
       spdlog::info("run {} ({}, {} robots, {}): {}: {}", run.id, spec.pairs[run.pair].name(), run.robots,
                    agents::toString(run.policy), toString(outcome.status), outcome.reason);
     }
-    journal.append(run.id, runRow(spec, id, run, outcome));
+    journal.append(runRecord(spec, id, run, outcome));
     progress.runFinished(outcome.status != RunStatus::ok);
   });
   journal.finish();
   progress.finish();
-  for (const auto& [run, row] : journal.rows()) ++report.statusCounts[row[2]];
+  for (const auto& [run, row] : journal.rows()) ++report.statusCounts[std::string(toString(row.status))];
   meta.finished = utcNow();
   meta.statusCounts = report.statusCounts;
   writeMeta(meta, paths.meta);

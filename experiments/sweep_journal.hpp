@@ -1,8 +1,8 @@
 // The runs CSV on disk. Rows as runs finish: appended to CSV.partial, one write(2) per row, so a killed
 // sweep keeps every finished row; at the end the final CSV is written sorted by run_id and renamed.
-//   RowJournal journal(paths, header, previousRows);   journal.append(row);   // any thread
+//   RowJournal journal(paths, previousRows);   journal.append(record);   // any thread
 //   journal.finish();   // runs.csv sorted by run_id, runs.csv.partial removed
-//   auto rows = readRunRows(text, "runs.csv", runColumns(), false);   // reading them back
+//   auto rows = readRunRecords(text, "runs.csv", false);   // reading them back
 #pragma once
 
 #include <cstddef>
@@ -10,7 +10,7 @@
 #include <mutex>
 #include <string>
 
-#include "core/csv.hpp"
+#include "experiments/sweep_row.hpp"
 
 namespace trussmorph::experiments {
 
@@ -26,33 +26,31 @@ class RowJournal {
  public:
   // Starts CSV.partial afresh (atomically) with the header and `previous` rows (resume), then
   // keeps it open for appending. Throws OutputError when it cannot.
-  RowJournal(SweepPaths paths, core::CsvRecord header, std::map<std::size_t, core::CsvRecord> previous);
+  RowJournal(SweepPaths paths, std::map<std::size_t, RunRecord> previous);
   RowJournal(const RowJournal&) = delete;
   RowJournal& operator=(const RowJournal&) = delete;
   ~RowJournal();
 
-  // Thread-safe; the row's first field is its run_id.
-  void append(std::size_t runId, core::CsvRecord row);
+  // Thread-safe.
+  void append(RunRecord record);
   // Writes the final CSV (header, rows by run_id) atomically and removes CSV.partial.
   void finish();
-  const std::map<std::size_t, core::CsvRecord>& rows() const { return rows_; }
+  const std::map<std::size_t, RunRecord>& rows() const { return rows_; }
 
  private:
   SweepPaths paths_;
-  core::CsvRecord header_;
-  std::map<std::size_t, core::CsvRecord> rows_;
+  std::map<std::size_t, RunRecord> rows_;
   std::mutex mutex_;
   int fd_ = -1;
 };
 
-// The whole text of a sweep CSV: the header, then the rows in order.
-std::string csvText(const core::CsvRecord& header, const std::map<std::size_t, core::CsvRecord>& rows);
+// The whole text of a runs CSV: the header, then the rows in run_id order.
+std::string runsCsvText(const std::map<std::size_t, RunRecord>& rows);
 
-// The rows of a runs CSV (or its .partial) by run_id, in any order in the file. The header must
-// equal `header`; with `allowTornTail` an unterminated last line is dropped (a write cut short by a
-// kill), otherwise it is an error. Throws DataError naming `origin` and the line for a bad header,
-// a wrong field count, a bad or duplicated run_id.
-std::map<std::size_t, core::CsvRecord> readRunRows(const std::string& text, const std::string& origin, const core::CsvRecord& header,
-                                             bool allowTornTail);
+// The rows of a runs CSV (or its .partial) by run_id, in any order in the file. The header must be
+// runHeader(); with `allowTornTail` an unterminated last line is dropped (a write cut short by a
+// kill), otherwise it is an error. Throws DataError naming `origin` and the record for a bad header,
+// a wrong field count, a field that does not read as its column's type, a duplicated run_id.
+std::map<std::size_t, RunRecord> readRunRecords(const std::string& text, const std::string& origin, bool allowTornTail);
 
 }  // namespace trussmorph::experiments

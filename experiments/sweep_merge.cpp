@@ -4,18 +4,16 @@
 #include <map>
 
 #include "core/atomic_file.hpp"
-#include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/text_io.hpp"
 #include "experiments/sweep_journal.hpp"
 #include "experiments/sweep_meta.hpp"
-#include "experiments/sweep_row.hpp"
 
 namespace trussmorph::experiments {
 
 namespace {
 
-std::string missingList(const std::map<std::size_t, core::CsvRecord>& rows, std::size_t total) {
+std::string missingList(const std::map<std::size_t, RunRecord>& rows, std::size_t total) {
   std::string list;
   std::size_t missing = 0;
   for (std::size_t id = 0; id < total; ++id) {
@@ -31,7 +29,7 @@ std::string missingList(const std::map<std::size_t, core::CsvRecord>& rows, std:
 
 MergeReport mergeParts(const std::vector<std::string>& parts, const std::string& output) {
   if (parts.empty()) throw UsageError("merge: no part files given");
-  std::map<std::size_t, core::CsvRecord> rows;
+  std::map<std::size_t, RunRecord> rows;
   std::map<std::size_t, std::string> origin;
   SweepMeta merged;
   std::string firstPart;
@@ -52,13 +50,14 @@ MergeReport mergeParts(const std::vector<std::string>& parts, const std::string&
     merged.resumed.insert(merged.resumed.end(), meta.resumed.begin(), meta.resumed.end());
     merged.started = std::min(merged.started, meta.started);
     merged.finished = meta.finished.empty() || merged.finished.empty() ? "" : std::max(merged.finished, meta.finished);
-    for (auto& [id, row] : readRunRows(core::readTextFile(part), part, runColumns(), false)) {
-      if (row[1] != meta.specId) {
-        throw DataError(part + ": run " + row[0] + " has spec_id " + row[1] + ", its meta says " + meta.specId);
+    for (auto& [id, row] : readRunRecords(core::readTextFile(part), part, false)) {
+      const std::string run = "run " + std::to_string(id);
+      if (row.specId != meta.specId) {
+        throw DataError(part + ": " + run + " has spec_id " + row.specId + ", its meta says " + meta.specId);
       }
-      if (id >= meta.runsTotal) throw DataError(part + ": run " + row[0] + " is not a run of this sweep");
+      if (id >= meta.runsTotal) throw DataError(part + ": " + run + " is not a run of this sweep");
       if (const auto seen = origin.find(id); seen != origin.end()) {
-        throw DataError("run " + row[0] + " is in both " + seen->second + " and " + part);
+        throw DataError(run + " is in both " + seen->second + " and " + part);
       }
       origin.emplace(id, part);
       rows.emplace(id, std::move(row));
@@ -70,8 +69,8 @@ MergeReport mergeParts(const std::vector<std::string>& parts, const std::string&
   merged.shard = Shard{};
   merged.runsInShard = rows.size();
   merged.statusCounts.clear();
-  for (const auto& [id, row] : rows) ++merged.statusCounts[row[2]];
-  core::writeFileAtomically(output, csvText(runColumns(), rows));
+  for (const auto& [id, row] : rows) ++merged.statusCounts[std::string(toString(row.status))];
+  core::writeFileAtomically(output, runsCsvText(rows));
   writeMeta(merged, sweepPaths(output).meta);
   return {rows.size(), parts.size()};
 }

@@ -2,11 +2,9 @@
 
 #include <filesystem>
 
-#include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/text_io.hpp"
 #include "experiments/sweep_meta.hpp"
-#include "experiments/sweep_row.hpp"
 #include "planning/structure_io.hpp"
 
 namespace trussmorph::experiments {
@@ -31,7 +29,7 @@ void checkNoPreviousOutput(const SweepPaths& paths) {
   }
 }
 
-std::map<std::size_t, core::CsvRecord> previousRows(const SweepPaths& paths, const SweepSpec& spec, const Shard& shard,
+std::map<std::size_t, RunRecord> previousRows(const SweepPaths& paths, const SweepSpec& spec, const Shard& shard,
                                               std::size_t runsTotal) {
   const std::string id = specId(spec);
   if (exists(paths.meta)) {
@@ -45,13 +43,14 @@ std::map<std::size_t, core::CsvRecord> previousRows(const SweepPaths& paths, con
                         ", this is shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count));
     }
   }
-  std::map<std::size_t, core::CsvRecord> rows;
+  std::map<std::size_t, RunRecord> rows;
   for (const std::string& path : {paths.csv, paths.partial}) {
     if (!exists(path)) continue;
-    for (auto& [run, row] : readRunRows(core::readTextFile(path), path, runColumns(), path == paths.partial)) {
-      if (row[1] != id) refuse(paths, path + ": run " + row[0] + " has spec_id " + row[1] + ", this spec is " + id);
+    for (auto& [run, row] : readRunRecords(core::readTextFile(path), path, path == paths.partial)) {
+      const std::string runName = path + ": run " + std::to_string(run);
+      if (row.specId != id) refuse(paths, runName + " has spec_id " + row.specId + ", this spec is " + id);
       if (run >= runsTotal || !shard.contains(run)) {
-        refuse(paths, path + ": run " + row[0] + " is not a run of this sweep" + (shard.whole() ? "" : " shard"));
+        refuse(paths, runName + " is not a run of this sweep" + (shard.whole() ? "" : " shard"));
       }
       rows.emplace(run, std::move(row));
     }

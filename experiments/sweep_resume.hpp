@@ -7,14 +7,13 @@
 #include <cstddef>
 #include <map>
 
-#include "core/csv.hpp"
 #include "experiments/sweep_journal.hpp"
 #include "experiments/sweep_shard.hpp"
 #include "experiments/sweep_spec.hpp"
 
 namespace trussmorph::experiments {
 
-std::map<std::size_t, core::CsvRecord> previousRows(const SweepPaths& paths, const SweepSpec& spec, const Shard& shard,
+std::map<std::size_t, RunRecord> previousRows(const SweepPaths& paths, const SweepSpec& spec, const Shard& shard,
                                               std::size_t runsTotal);
 
 // Throws UsageError when the CSV or CSV.partial exists (pass --resume or --overwrite).

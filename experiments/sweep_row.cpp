@@ -1,149 +1,245 @@
 #include "experiments/sweep_row.hpp"
 
-#include <algorithm>
-#include <map>
+#include <charconv>
+#include <cmath>
+#include <concepts>
 #include <numeric>
-#include <type_traits>
+#include <system_error>
 
-#include "agents/robot.hpp"
+#include "agents/hinge_timing.hpp"
 #include "core/csv.hpp"
+#include "core/errors.hpp"
+#include "core/parse_integer.hpp"
 #include "experiments/version.hpp"
 
 namespace trussmorph::experiments {
 
 namespace {
 
-constexpr std::size_t kActions = std::tuple_size_v<decltype(agents::SimSummary::actions)>;
+// One field's text for each value type: integers in decimal, doubles in the shortest round-trip
+// form, nothing for an absent value.
+std::string text(const std::string& value) { return value; }
+std::string text(double value) { return core::csvDouble(value); }
+std::string text(std::integral auto value) { return std::to_string(value); }
+std::string text(RunStatus value) { return std::string(toString(value)); }
+template <typename T>
+std::string text(const std::optional<T>& value) {
+  return value ? text(*value) : std::string();
+}
+
+// The reverse of text(): parse(text(v)) == v, so a record read back writes the same bytes.
+void parse(std::string_view field, std::string& value, const std::string&) { value = field; }
+void parse(std::string_view field, double& value, const std::string& where) {
+  const char* end = field.data() + field.size();
+  const auto [stop, error] = std::from_chars(field.data(), end, value);
+  if (field.empty() || error != std::errc() || stop != end || !std::isfinite(value)) {
+    throw DataError(where + ": expected a finite number, got '" + std::string(field) + "'");
+  }
+}
+void parse(std::string_view field, std::integral auto& value, const std::string& where) {
+  value = core::parseInteger<std::remove_reference_t<decltype(value)>, DataError>(field, where);
+}
+void parse(std::string_view field, RunStatus& value, const std::string& where) {
+  const std::optional<RunStatus> status = runStatusFromString(field);
+  if (!status) throw DataError(where + ": unknown status '" + std::string(field) + "'");
+  value = *status;
+}
+template <typename T>
+void parse(std::string_view field, std::optional<T>& value, const std::string& where) {
+  if (field.empty()) {
+    value.reset();
+    return;
+  }
+  T parsed{};
+  parse(field, parsed, where);
+  value = parsed;
+}
+
+// A column of the value `get(record)` (a reference into the record, const or not).
+template <typename Get>
+RunColumn column(std::string name, std::string unit, Get get, bool wallTime = false) {
+  return {std::move(name), std::move(unit), wallTime, [get](const RunRecord& r) { return text(get(r)); },
+          [get](RunRecord& r, std::string_view field, const std::string& where) { parse(field, get(r), where); }};
+}
 
 std::string actionName(std::size_t i) { return std::string(agents::toString(static_cast<agents::Action>(i))); }
 
-core::CsvRecord buildColumns() {
-  core::CsvRecord c = {"run_id", "spec_id", "status", "reason", "pair", "source", "target", "source_name", "target_name",
-                 "source_bars", "target_bars", "timing"};
-  for (const agents::TimingKey& key : agents::timingKeys()) c.emplace_back(key.name);
-  for (const char* name : {"policy", "robots", "replicate", "seed", "matcher", "kept", "moving", "matching_cost_hops",
-                           "cost_hops", "queued", "leftover", "unbuilt", "placement_rotation_deg", "placement_dx",
-                           "placement_dy", "plan_moves", "makespan_s", "end_s", "moves_done"}) {
-    c.emplace_back(name);
+std::vector<RunColumn> buildColumns() {
+  std::vector<RunColumn> c = {
+      column("run_id", "", [](auto& r) -> auto& { return r.runId; }),
+      column("spec_id", "", [](auto& r) -> auto& { return r.specId; }),
+      column("status", "", [](auto& r) -> auto& { return r.status; }),
+      column("reason", "", [](auto& r) -> auto& { return r.reason; }),
+      column("pair", "", [](auto& r) -> auto& { return r.pair; }),
+      column("source", "", [](auto& r) -> auto& { return r.source; }),
+      column("target", "", [](auto& r) -> auto& { return r.target; }),
+      column("source_name", "", [](auto& r) -> auto& { return r.sourceName; }),
+      column("target_name", "", [](auto& r) -> auto& { return r.targetName; }),
+      column("source_bars", "bars", [](auto& r) -> auto& { return r.sourceBars; }),
+      column("target_bars", "bars", [](auto& r) -> auto& { return r.targetBars; }),
+      column("timing", "", [](auto& r) -> auto& { return r.timing; }),
+  };
+  const std::vector<agents::TimingKey>& keys = agents::timingKeys();
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    c.push_back(column(std::string(keys[k].name), std::string(keys[k].unit),
+                       [k](auto& r) -> auto& { return r.timingValues.at(k); }));
   }
-  for (std::size_t i = 0; i < kActions; ++i) {
-    c.push_back("action_" + actionName(i) + "_count");
-    c.push_back("action_" + actionName(i) + "_s");
+  for (RunColumn& next : std::vector<RunColumn>{
+           column("policy", "", [](auto& r) -> auto& { return r.policy; }),
+           column("robots", "robots", [](auto& r) -> auto& { return r.robots; }),
+           column("replicate", "", [](auto& r) -> auto& { return r.replicate; }),
+           column("seed", "", [](auto& r) -> auto& { return r.seed; }),
+           column("matcher", "", [](auto& r) -> auto& { return r.matcher; }),
+           column("kept", "elements", [](auto& r) -> auto& { return r.kept; }),
+           column("moving", "elements", [](auto& r) -> auto& { return r.moving; }),
+           column("matching_cost_hops", "hops", [](auto& r) -> auto& { return r.matchingCostHops; }),
+           column("cost_hops", "hops", [](auto& r) -> auto& { return r.costHops; }),
+           column("queued", "moves", [](auto& r) -> auto& { return r.queued; }),
+           column("leftover", "elements", [](auto& r) -> auto& { return r.leftover; }),
+           column("unbuilt", "bars", [](auto& r) -> auto& { return r.unbuilt; }),
+           column("placement_rotation_deg", "degrees", [](auto& r) -> auto& { return r.placementRotationDeg; }),
+           column("placement_dx", "lattice units", [](auto& r) -> auto& { return r.placementDx; }),
+           column("placement_dy", "lattice units", [](auto& r) -> auto& { return r.placementDy; }),
+           column("plan_moves", "moves", [](auto& r) -> auto& { return r.planMoves; }),
+           column("makespan_s", "s", [](auto& r) -> auto& { return r.makespanS; }),
+           column("end_s", "s", [](auto& r) -> auto& { return r.endS; }),
+           column("moves_done", "moves", [](auto& r) -> auto& { return r.movesDone; }),
+       }) {
+    c.push_back(std::move(next));
   }
-  for (const char* name : {"loaded_steps", "empty_steps", "loaded_hops", "wait_s", "mean_utilisation", "events",
-                           "plan_wall_s", "sim_wall_s", "trussmorph_version"}) {
-    c.emplace_back(name);
+  for (std::size_t a = 0; a < kActionCount; ++a) {
+    c.push_back(column("action_" + actionName(a) + "_count", "actions", [a](auto& r) -> auto& { return r.actionCount[a]; }));
+    c.push_back(column("action_" + actionName(a) + "_s", "s", [a](auto& r) -> auto& { return r.actionSeconds[a]; }));
+  }
+  for (RunColumn& next : std::vector<RunColumn>{
+           column("loaded_steps", "steps", [](auto& r) -> auto& { return r.loadedSteps; }),
+           column("empty_steps", "steps", [](auto& r) -> auto& { return r.emptySteps; }),
+           column("loaded_hops", "hops", [](auto& r) -> auto& { return r.loadedHops; }),
+           column("wait_s", "s", [](auto& r) -> auto& { return r.waitS; }),
+           column("mean_utilisation", "1", [](auto& r) -> auto& { return r.meanUtilisation; }),
+           column("events", "events", [](auto& r) -> auto& { return r.events; }),
+           column("plan_wall_s", "s", [](auto& r) -> auto& { return r.planWallS; }, true),
+           column("sim_wall_s", "s", [](auto& r) -> auto& { return r.simWallS; }, true),
+           column("trussmorph_version", "", [](auto& r) -> auto& { return r.version; }),
+       }) {
+    c.push_back(std::move(next));
   }
   return c;
 }
 
-// Fields by column name, then laid out in header order; unnamed columns stay empty.
-class RowBuilder {
- public:
-  template <typename T>
-  void set(const std::string& column, const T& value) {
-    if constexpr (std::is_same_v<T, double>) {
-      fields_[column] = core::csvDouble(value);
-    } else if constexpr (std::is_arithmetic_v<T>) {
-      fields_[column] = std::to_string(value);
-    } else {
-      fields_[column] = std::string(value);
-    }
-  }
-  core::CsvRecord record() const {
-    core::CsvRecord row;
-    for (const std::string& column : runColumns()) {
-      const auto it = fields_.find(column);
-      row.push_back(it == fields_.end() ? std::string() : it->second);
-    }
-    return row;
-  }
-
- private:
-  std::map<std::string, std::string> fields_;
-};
-
-void setPlan(RowBuilder& row, const PlannedPair& planned) {
+void setPlan(RunRecord& r, const PlannedPair& planned) {
   if (planned.source) {
-    row.set("source_name", planned.source->name);
-    row.set("source_bars", planned.source->bars.size());
+    r.sourceName = planned.source->name;
+    r.sourceBars = planned.source->bars.size();
   }
   if (planned.target) {
-    row.set("target_name", planned.target->name);
-    row.set("target_bars", planned.target->bars.size());
+    r.targetName = planned.target->name;
+    r.targetBars = planned.target->bars.size();
   }
   if (!planned.outcome) return;
-  row.set("plan_wall_s", planned.wallSeconds);
+  r.planWallS = planned.wallSeconds;
   const planning::Plan& plan = planned.outcome->plan;
-  row.set("placement_rotation_deg", plan.placement.rotationDeg);
-  row.set("placement_dx", plan.placement.dx);
-  row.set("placement_dy", plan.placement.dy);
+  r.placementRotationDeg = plan.placement.rotationDeg;
+  r.placementDx = plan.placement.dx;
+  r.placementDy = plan.placement.dy;
   if (planned.status != RunStatus::ok) return;
   const planning::PlanSummary& s = plan.summary;
-  row.set("kept", s.kept);
-  row.set("moving", s.moving);
-  row.set("matching_cost_hops", s.matchingCost);
-  row.set("cost_hops", s.cost);
-  row.set("queued", s.queued);
-  row.set("leftover", s.leftover);
-  row.set("unbuilt", s.unbuilt);
-  row.set("plan_moves", plan.moves.size());
+  r.kept = s.kept;
+  r.moving = s.moving;
+  r.matchingCostHops = s.matchingCost;
+  r.costHops = s.cost;
+  r.queued = s.queued;
+  r.leftover = s.leftover;
+  r.unbuilt = s.unbuilt;
+  r.planMoves = plan.moves.size();
 }
 
-void setSim(RowBuilder& row, const agents::SimSummary& s, bool completed, double wallSeconds) {
-  if (completed) row.set("makespan_s", s.makespan);
-  row.set("end_s", s.endTime);
-  row.set("moves_done", s.movesDone);
-  for (std::size_t i = 0; i < kActions; ++i) {
-    row.set("action_" + actionName(i) + "_count", s.actions[i].count);
-    row.set("action_" + actionName(i) + "_s", s.actions[i].seconds);
+void setSim(RunRecord& r, const agents::SimSummary& s, bool completed, double wallSeconds) {
+  static_assert(std::tuple_size_v<decltype(s.actions)> == kActionCount);
+  if (completed) r.makespanS = s.makespan;
+  r.endS = s.endTime;
+  r.movesDone = s.movesDone;
+  for (std::size_t i = 0; i < kActionCount; ++i) {
+    r.actionCount[i] = s.actions[i].count;
+    r.actionSeconds[i] = s.actions[i].seconds;
   }
-  row.set("loaded_steps", s.loadedSteps);
-  row.set("empty_steps", s.emptySteps);
-  row.set("loaded_hops", s.loadedHops);
-  row.set("wait_s", s.waitSeconds);
+  r.loadedSteps = s.loadedSteps;
+  r.emptySteps = s.emptySteps;
+  r.loadedHops = s.loadedHops;
+  r.waitS = s.waitSeconds;
   if (!s.utilisation.empty()) {
-    row.set("mean_utilisation",
-            std::accumulate(s.utilisation.begin(), s.utilisation.end(), 0.0) / static_cast<double>(s.utilisation.size()));
+    r.meanUtilisation =
+        std::accumulate(s.utilisation.begin(), s.utilisation.end(), 0.0) / static_cast<double>(s.utilisation.size());
   }
-  row.set("events", s.events);
-  row.set("sim_wall_s", wallSeconds);
+  r.events = s.events;
+  r.simWallS = wallSeconds;
 }
 
 }  // namespace
 
-const core::CsvRecord& runColumns() {
-  static const core::CsvRecord columns = buildColumns();
+RunRecord::RunRecord() : timingValues(agents::timingKeys().size()) {}
+
+const std::vector<RunColumn>& runColumns() {
+  static const std::vector<RunColumn> columns = buildColumns();
   return columns;
 }
 
-bool isWallTimeColumn(std::string_view column) { return column == "plan_wall_s" || column == "sim_wall_s"; }
+const core::CsvRecord& runHeader() {
+  static const core::CsvRecord header = [] {
+    core::CsvRecord names;
+    for (const RunColumn& c : runColumns()) names.push_back(c.name);
+    return names;
+  }();
+  return header;
+}
 
-core::CsvRecord runRow(const SweepSpec& spec, const std::string& specId, const SweepRun& run, const RunOutcome& outcome) {
-  RowBuilder row;
-  const SweepPair& pair = spec.pairs.at(run.pair);
-  row.set("run_id", run.id);
-  row.set("spec_id", specId);
-  row.set("status", toString(outcome.status));
-  row.set("reason", outcome.reason);
-  row.set("pair", pair.name());
-  row.set("source", pair.source);
-  row.set("target", pair.target);
-  row.set("timing", spec.timings.at(run.timing).name);
-  if (outcome.timing && outcome.timing->timing) {
-    for (const agents::TimingKey& key : agents::timingKeys()) {
-      row.set(std::string(key.name), outcome.timing->timing->value(key.name));
-    }
+bool isWallTimeColumn(std::string_view column) {
+  for (const RunColumn& c : runColumns()) {
+    if (c.name == column) return c.wallTime;
   }
-  row.set("policy", agents::toString(run.policy));
-  row.set("robots", run.robots);
-  row.set("replicate", run.replicate);
-  row.set("seed", run.seed);
-  row.set("matcher", planning::toString(spec.matcher));
-  if (outcome.plan) setPlan(row, *outcome.plan);
-  if (outcome.sim) setSim(row, *outcome.sim, outcome.status == RunStatus::ok, outcome.simWallSeconds);
-  row.set("trussmorph_version", versionString());
-  return row.record();
+  return false;
+}
+
+core::CsvRecord csvFields(const RunRecord& record) {
+  core::CsvRecord fields;
+  for (const RunColumn& c : runColumns()) fields.push_back(c.format(record));
+  return fields;
+}
+
+RunRecord readRunRecord(const core::CsvRecord& fields, const std::string& where) {
+  const std::vector<RunColumn>& columns = runColumns();
+  if (fields.size() != columns.size()) {
+    throw DataError(where + ": " + std::to_string(fields.size()) + " fields, expected " + std::to_string(columns.size()));
+  }
+  RunRecord record;
+  for (std::size_t i = 0; i < columns.size(); ++i) columns[i].read(record, fields[i], where + ": " + columns[i].name);
+  return record;
+}
+
+RunRecord runRecord(const SweepSpec& spec, const std::string& specId, const SweepRun& run, const RunOutcome& outcome) {
+  RunRecord r;
+  const SweepPair& pair = spec.pairs.at(run.pair);
+  r.runId = run.id;
+  r.specId = specId;
+  r.status = outcome.status;
+  r.reason = outcome.reason;
+  r.pair = pair.name();
+  r.source = pair.source;
+  r.target = pair.target;
+  r.timing = spec.timings.at(run.timing).name;
+  if (outcome.timing && outcome.timing->timing) {
+    const std::vector<agents::TimingKey>& keys = agents::timingKeys();
+    for (std::size_t k = 0; k < keys.size(); ++k) r.timingValues[k] = outcome.timing->timing->value(keys[k].name);
+  }
+  r.policy = agents::toString(run.policy);
+  r.robots = run.robots;
+  r.replicate = run.replicate;
+  r.seed = run.seed;
+  r.matcher = planning::toString(spec.matcher);
+  if (outcome.plan) setPlan(r, *outcome.plan);
+  if (outcome.sim) setSim(r, *outcome.sim, outcome.status == RunStatus::ok, outcome.simWallSeconds);
+  r.version = versionString();
+  return r;
 }
 
 }  // namespace trussmorph::experiments

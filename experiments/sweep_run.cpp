@@ -90,6 +90,14 @@ std::string_view toString(RunStatus status) {
   return "error";
 }
 
+std::optional<RunStatus> runStatusFromString(std::string_view name) {
+  for (RunStatus status : {RunStatus::ok, RunStatus::infeasible, RunStatus::deadlock, RunStatus::livelock,
+                           RunStatus::violation, RunStatus::input_error, RunStatus::error}) {
+    if (toString(status) == name) return status;
+  }
+  return std::nullopt;
+}
+
 SweepInputs::SweepInputs(const SweepSpec& spec) : spec_(spec), once_(spec.pairs.size()), plans_(spec.pairs.size()) {
   for (const TimingVariant& variant : spec.timings) timings_.push_back(resolveTiming(variant));
 }

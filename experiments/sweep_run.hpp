@@ -24,6 +24,7 @@ namespace trussmorph::experiments {
 // file could not be read or is invalid. error: anything else that went wrong in this run.
 enum class RunStatus { ok, infeasible, deadlock, livelock, violation, input_error, error };
 std::string_view toString(RunStatus status);
+std::optional<RunStatus> runStatusFromString(std::string_view name);
 
 struct PlannedPair {
   std::optional<planning::Structure> source;  // absent when it could not be loaded

@@ -8,4 +8,5 @@ trussmorph_add_test(experiments_tests
     sweep_resume_test.cpp
     sweep_shard_test.cpp
     sweep_plot_test.cpp
+    run_record_test.cpp
   LIBS trussmorph::cli)

@@ -124,7 +124,7 @@ TEST_CASE("shards: I/N, Slurm array variables, part file names") {
 }
 
 TEST_CASE("runs.csv columns are unique snake_case, run_id and spec_id first") {
-  const trussmorph::core::CsvRecord& columns = runColumns();
+  const trussmorph::core::CsvRecord& columns = runHeader();
   REQUIRE(columns.size() > 40);
   CHECK(columns[0] == "run_id");
   CHECK(columns[1] == "spec_id");
