@@ -62,6 +62,10 @@ RunColumn column(std::string name, std::string unit, Get get, bool wallTime = fa
           [get](RunRecord& r, std::string_view field, const std::string& where) { parse(field, get(r), where); }};
 }
 
+void append(std::vector<RunColumn>& to, std::vector<RunColumn> more) {
+  for (RunColumn& c : more) to.push_back(std::move(c));
+}
+
 std::string actionName(std::size_t i) { return std::string(agents::toString(static_cast<agents::Action>(i))); }
 
 std::vector<RunColumn> buildColumns() {
@@ -84,46 +88,42 @@ std::vector<RunColumn> buildColumns() {
     c.push_back(column(std::string(keys[k].name), std::string(keys[k].unit),
                        [k](auto& r) -> auto& { return r.timingValues.at(k); }));
   }
-  for (RunColumn& next : std::vector<RunColumn>{
-           column("policy", "", [](auto& r) -> auto& { return r.policy; }),
-           column("robots", "robots", [](auto& r) -> auto& { return r.robots; }),
-           column("replicate", "", [](auto& r) -> auto& { return r.replicate; }),
-           column("seed", "", [](auto& r) -> auto& { return r.seed; }),
-           column("matcher", "", [](auto& r) -> auto& { return r.matcher; }),
-           column("kept", "elements", [](auto& r) -> auto& { return r.kept; }),
-           column("moving", "elements", [](auto& r) -> auto& { return r.moving; }),
-           column("matching_cost_hops", "hops", [](auto& r) -> auto& { return r.matchingCostHops; }),
-           column("cost_hops", "hops", [](auto& r) -> auto& { return r.costHops; }),
-           column("queued", "moves", [](auto& r) -> auto& { return r.queued; }),
-           column("leftover", "elements", [](auto& r) -> auto& { return r.leftover; }),
-           column("unbuilt", "bars", [](auto& r) -> auto& { return r.unbuilt; }),
-           column("placement_rotation_deg", "degrees", [](auto& r) -> auto& { return r.placementRotationDeg; }),
-           column("placement_dx", "lattice units", [](auto& r) -> auto& { return r.placementDx; }),
-           column("placement_dy", "lattice units", [](auto& r) -> auto& { return r.placementDy; }),
-           column("plan_moves", "moves", [](auto& r) -> auto& { return r.planMoves; }),
-           column("makespan_s", "s", [](auto& r) -> auto& { return r.makespanS; }),
-           column("end_s", "s", [](auto& r) -> auto& { return r.endS; }),
-           column("moves_done", "moves", [](auto& r) -> auto& { return r.movesDone; }),
-       }) {
-    c.push_back(std::move(next));
-  }
+  append(c, {
+                column("policy", "", [](auto& r) -> auto& { return r.policy; }),
+                column("robots", "robots", [](auto& r) -> auto& { return r.robots; }),
+                column("replicate", "", [](auto& r) -> auto& { return r.replicate; }),
+                column("seed", "", [](auto& r) -> auto& { return r.seed; }),
+                column("matcher", "", [](auto& r) -> auto& { return r.matcher; }),
+                column("kept", "elements", [](auto& r) -> auto& { return r.kept; }),
+                column("moving", "elements", [](auto& r) -> auto& { return r.moving; }),
+                column("matching_cost_hops", "hops", [](auto& r) -> auto& { return r.matchingCostHops; }),
+                column("cost_hops", "hops", [](auto& r) -> auto& { return r.costHops; }),
+                column("queued", "moves", [](auto& r) -> auto& { return r.queued; }),
+                column("leftover", "elements", [](auto& r) -> auto& { return r.leftover; }),
+                column("unbuilt", "bars", [](auto& r) -> auto& { return r.unbuilt; }),
+                column("placement_rotation_deg", "degrees", [](auto& r) -> auto& { return r.placementRotationDeg; }),
+                column("placement_dx", "lattice units", [](auto& r) -> auto& { return r.placementDx; }),
+                column("placement_dy", "lattice units", [](auto& r) -> auto& { return r.placementDy; }),
+                column("plan_moves", "moves", [](auto& r) -> auto& { return r.planMoves; }),
+                column("makespan_s", "s", [](auto& r) -> auto& { return r.makespanS; }),
+                column("end_s", "s", [](auto& r) -> auto& { return r.endS; }),
+                column("moves_done", "moves", [](auto& r) -> auto& { return r.movesDone; }),
+            });
   for (std::size_t a = 0; a < kActionCount; ++a) {
     c.push_back(column("action_" + actionName(a) + "_count", "actions", [a](auto& r) -> auto& { return r.actionCount[a]; }));
     c.push_back(column("action_" + actionName(a) + "_s", "s", [a](auto& r) -> auto& { return r.actionSeconds[a]; }));
   }
-  for (RunColumn& next : std::vector<RunColumn>{
-           column("loaded_steps", "steps", [](auto& r) -> auto& { return r.loadedSteps; }),
-           column("empty_steps", "steps", [](auto& r) -> auto& { return r.emptySteps; }),
-           column("loaded_hops", "hops", [](auto& r) -> auto& { return r.loadedHops; }),
-           column("wait_s", "s", [](auto& r) -> auto& { return r.waitS; }),
-           column("mean_utilisation", "1", [](auto& r) -> auto& { return r.meanUtilisation; }),
-           column("events", "events", [](auto& r) -> auto& { return r.events; }),
-           column("plan_wall_s", "s", [](auto& r) -> auto& { return r.planWallS; }, true),
-           column("sim_wall_s", "s", [](auto& r) -> auto& { return r.simWallS; }, true),
-           column("trussmorph_version", "", [](auto& r) -> auto& { return r.version; }),
-       }) {
-    c.push_back(std::move(next));
-  }
+  append(c, {
+                column("loaded_steps", "steps", [](auto& r) -> auto& { return r.loadedSteps; }),
+                column("empty_steps", "steps", [](auto& r) -> auto& { return r.emptySteps; }),
+                column("loaded_hops", "hops", [](auto& r) -> auto& { return r.loadedHops; }),
+                column("wait_s", "s", [](auto& r) -> auto& { return r.waitS; }),
+                column("mean_utilisation", "1", [](auto& r) -> auto& { return r.meanUtilisation; }),
+                column("events", "events", [](auto& r) -> auto& { return r.events; }),
+                column("plan_wall_s", "s", [](auto& r) -> auto& { return r.planWallS; }, true),
+                column("sim_wall_s", "s", [](auto& r) -> auto& { return r.simWallS; }, true),
+                column("trussmorph_version", "", [](auto& r) -> auto& { return r.version; }),
+            });
   return c;
 }
 
