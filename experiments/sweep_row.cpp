@@ -231,7 +231,7 @@ RunRecord runRecord(const SweepSpec& spec, const std::string& specId, const Swee
     const std::vector<agents::TimingKey>& keys = agents::timingKeys();
     for (std::size_t k = 0; k < keys.size(); ++k) r.timingValues[k] = outcome.timing->timing->value(keys[k].name);
   }
-  r.policy = agents::toString(run.policy);
+  r.policy = run.policy->name;
   r.robots = run.robots;
   r.replicate = run.replicate;
   r.seed = run.seed;
