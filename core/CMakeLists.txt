@@ -1,9 +1,12 @@
+configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
+
 add_library(trussmorph_core
   log.cpp
   text_io.cpp
   atomic_file.cpp
   number_format.cpp
   csv.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
 )
 add_library(trussmorph::core ALIAS trussmorph_core)
 target_include_directories(trussmorph_core PUBLIC ${PROJECT_SOURCE_DIR})

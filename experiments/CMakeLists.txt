@@ -1,5 +1,6 @@
-configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
+add_subdirectory(sweep)
 
+# The trussmorph command line: one file per subcommand, shared option handling, the exit codes.
 add_library(trussmorph_cli
   cli.cpp
   options.cpp
@@ -8,26 +9,14 @@ add_library(trussmorph_cli
   cmd_demo.cpp
   cmd_sweep.cpp
   cmd_merge.cpp
-  sweep_spec.cpp
-  sweep_grid.cpp
-  sweep_shard.cpp
-  sweep_run.cpp
-  sweep_row.cpp
-  sweep_journal.cpp
-  sweep_meta.cpp
-  sweep_resume.cpp
-  sweep_merge.cpp
-  sweep_progress.cpp
-  sweep_execute.cpp
   cmd_simulate.cpp
   cmd_check_trace.cpp
   paper_table.cpp
   plan_report.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
 )
 add_library(trussmorph::cli ALIAS trussmorph_cli)
 target_include_directories(trussmorph_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(trussmorph_cli PUBLIC trussmorph::agents trussmorph::planning trussmorph::core Boost::program_options spdlog::spdlog)
+target_link_libraries(trussmorph_cli PUBLIC trussmorph::sweep trussmorph::agents trussmorph::planning trussmorph::core Boost::program_options spdlog::spdlog)
 
 add_executable(trussmorph main.cpp)
 target_link_libraries(trussmorph PRIVATE trussmorph::cli)

@@ -8,7 +8,7 @@
 
 #include "core/errors.hpp"
 #include "experiments/commands.hpp"
-#include "experiments/version.hpp"
+#include "core/version.hpp"
 
 namespace trussmorph::experiments {
 
@@ -52,7 +52,7 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     return 0;
   }
   if (name == "--version") {
-    out << "trussmorph " << versionString() << "\n";
+    out << "trussmorph " << core::versionString() << "\n";
     return 0;
   }
   for (const Command& c : kCommands) {

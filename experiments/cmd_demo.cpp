@@ -9,8 +9,8 @@
 #include "experiments/commands.hpp"
 #include "experiments/options.hpp"
 #include "experiments/paper_table.hpp"
-#include "experiments/sweep_execute.hpp"
-#include "experiments/sweep_journal.hpp"
+#include "experiments/sweep/execute.hpp"
+#include "experiments/sweep/journal.hpp"
 
 namespace trussmorph::experiments {
 

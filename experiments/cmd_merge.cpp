@@ -1,7 +1,7 @@
 #include "core/errors.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/options.hpp"
-#include "experiments/sweep_merge.hpp"
+#include "experiments/sweep/merge.hpp"
 
 namespace trussmorph::experiments {
 

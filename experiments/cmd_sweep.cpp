@@ -8,9 +8,9 @@
 #include "experiments/commands.hpp"
 #include "experiments/options.hpp"
 #include "core/parse_integer.hpp"
-#include "experiments/sweep_execute.hpp"
-#include "experiments/sweep_grid.hpp"
-#include "experiments/sweep_spec.hpp"
+#include "experiments/sweep/execute.hpp"
+#include "experiments/sweep/grid.hpp"
+#include "experiments/sweep/spec.hpp"
 
 namespace trussmorph::experiments {
 

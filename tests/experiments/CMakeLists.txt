@@ -10,4 +10,4 @@ trussmorph_add_test(experiments_tests
     sweep_plot_test.cpp
     run_record_test.cpp
     registry_cli_test.cpp
-  LIBS trussmorph::cli)
+  LIBS trussmorph::cli trussmorph::sweep)

@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "core/errors.hpp"
-#include "experiments/sweep_journal.hpp"
-#include "experiments/sweep_row.hpp"
+#include "experiments/sweep/journal.hpp"
+#include "experiments/sweep/run_record.hpp"
 #include "sweep_test_support.hpp"
 
 using namespace trussmorph::testing;

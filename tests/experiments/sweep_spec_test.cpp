@@ -4,10 +4,10 @@
 
 #include "core/csv.hpp"
 #include "core/errors.hpp"
-#include "experiments/sweep_grid.hpp"
-#include "experiments/sweep_row.hpp"
-#include "experiments/sweep_shard.hpp"
-#include "experiments/sweep_spec.hpp"
+#include "experiments/sweep/grid.hpp"
+#include "experiments/sweep/run_record.hpp"
+#include "experiments/sweep/shard.hpp"
+#include "experiments/sweep/spec.hpp"
 
 using namespace trussmorph::experiments;
 using nlohmann::json;

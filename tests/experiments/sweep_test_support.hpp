@@ -20,7 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/csv.hpp"
-#include "experiments/sweep_row.hpp"
+#include "experiments/sweep/run_record.hpp"
 #include "run_cli.hpp"
 
 namespace trussmorph::testing {

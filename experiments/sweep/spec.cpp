@@ -1,4 +1,4 @@
-#include "experiments/sweep_spec.hpp"
+#include "experiments/sweep/spec.hpp"
 
 #include <algorithm>
 #include <cstdio>

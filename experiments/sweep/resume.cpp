@@ -1,10 +1,10 @@
-#include "experiments/sweep_resume.hpp"
+#include "experiments/sweep/resume.hpp"
 
 #include <filesystem>
 
 #include "core/errors.hpp"
 #include "core/text_io.hpp"
-#include "experiments/sweep_meta.hpp"
+#include "experiments/sweep/meta.hpp"
 #include "planning/structure_io.hpp"
 
 namespace trussmorph::experiments {

@@ -1,4 +1,4 @@
-#include "experiments/sweep_meta.hpp"
+#include "experiments/sweep/meta.hpp"
 
 #include <unistd.h>
 
@@ -8,7 +8,7 @@
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/text_io.hpp"
-#include "experiments/version.hpp"
+#include "core/version.hpp"
 #include "planning/structure_io.hpp"
 
 namespace trussmorph::experiments {
@@ -41,7 +41,7 @@ SweepMeta newMeta(const SweepSpec& spec, const Shard& shard, std::size_t runsTot
   meta.shard = shard;
   meta.runsTotal = runsTotal;
   meta.runsInShard = runsInShard;
-  meta.version = versionString();
+  meta.version = core::versionString();
   meta.hosts = {hostName()};
   meta.started = utcNow();
   return meta;

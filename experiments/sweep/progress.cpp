@@ -1,4 +1,4 @@
-#include "experiments/sweep_progress.hpp"
+#include "experiments/sweep/progress.hpp"
 
 #include <unistd.h>
 

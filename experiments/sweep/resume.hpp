@@ -7,9 +7,9 @@
 #include <cstddef>
 #include <map>
 
-#include "experiments/sweep_journal.hpp"
-#include "experiments/sweep_shard.hpp"
-#include "experiments/sweep_spec.hpp"
+#include "experiments/sweep/journal.hpp"
+#include "experiments/sweep/shard.hpp"
+#include "experiments/sweep/spec.hpp"
 
 namespace trussmorph::experiments {
 

@@ -1,4 +1,4 @@
-#include "experiments/sweep_shard.hpp"
+#include "experiments/sweep/shard.hpp"
 
 #include <filesystem>
 

@@ -1,4 +1,4 @@
-#include "experiments/sweep_merge.hpp"
+#include "experiments/sweep/merge.hpp"
 
 #include <algorithm>
 #include <map>
@@ -6,8 +6,8 @@
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/text_io.hpp"
-#include "experiments/sweep_journal.hpp"
-#include "experiments/sweep_meta.hpp"
+#include "experiments/sweep/journal.hpp"
+#include "experiments/sweep/meta.hpp"
 
 namespace trussmorph::experiments {
 

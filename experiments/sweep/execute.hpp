@@ -8,9 +8,9 @@
 #include <map>
 #include <string>
 
-#include "experiments/sweep_progress.hpp"
-#include "experiments/sweep_shard.hpp"
-#include "experiments/sweep_spec.hpp"
+#include "experiments/sweep/progress.hpp"
+#include "experiments/sweep/shard.hpp"
+#include "experiments/sweep/spec.hpp"
 
 namespace trussmorph::experiments {
 

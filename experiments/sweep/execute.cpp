@@ -1,4 +1,4 @@
-#include "experiments/sweep_execute.hpp"
+#include "experiments/sweep/execute.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -11,12 +11,12 @@
 #include <spdlog/spdlog.h>
 
 #include "core/errors.hpp"
-#include "experiments/sweep_grid.hpp"
-#include "experiments/sweep_journal.hpp"
-#include "experiments/sweep_meta.hpp"
-#include "experiments/sweep_resume.hpp"
-#include "experiments/sweep_row.hpp"
-#include "experiments/sweep_run.hpp"
+#include "experiments/sweep/grid.hpp"
+#include "experiments/sweep/journal.hpp"
+#include "experiments/sweep/meta.hpp"
+#include "experiments/sweep/resume.hpp"
+#include "experiments/sweep/run_record.hpp"
+#include "experiments/sweep/run.hpp"
 
 namespace trussmorph::experiments {
 

@@ -13,8 +13,8 @@
 
 #include "agents/hinge_timing.hpp"
 #include "agents/summary.hpp"
-#include "experiments/sweep_grid.hpp"
-#include "experiments/sweep_spec.hpp"
+#include "experiments/sweep/grid.hpp"
+#include "experiments/sweep/spec.hpp"
 #include "planning/planner.hpp"
 
 namespace trussmorph::experiments {

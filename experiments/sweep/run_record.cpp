@@ -1,4 +1,4 @@
-#include "experiments/sweep_row.hpp"
+#include "experiments/sweep/run_record.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/parse_integer.hpp"
-#include "experiments/version.hpp"
+#include "core/version.hpp"
 
 namespace trussmorph::experiments {
 
@@ -238,7 +238,7 @@ RunRecord runRecord(const SweepSpec& spec, const std::string& specId, const Swee
   r.matcher = planning::toString(spec.matcher);
   if (outcome.plan) setPlan(r, *outcome.plan);
   if (outcome.sim) setSim(r, *outcome.sim, outcome.status == RunStatus::ok, outcome.simWallSeconds);
-  r.version = versionString();
+  r.version = core::versionString();
   return r;
 }
 

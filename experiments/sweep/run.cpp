@@ -1,4 +1,4 @@
-#include "experiments/sweep_run.hpp"
+#include "experiments/sweep/run.hpp"
 
 #include <algorithm>
 #include <chrono>

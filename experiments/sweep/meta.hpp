@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "experiments/sweep_shard.hpp"
-#include "experiments/sweep_spec.hpp"
+#include "experiments/sweep/shard.hpp"
+#include "experiments/sweep/spec.hpp"
 
 namespace trussmorph::experiments {
 

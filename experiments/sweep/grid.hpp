@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "experiments/sweep_spec.hpp"
+#include "experiments/sweep/spec.hpp"
 
 namespace trussmorph::experiments {
 

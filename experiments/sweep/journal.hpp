@@ -10,7 +10,7 @@
 #include <mutex>
 #include <string>
 
-#include "experiments/sweep_row.hpp"
+#include "experiments/sweep/run_record.hpp"
 
 namespace trussmorph::experiments {
 

@@ -1,4 +1,4 @@
-#include "experiments/sweep_journal.hpp"
+#include "experiments/sweep/journal.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -15,9 +15,9 @@
 
 #include "agents/robot.hpp"
 #include "core/csv.hpp"
-#include "experiments/sweep_grid.hpp"
-#include "experiments/sweep_run.hpp"
-#include "experiments/sweep_spec.hpp"
+#include "experiments/sweep/grid.hpp"
+#include "experiments/sweep/run.hpp"
+#include "experiments/sweep/spec.hpp"
 
 namespace trussmorph::experiments {
 

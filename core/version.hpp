@@ -4,8 +4,8 @@
 
 #include <string>
 
-namespace trussmorph::experiments {
+namespace trussmorph::core {
 
 std::string versionString();
 
-}  // namespace trussmorph::experiments
+}  // namespace trussmorph::core

@@ -1,4 +1,4 @@
-#include "experiments/sweep_grid.hpp"
+#include "experiments/sweep/grid.hpp"
 
 namespace trussmorph::experiments {
 
