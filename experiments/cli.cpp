@@ -10,7 +10,7 @@
 
 #include "core/errors.hpp"
 #include "experiments/commands.hpp"
-#include "experiments/version.hpp"
+#include "core/version.hpp"
 
 namespace trussmorph::experiments {
 
@@ -64,7 +64,7 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     return flushed(0, out, err, "trussmorph");
   }
   if (name == "--version") {
-    out << "trussmorph " << versionString() << "\n";
+    out << "trussmorph " << core::versionString() << "\n";
     return flushed(0, out, err, "trussmorph");
   }
   for (const Command& c : kCommands) {

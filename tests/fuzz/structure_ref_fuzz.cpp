@@ -4,7 +4,7 @@
 // every time.
 #include <nlohmann/json.hpp>
 
-#include "experiments/sweep_spec.hpp"
+#include "experiments/sweep/spec.hpp"
 #include "fuzz_support.hpp"
 #include "planning/structure_ref.hpp"
 

@@ -1,7 +1,7 @@
 // Sweep meta files (runs.meta.json, read by merge and resume): parse; accepted meta written as
 // JSON reads back equal.
 #include "core/text_io.hpp"
-#include "experiments/sweep_meta.hpp"
+#include "experiments/sweep/meta.hpp"
 #include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,6 +1,6 @@
 // Sweep specs: parse; an accepted spec's canonical JSON parses to the same spec (and id).
 #include "core/text_io.hpp"
-#include "experiments/sweep_spec.hpp"
+#include "experiments/sweep/spec.hpp"
 #include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

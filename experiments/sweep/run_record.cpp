@@ -1,4 +1,4 @@
-#include "experiments/sweep_row.hpp"
+#include "experiments/sweep/run_record.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -9,8 +9,9 @@
 #include "agents/hinge_timing.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
+#include "core/excerpt.hpp"
 #include "core/parse_integer.hpp"
-#include "experiments/version.hpp"
+#include "core/version.hpp"
 
 namespace trussmorph::experiments {
 
@@ -33,7 +34,7 @@ void parse(std::string_view field, double& value, const std::string& where) {
   const char* end = field.data() + field.size();
   const auto [stop, error] = std::from_chars(field.data(), end, value);
   if (field.empty() || error != std::errc() || stop != end || !std::isfinite(value)) {
-    throw DataError(where + ": expected a finite number, got '" + std::string(field) + "'");
+    throw DataError(where + ": expected a finite number, got '" + core::excerpt(field) + "'");
   }
 }
 void parse(std::string_view field, std::integral auto& value, const std::string& where) {
@@ -41,7 +42,7 @@ void parse(std::string_view field, std::integral auto& value, const std::string&
 }
 void parse(std::string_view field, RunStatus& value, const std::string& where) {
   const std::optional<RunStatus> status = runStatusFromString(field);
-  if (!status) throw DataError(where + ": unknown status '" + std::string(field) + "'");
+  if (!status) throw DataError(where + ": unknown status '" + core::excerpt(field) + "'");
   value = *status;
 }
 template <typename T>
@@ -238,7 +239,7 @@ RunRecord runRecord(const SweepSpec& spec, const std::string& specId, const Swee
   r.matcher = planning::toString(spec.matcher);
   if (outcome.plan) setPlan(r, *outcome.plan);
   if (outcome.sim) setSim(r, *outcome.sim, outcome.status == RunStatus::ok, outcome.simWallSeconds);
-  r.version = versionString();
+  r.version = core::versionString();
   return r;
 }
 
