@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include <regex>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -20,19 +20,30 @@ namespace {
 
 const std::string kColumnsDoc = std::string(TRUSSMORPH_TEST_DATA) + "/../../docs/csv-columns.md";
 
-// The (name, unit) pairs of the table under "## Columns", "–" read as no unit.
+// One row "| `name` | unit | ... |" of the table: its name and unit, "–" read as no unit.
+// (Parsed by hand: GCC 12 warns inside <regex> under the sanitizer build.)
+std::optional<std::pair<std::string, std::string>> columnRow(const std::string& line) {
+  const std::string open = "| `";
+  if (line.rfind(open, 0) != 0 || line.back() != '|') return std::nullopt;
+  const std::size_t nameEnd = line.find('`', open.size());
+  if (nameEnd == std::string::npos || line.compare(nameEnd, 4, "` | ") != 0) return std::nullopt;
+  const std::size_t unitBegin = nameEnd + 4;
+  const std::size_t unitEnd = line.find('|', unitBegin);
+  if (unitEnd == std::string::npos || unitEnd == line.size() - 1) return std::nullopt;
+  std::string unit = line.substr(unitBegin, unitEnd - unitBegin);
+  unit.erase(unit.find_last_not_of(' ') + 1);
+  return std::pair{line.substr(open.size(), nameEnd - open.size()), unit == "–" ? "" : unit};
+}
+
+// The (name, unit) pairs of the table under "## Columns".
 std::vector<std::pair<std::string, std::string>> documentedColumns() {
   std::istringstream doc(readWholeFile(kColumnsDoc));
   std::vector<std::pair<std::string, std::string>> columns;
-  const std::regex row(R"(^\| `([^`]*)` \| ([^|]*) \|.*\|$)");
   bool inSection = false;
   for (std::string line; std::getline(doc, line);) {
     if (line.rfind("## ", 0) == 0) inSection = line == "## Columns";
-    std::smatch m;
-    if (inSection && std::regex_match(line, m, row)) {
-      const std::string unit = m[2].str().substr(0, m[2].str().find_last_not_of(' ') + 1);
-      columns.emplace_back(m[1].str(), unit == "–" ? "" : unit);
-    }
+    if (!inSection || line.empty()) continue;
+    if (auto row = columnRow(line)) columns.push_back(*row);
   }
   return columns;
 }
