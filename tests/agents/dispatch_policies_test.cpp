@@ -45,7 +45,7 @@ TEST_CASE("every registered dispatch policy's factory gives a policy that runs a
   }
 }
 
-TEST_CASE("the sequential policy admits nothing while a move is in flight; parallel looks ahead up to 64 moves",
+TEST_CASE("the sequential policy admits nothing while a move is in flight and parallel looks ahead up to 64 moves",
           "[dispatch][registry]") {
   const std::unique_ptr<DispatchPolicy> sequential = findDispatchPolicy("sequential")->make();
   const std::unique_ptr<DispatchPolicy> parallel = findDispatchPolicy("parallel")->make();
