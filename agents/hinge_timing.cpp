@@ -21,29 +21,39 @@ namespace po = boost::program_options;
 
 enum class Kind { positive, duration, capacity };
 
+// The sane range of a value (docs/formats.md): wide enough for any robot, narrow enough that an
+// action's duration and a makespan of millions of actions stay finite and well above rounding.
+struct Range {
+  double least;
+  double most;
+};
+constexpr Range kDurationRange{0, 1e6};
+constexpr Range kRateRange{1e-3, 1e6};  // degrees per second
+
 struct KeyInfo {
   TimingKey key;
   Kind kind;
+  Range range;
   double HingeTiming::*real = nullptr;  // null for the capacity
 };
 
 const std::vector<KeyInfo>& keyInfos() {
   static const std::vector<KeyInfo> infos{
       {{"side_length_m", "m", "length of a side bar in metres (diagonals sqrt(2), body bars sqrt(3) times)"},
-       Kind::positive, &HingeTiming::side_length_m},
-      {{"hinge_rate_deg_s", "°/s", "hinge swing rate, degrees per second"}, Kind::positive, &HingeTiming::hinge_rate_deg_s},
-      {{"rotate_rate_deg_s", "°/s", "rotation about the gripped bar, degrees per second"}, Kind::positive,
+       Kind::positive, {1e-3, 1e3}, &HingeTiming::side_length_m},
+      {{"hinge_rate_deg_s", "°/s", "hinge swing rate, degrees per second"}, Kind::positive, kRateRange, &HingeTiming::hinge_rate_deg_s},
+      {{"rotate_rate_deg_s", "°/s", "rotation about the gripped bar, degrees per second"}, Kind::positive, kRateRange,
        &HingeTiming::rotate_rate_deg_s},
-      {{"translate_speed_m_s", "m/s", "travel along the gripped bar, metres per second"}, Kind::positive,
+      {{"translate_speed_m_s", "m/s", "travel along the gripped bar, metres per second"}, Kind::positive, {1e-6, 1e3},
        &HingeTiming::translate_speed_m_s},
-      {{"grip_s", "s", "close a gripper on a bar, seconds"}, Kind::duration, &HingeTiming::grip_s},
-      {{"release_s", "s", "open a gripper, seconds"}, Kind::duration, &HingeTiming::release_s},
-      {{"detach_s", "s", "unscrew an element into the pod, seconds"}, Kind::duration, &HingeTiming::detach_s},
-      {{"attach_s", "s", "screw an element from the pod into its location, seconds"}, Kind::duration,
+      {{"grip_s", "s", "close a gripper on a bar, seconds"}, Kind::duration, kDurationRange, &HingeTiming::grip_s},
+      {{"release_s", "s", "open a gripper, seconds"}, Kind::duration, kDurationRange, &HingeTiming::release_s},
+      {{"detach_s", "s", "unscrew an element into the pod, seconds"}, Kind::duration, kDurationRange, &HingeTiming::detach_s},
+      {{"attach_s", "s", "screw an element from the pod into its location, seconds"}, Kind::duration, kDurationRange,
        &HingeTiming::attach_s},
-      {{"store_s", "s", "leave a carried element at a node connector, seconds"}, Kind::duration, &HingeTiming::store_s},
-      {{"retrieve_s", "s", "take an element from a node connector, seconds"}, Kind::duration, &HingeTiming::retrieve_s},
-      {{"capacity", "elements", "elements the pod carries (integer >= 1)"}, Kind::capacity, nullptr},
+      {{"store_s", "s", "leave a carried element at a node connector, seconds"}, Kind::duration, kDurationRange, &HingeTiming::store_s},
+      {{"retrieve_s", "s", "take an element from a node connector, seconds"}, Kind::duration, kDurationRange, &HingeTiming::retrieve_s},
+      {{"capacity", "elements", "elements the pod carries (integer >= 1)"}, Kind::capacity, {1, 1e6}, nullptr},
   };
   return infos;
 }
@@ -64,24 +74,10 @@ std::string knownKeys() {
   return names;
 }
 
-// The sane range of each kind (docs/formats.md): wide enough for any robot, narrow enough that
-// an action's duration and a makespan of millions of actions stay finite and well above rounding.
-struct Range {
-  double least;
-  double most;
-};
-Range rangeOf(const KeyInfo& info) {
-  if (info.kind == Kind::duration) return {0, 1e6};
-  if (info.kind == Kind::capacity) return {1, 1e6};
-  if (info.real == &HingeTiming::side_length_m) return {1e-3, 1e3};
-  if (info.real == &HingeTiming::translate_speed_m_s) return {1e-6, 1e3};
-  return {1e-3, 1e6};  // rates in degrees per second
-}
-
 void checkValue(const KeyInfo& info, double value, const std::string& origin) {
   const std::string where = origin + ": " + std::string(info.key.name);
   if (!std::isfinite(value)) throw DataError(where + ": not a finite number");
-  const Range range = rangeOf(info);
+  const Range range = info.range;
   const std::string shown = where + " = " + core::shortestDouble(value);
   const std::string allowed = " (allowed: " + core::shortestDouble(range.least) + " to " + core::shortestDouble(range.most) + ")";
   switch (info.kind) {
