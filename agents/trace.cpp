@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "core/csv.hpp"
 #include "core/errors.hpp"
 #include "core/excerpt.hpp"
 #include "core/number_format.hpp"
@@ -19,17 +20,6 @@ void writeNode(std::ostream& out, const std::optional<planning::Node>& n) {
     out << ',' << n->x << ',' << n->y << ',' << n->z;
   } else {
     out << ",,,";
-  }
-}
-
-std::vector<std::string_view> splitFields(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    fields.push_back(line.substr(start, comma == std::string_view::npos ? comma : comma - start));
-    if (comma == std::string_view::npos) return fields;
-    start = comma + 1;
   }
 }
 
@@ -60,7 +50,7 @@ class LineParser {
     return value;
   }
 
-  std::optional<planning::Node> node(const std::vector<std::string_view>& f, std::size_t first, const char* name) const {
+  std::optional<planning::Node> node(const core::CsvRecord& f, std::size_t first, const char* name) const {
     const bool none = f[first].empty() && f[first + 1].empty() && f[first + 2].empty();
     if (none) return std::nullopt;
     int xyz[3] = {0, 0, 0};
@@ -68,7 +58,7 @@ class LineParser {
       if (!parseWhole(f[first + k], xyz[k]) || std::abs(xyz[k]) > planning::kCoordinateLimit) {
         fail(std::string(name) + ": expected three integers within +-" + std::to_string(planning::kCoordinateLimit) +
              " or three empty fields, got '" +
-             core::excerpt(std::string(f[first]) + "," + std::string(f[first + 1]) + "," + std::string(f[first + 2])) + "'");
+             core::excerpt(f[first] + "," + f[first + 1] + "," + f[first + 2]) + "'");
       }
     }
     return planning::Node{xyz[0], xyz[1], xyz[2]};
@@ -78,8 +68,7 @@ class LineParser {
   std::string where_;
 };
 
-TraceRow parseRow(std::string_view line, const LineParser& p) {
-  const std::vector<std::string_view> f = splitFields(line);
+TraceRow parseRow(const core::CsvRecord& f, const LineParser& p) {
   if (f.size() != 11) p.fail("expected 11 comma-separated fields, got " + std::to_string(f.size()));
   TraceRow row;
   row.robot = p.index(f[0], "robot");
@@ -123,25 +112,30 @@ std::string traceCsv(const Trace& trace) {
 }
 
 Trace readTraceCsv(const std::string& text, const std::string& origin) {
-  std::istringstream in(text);
-  std::string line;
-  std::size_t number = 0;
+  const std::string emptyMessage = origin + ": empty file, expected the header '" + std::string(kTraceHeader) + "'";
+  if (text.empty()) throw DataError(emptyMessage);
+  // A whole file: its last line need not end in LF.
+  const std::string ended = text.back() == '\n' ? std::string() : text + '\n';
+  const std::string_view csv = ended.empty() ? std::string_view(text) : std::string_view(ended);
+  core::CsvReader reader(csv, origin);
+  core::CsvRecord record;
   Trace trace;
   bool header = false;
-  while (std::getline(in, line)) {
-    ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+  while (reader.next(record)) {
     if (!header) {
-      if (line != kTraceHeader) {
-        throw DataError(origin + ":1: expected the header '" + std::string(kTraceHeader) + "'");
-      }
+      std::string line;
+      for (std::size_t k = 0; k < record.size(); ++k) line += (k == 0 ? "" : ",") + record[k];
+      if (line != kTraceHeader) throw DataError(origin + ":1: expected the header '" + std::string(kTraceHeader) + "'");
       header = true;
       continue;
     }
-    if (line.empty()) continue;
-    trace.push_back(parseRow(line, LineParser(origin, number)));
+    if (record.size() == 1 && record.front().empty()) continue;
+    trace.push_back(parseRow(record, LineParser(origin, reader.line())));
   }
-  if (!header) throw DataError(origin + ": empty file, expected the header '" + std::string(kTraceHeader) + "'");
+  if (reader.completeBytes() != csv.size()) {
+    throw DataError(origin + ": line " + std::to_string(reader.line() + 1) + ": a quoted field is not closed");
+  }
+  if (!header) throw DataError(emptyMessage);
   return trace;
 }
 

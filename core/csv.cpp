@@ -28,24 +28,31 @@ std::string csvRecord(const CsvRecord& fields) {
 
 std::string csvDouble(double value) { return std::isfinite(value) ? shortestDouble(value) : std::string(); }
 
-CsvText parseCsv(std::string_view text, const std::string& origin) {
-  CsvText out;
-  CsvRecord record;
-  std::string field;
-  std::size_t line = 1;
-  std::size_t i = 0;
+bool CsvReader::next(CsvRecord& record) {
+  std::size_t fields = 0;
+  std::size_t i = i_;
+  std::size_t line = line_;
   const auto fail = [&](const std::string& why) {
-    throw DataError(origin + ": line " + std::to_string(line) + ": " + why);
+    throw DataError(origin_ + ": line " + std::to_string(line) + ": " + why);
   };
-  while (i < text.size()) {
-    if (text[i] == '"') {
-      if (!field.empty()) fail("a quote inside an unquoted field");
+  const auto field = [&]() -> std::string& {
+    if (fields == record.size()) record.emplace_back();
+    std::string& f = record[fields];
+    f.clear();
+    return f;
+  };
+  std::string* current = &field();
+  bool started = false;  // the current field has content (for the quote rule)
+  while (i < text_.size()) {
+    const char c = text_[i];
+    if (c == '"') {
+      if (started) fail("a quote inside an unquoted field");
       std::size_t j = i + 1;
       bool closed = false;
-      while (j < text.size()) {
-        if (text[j] == '"') {
-          if (j + 1 < text.size() && text[j + 1] == '"') {
-            field += '"';
+      while (j < text_.size()) {
+        if (text_[j] == '"') {
+          if (j + 1 < text_.size() && text_[j + 1] == '"') {
+            *current += '"';
             j += 2;
             continue;
           }
@@ -53,34 +60,42 @@ CsvText parseCsv(std::string_view text, const std::string& origin) {
           ++j;
           break;
         }
-        if (text[j] == '\n') ++line;
-        field += text[j++];
+        if (text_[j] == '\n') ++line;
+        *current += text_[j++];
       }
-      if (!closed) return out;
+      if (!closed) return false;
       i = j;
-      if (i < text.size() && text[i] != ',' && text[i] != '\n' && text[i] != '\r') fail("text after a closing quote");
-      continue;
-    }
-    const char c = text[i];
-    if (c == ',') {
-      record.push_back(std::move(field));
-      field.clear();
+      started = true;
+      if (i < text_.size() && text_[i] != ',' && text_[i] != '\n' && text_[i] != '\r') fail("text after a closing quote");
+    } else if (c == ',') {
+      ++fields;
+      current = &field();
+      started = false;
       ++i;
-    } else if (c == '\n' || (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n')) {
+    } else if (c == '\n' || (c == '\r' && i + 1 < text_.size() && text_[i + 1] == '\n')) {
       i += c == '\r' ? 2 : 1;
-      record.push_back(std::move(field));
-      field.clear();
-      out.records.push_back(std::move(record));
-      record.clear();
-      out.completeBytes = i;
-      ++line;
-    } else if (c == '\r' && i + 1 == text.size()) {
-      return out;
+      record.resize(fields + 1);
+      recordLine_ = line_;
+      i_ = completeBytes_ = i;
+      line_ = line + 1;
+      return true;
+    } else if (c == '\r' && i + 1 == text_.size()) {
+      return false;
     } else {
-      field += c;
+      *current += c;
+      started = true;
       ++i;
     }
   }
+  return false;
+}
+
+CsvText parseCsv(std::string_view text, const std::string& origin) {
+  CsvText out;
+  CsvReader reader(text, origin);
+  CsvRecord record;
+  while (reader.next(record)) out.records.push_back(record);
+  out.completeBytes = reader.completeBytes();
   return out;
 }
 

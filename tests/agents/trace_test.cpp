@@ -32,3 +32,14 @@ TEST_CASE("malformed trace CSV is a data error naming the line", "[trace][errors
   CHECK_THROWS_WITH(readTraceCsv(header + "0,step,0,1,,,,,1,0,0\n", "t.csv"), Catch::Contains("b is given without a"));
   CHECK_THROWS_AS(readTraceFile("/nonexistent/trace.csv"), MissingInputError);
 }
+
+TEST_CASE("a trace is read with the CSV grammar of runs.csv: quoted fields, CRLF, a last line without LF", "[trace]") {
+  const std::string header = std::string(kTraceHeader) + "\n";
+  const Trace plain = readTraceCsv(header + "3,wait,1,2,,,,,,,\n", "t.csv");
+  REQUIRE(plain.size() == 1);
+  CHECK(readTraceCsv(header + "\"3\",\"wait\",1,2,,,,,,,\r\n", "t.csv") == plain);
+  CHECK(readTraceCsv(header + "3,wait,1,2,,,,,,,", "t.csv") == plain);
+  CHECK_THROWS_WITH(readTraceCsv(header + "\n\n3,wait,1,2,,,,,,", "t.csv"), Catch::Contains("t.csv:4: expected 11"));
+  CHECK_THROWS_WITH(readTraceCsv(header + "3,\"wait,1,2,,,,,,,\n", "t.csv"), Catch::Contains("t.csv: line 2: a quoted field is not closed"));
+  CHECK_THROWS_WITH(readTraceCsv(header + "3,wa\"it,1,2,,,,,,,\n", "t.csv"), Catch::Contains("t.csv: line 2: a quote inside an unquoted field"));
+}

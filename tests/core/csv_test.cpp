@@ -39,3 +39,21 @@ TEST_CASE("a CSV number is the shortest round-trip text, and an empty field for 
   CHECK(csvDouble(std::numeric_limits<double>::quiet_NaN()).empty());
   CHECK(csvDouble(-std::numeric_limits<double>::infinity()).empty());
 }
+
+TEST_CASE("CsvReader gives one record at a time with the line it starts on, reusing the caller's record") {
+  const std::string text = "a,b,c\n\"x\ny\",z\nlast\n";
+  CsvReader reader(text, "r.csv");
+  CsvRecord record;
+  REQUIRE(reader.next(record));
+  CHECK(record == CsvRecord{"a", "b", "c"});
+  CHECK(reader.line() == 1);
+  REQUIRE(reader.next(record));
+  CHECK(record == CsvRecord{"x\ny", "z"});
+  CHECK(reader.line() == 2);
+  REQUIRE(reader.next(record));
+  CHECK(record == CsvRecord{"last"});
+  CHECK(reader.line() == 4);
+  CHECK_FALSE(reader.next(record));
+  CHECK(reader.completeBytes() == text.size());
+  CHECK(parseCsv(text, "r.csv").records.size() == 3);
+}
