@@ -8,9 +8,10 @@
 #include <thread>
 #include <vector>
 
-#include <spdlog/spdlog.h>
+#include <spdlog/logger.h>
 
 #include "core/errors.hpp"
+#include "core/log.hpp"
 #include "experiments/sweep/grid.hpp"
 #include "experiments/sweep/journal.hpp"
 #include "experiments/sweep/meta.hpp"
@@ -102,10 +103,11 @@ SweepReport runSweep(const SweepSpec& spec, const SweepSettings& settings) {
   SweepProgress progress(mine.size(), report.resumed, settings.progress, settings.progressInterval);
   SweepInputs inputs(spec);
   const std::string id = specId(spec);
+  spdlog::logger& log = *core::moduleLogger("sweep");
   runPool(todo, settings.jobs, [&](const SweepRun& run) {
     const RunOutcome outcome = executeRun(spec, run, inputs, settings.tracesDir);
     if (outcome.status != RunStatus::ok) {
-      spdlog::info("run {} ({}, {} robots, {}): {}: {}", run.id, spec.pairs[run.pair].name(), run.robots,
+      log.info("run {} ({}, {} robots, {}): {}: {}", run.id, spec.pairs[run.pair].name(), run.robots,
                    run.policy->name, toString(outcome.status), outcome.reason);
     }
     journal.append(runRecord(spec, id, run, outcome));
