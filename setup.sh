@@ -8,8 +8,8 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-PACKAGES=(build-essential cmake git pkg-config
-          libeigen3-dev libboost-program-options-dev libboost-graph-dev
+PACKAGES=(build-essential cmake git
+          libeigen3-dev libboost-program-options-dev libboost-dev
           libspdlog-dev nlohmann-json3-dev catch2
           python3 python3-matplotlib python3-pandas
           chromium libjs-three
