@@ -12,6 +12,21 @@ option(TRUSSMORPH_BUILD_BENCH "Build the benchmarks" ON)
 option(TRUSSMORPH_FUZZ "Build the libFuzzer targets (clang) instead of the tests" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+
+# Intel's JCC erratum (Skylake to Cascade Lake, as on the CI and bench machines): a jump that
+# crosses or ends on a 32-byte boundary is not cached as decoded micro-ops, so which hot loop is
+# hit changes with unrelated code changes (one made the 1k tower plan 1.14x slower with the same
+# instructions). The assembler pads jumps off those boundaries; docs/decisions.md has the numbers.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-Wa,-mbranches-within-32B-boundaries TRUSSMORPH_PAD_JUMPS_GNU_AS)
+if(TRUSSMORPH_PAD_JUMPS_GNU_AS)
+  add_compile_options(-Wa,-mbranches-within-32B-boundaries)
+else()
+  check_cxx_compiler_flag(-mbranches-within-32B-boundaries TRUSSMORPH_PAD_JUMPS)
+  if(TRUSSMORPH_PAD_JUMPS)
+    add_compile_options(-mbranches-within-32B-boundaries)
+  endif()
+endif()
 if(TRUSSMORPH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
