@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/successive_shortest_path_nonnegative_weights.hpp>
 #include <random>
 #include <set>
 
@@ -42,7 +44,95 @@ Problem randomProblem(std::mt19937_64& rng, int trial) {
   return p;
 }
 
+// Boost.Graph's min-cost max-flow on the same transport as an explicit network: source -> each
+// supply bar -> its two end cells -> along the bars (each way, cost 1 per hop, unbounded) -> the
+// end cells of each demand bar -> the demand bar -> sink; unit capacities elsewhere. Returns
+// (units sent, their cost).
+std::pair<long, long> boostMinCostFlow(const GridGraph& grid, const std::vector<std::array<std::size_t, 2>>& supplies,
+                                       const std::vector<std::array<std::size_t, 2>>& demands) {
+  using Traits = boost::adjacency_list_traits<boost::vecS, boost::vecS, boost::directedS>;
+  using Network = boost::adjacency_list<
+      boost::vecS, boost::vecS, boost::directedS, boost::no_property,
+      boost::property<boost::edge_capacity_t, long,
+                      boost::property<boost::edge_residual_capacity_t, long,
+                                      boost::property<boost::edge_reverse_t, Traits::edge_descriptor,
+                                                      boost::property<boost::edge_weight_t, long>>>>>;
+  const std::size_t cells = num_vertices(grid);
+  const std::size_t source = cells + supplies.size() + demands.size();
+  const std::size_t sink = source + 1;
+  Network net(sink + 1);
+  auto capacity = get(boost::edge_capacity, net);
+  auto reverse = get(boost::edge_reverse, net);
+  auto weight = get(boost::edge_weight, net);
+  auto arc = [&](std::size_t u, std::size_t v, long cap, long cost) {
+    const auto e = add_edge(u, v, net).first;
+    const auto back = add_edge(v, u, net).first;
+    capacity[e] = cap, capacity[back] = 0;
+    weight[e] = cost, weight[back] = -cost;
+    reverse[e] = back, reverse[back] = e;
+  };
+  const long unbounded = static_cast<long>(supplies.size() + demands.size());
+  for (std::size_t c = 0; c < cells; ++c) {
+    for (const auto& step : boost::make_iterator_range(out_edges(c, grid))) arc(c, target(step, grid), unbounded, 1);
+  }
+  for (std::size_t i = 0; i < supplies.size(); ++i) {
+    arc(source, cells + i, 1, 0);
+    for (std::size_t end : supplies[i]) arc(cells + i, end, 1, 0);
+  }
+  for (std::size_t j = 0; j < demands.size(); ++j) {
+    const std::size_t item = cells + supplies.size() + j;
+    for (std::size_t end : demands[j]) arc(end, item, 1, 0);
+    arc(item, sink, 1, 0);
+  }
+  boost::successive_shortest_path_nonnegative_weights(net, source, sink);
+  auto residual = get(boost::edge_residual_capacity, net);
+  long sent = 0;
+  for (const auto& e : boost::make_iterator_range(out_edges(source, net))) sent += capacity[e] - residual[e];
+  long cost = 0;
+  for (const auto& e : boost::make_iterator_range(edges(net))) {
+    if (capacity[e] > 0) cost += weight[e] * (capacity[e] - residual[e]);
+  }
+  return {sent, cost};
+}
+
 }  // namespace
+
+TEST_CASE("the graph transport agrees with Boost.Graph's successive shortest paths on larger random instances") {
+  std::mt19937_64 rng(71);
+  int infeasible = 0;
+  int costly = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    Structure s = testing::randomBarStructure(rng, 20 + static_cast<int>(rng() % 60), 5, trial % 2 == 0);
+    if (trial % 4 == 0) {  // a second, separate component: some pairs cannot be joined
+      const Structure other = testing::randomBarStructure(rng, 5 + static_cast<int>(rng() % 10), 2);
+      for (const Bar& b : other.bars) s.bars.push_back(*makeBar({b.a.x + 8, b.a.y, b.a.z}, {b.b.x + 8, b.b.y, b.b.z}));
+    }
+    const LatticeBox box = LatticeBox::around(s.bars);
+    const GridGraph graph(box, s.bars);
+    std::vector<std::array<std::size_t, 2>> supplies, demands;
+    for (const Bar& b : s.bars) {
+      const auto role = rng() % 5;  // 2 in 5 supplies, 2 in 5 demands, the rest stay
+      if (role < 2) supplies.push_back({box.cell(b.a), box.cell(b.b)});
+      if (role >= 2 && role < 4) demands.push_back({box.cell(b.a), box.cell(b.b)});
+    }
+    const long need = static_cast<long>(std::min(supplies.size(), demands.size()));
+    const auto [sent, cost] = boostMinCostFlow(graph, supplies, demands);
+    TransportSolver solver(box);
+    const Transport t = solver.solve(graph, supplies, demands);
+    INFO("trial " << trial << ": " << supplies.size() << " x " << demands.size() << ", Boost.Graph sends " << sent);
+    if (sent < need) {
+      REQUIRE(t.status == TransportStatus::infeasible);
+      ++infeasible;
+      continue;
+    }
+    REQUIRE(t.status == TransportStatus::optimal);
+    REQUIRE(t.cost == cost);
+    REQUIRE(t.pairs.size() == static_cast<std::size_t>(need));
+    costly += cost >= 5 ? 1 : 0;
+  }
+  REQUIRE(infeasible >= 3);
+  REQUIRE(costly >= 20);
+}
 
 TEST_CASE("the graph transport finds the optimal assignment of an independent exhaustive search") {
   std::mt19937_64 rng(31);
