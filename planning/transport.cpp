@@ -31,8 +31,8 @@ std::uint32_t TransportSolver::itemCursor(std::int32_t entry) {
 
 std::uint32_t TransportSolver::first(std::size_t u) const {
   if (u < cells_) {
-    const std::uint32_t steps = graph_->steps(u);
-    return steps != 0 ? static_cast<std::uint32_t>(__builtin_ctz(steps)) : itemCursor(itemHead_[u]);
+    const auto [edge, end] = out_edges(u, *graph_);
+    return edge != end ? (*edge).step : itemCursor(itemHead_[u]);
   }
   if (u == sink_ || (u == source_ && supplies_.empty())) return kEnd;
   return 0;
@@ -40,7 +40,7 @@ std::uint32_t TransportSolver::first(std::size_t u) const {
 
 std::uint32_t TransportSolver::after(std::size_t u, std::uint32_t cursor) const {
   if (u < cells_) {
-    if (cursor < kGridArcs) {
+    if (cursor < kGridArcs) {  // the out-edge after (u, cursor), in GridGraph's out_edges order
       const std::uint32_t rest = graph_->steps(u) & (~0U << (cursor + 1));
       return rest != 0 ? static_cast<std::uint32_t>(__builtin_ctz(rest)) : itemCursor(itemHead_[u]);
     }
@@ -57,9 +57,9 @@ std::uint32_t TransportSolver::after(std::size_t u, std::uint32_t cursor) const 
 
 TransportSolver::Arc TransportSolver::arc(std::size_t u, std::uint32_t k) const {
   if (u < cells_) {
-    if (k < kDirections) return {graph_->neighbour(u, k), barFlow_[u * kDirections + k] < 0 ? -1 : 1, true};
+    if (k < kDirections) return {across(u, k), barFlow_[u * kDirections + k] < 0 ? -1 : 1, true};
     if (k < kGridArcs) {
-      const std::size_t b = graph_->neighbour(u, k);
+      const std::size_t b = across(u, k);
       return {b, barFlow_[b * kDirections + (k - kDirections)] > 0 ? -1 : 1, true};
     }
     const std::size_t item = items_[k - kGridArcs].first;
@@ -90,7 +90,7 @@ void TransportSolver::push(std::size_t u, std::uint32_t k) {
       barFlow_[u * kDirections + k] += 1;
       touchedBars_.push_back(u * kDirections + k);
     } else if (k < kGridArcs) {
-      const std::size_t bar = graph_->neighbour(u, k) * kDirections + (k - kDirections);
+      const std::size_t bar = across(u, k) * kDirections + (k - kDirections);
       barFlow_[bar] -= 1;
       touchedBars_.push_back(bar);
     } else if (const std::size_t item = items_[k - kGridArcs].first; item >= cells_ + supplies_.size()) {
@@ -238,9 +238,9 @@ void TransportSolver::extractPairs(Transport& result) {
       for (std::size_t d = 0; d < kDirections && !moved; ++d) {
         if (barFlow_[c * kDirections + d] > 0) {
           barFlow_[c * kDirections + d] -= 1;
-          c = graph_->neighbour(c, d);
+          c = across(c, static_cast<std::uint32_t>(d));
           moved = true;
-        } else if (const std::size_t b = graph_->neighbour(c, kDirections + d); barFlow_[b * kDirections + d] < 0) {
+        } else if (const std::size_t b = across(c, static_cast<std::uint32_t>(kDirections + d)); barFlow_[b * kDirections + d] < 0) {
           barFlow_[b * kDirections + d] += 1;
           c = b;
           moved = true;

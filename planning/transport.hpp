@@ -1,6 +1,8 @@
 // Exact minimum-cost assignment when costs are hop distances in a truss graph, solved as a
 // min-cost flow over the graph itself (primal-dual: bucket Dijkstra potentials, then blocking
-// flows on zero-reduced-cost arcs), so no |S|x|T| cost matrix is ever built.
+// flows on zero-reduced-cost arcs), so no |S|x|T| cost matrix is ever built. The grid part of its
+// network is GridGraph's Boost.Graph out-edges; it stays our own because it gives up on a dual bound
+// (Boost.Graph's successive_shortest_path_nonnegative_weights, which cannot, is its test oracle).
 //   TransportSolver solver(graph.box());                          // buffers, reused across solves
 //   Transport t = solver.solve(graph, supplyEnds, demandEnds);    // ends: the cells of each bar
 #pragma once
@@ -46,7 +48,10 @@ class TransportSolver {
     int cost = 0;
     bool open = false;  // has residual capacity
   };
-  // Arcs are walked with cursors: first(u), then after(u, cursor) until it returns the end.
+  // Arcs are walked with cursors: first(u), then after(u, cursor) until it returns the end. A
+  // cell's first cursors are its GridGraph out-edges (cell, step), in out_edges order, the cursor
+  // being the step; across() is the edge's target.
+  std::size_t across(std::size_t cell, std::uint32_t step) const { return target(GridGraph::Step{cell, step}, *graph_); }
   std::uint32_t first(std::size_t u) const;
   std::uint32_t after(std::size_t u, std::uint32_t cursor) const;
   Arc arc(std::size_t u, std::uint32_t cursor) const;
