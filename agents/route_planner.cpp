@@ -67,7 +67,6 @@ std::optional<Route> RoutePlanner::finish(std::optional<Vertex> v) const {
   }
   for (Vertex t : touched_) visits_[t] = Visit{};
   touched_.clear();
-  heap_.clear();
   return route;
 }
 
