@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Diffs the plans and traces of two trussmorph binaries (before/after a change) on the bench's pairs.
 
-    bench/diff_outputs.py OLD_TRUSSMORPH NEW_TRUSSMORPH [--sizes builtin,random,1k,10k] [-j 2] [--work DIR]
+    bench/diff_outputs.py OLD_TRUSSMORPH NEW_TRUSSMORPH [--sizes builtin,random,1k,10k] [-j 2] [--work DIR] [--reuse-old]
 
 Pairs: the 15 built-in pairs Gi->Gj (i<j), 32 random polycube pairs (6..21 cubes, seeds 2k+1 ->
 2k+2), and bench/pairs.cpp's box, tower and random pairs of ~1,000 and ~10,000 bars. Each binary
@@ -76,11 +76,15 @@ def plan_key(path):
     return (plan["placement"]["rotation_deg"], tuple(plan["placement"]["translation"]), s["matching_cost"], s["cost"])
 
 
-def plan_case(binaries, work, name, source, target):
+def plan_case(binaries, work, name, source, target, reuse_old=False):
     """A refused pair (both binaries exit non-zero with the same message) is "same" and not simulated."""
     paths, refusals = [], []
     for tag, binary in binaries.items():
         path = os.path.join(work, f"{name}.{tag}.plan.json")
+        if reuse_old and tag == "old" and os.path.exists(path):
+            paths.append(path)
+            refusals.append(None)
+            continue
         done = subprocess.run([binary, "plan", source, target, "-o", path], stdout=subprocess.DEVNULL,
                               stderr=subprocess.PIPE, text=True)
         paths.append(path)
@@ -123,6 +127,8 @@ def main():
     parser.add_argument("--sizes", default="builtin,random,1k,10k", help="comma list of builtin, random, 1k, 10k")
     parser.add_argument("-j", "--jobs", type=int, default=2)
     parser.add_argument("--work", help="directory for the plans and structures (default: a temporary one)")
+    parser.add_argument("--reuse-old", action="store_true",
+                        help="reuse the OLD binary's plan files already in --work (from an earlier run with the same OLD)")
     args = parser.parse_args()
     sizes = set(args.sizes.split(","))
     unknown = sizes - {"builtin", "random", "1k", "10k"}
@@ -146,7 +152,7 @@ def main():
         return planned
 
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        plans = {name: pool.submit(plan_case, binaries, work, name, s, t) for name, s, t in pairs}
+        plans = {name: pool.submit(plan_case, binaries, work, name, s, t, args.reuse_old) for name, s, t in pairs}
         planned = []
         for name, future in plans.items():
             if report(f"plan {name}", future):

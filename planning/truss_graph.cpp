@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "planning/bfs_distances.hpp"
+
 namespace trussmorph::planning {
 
 namespace {
@@ -44,12 +46,8 @@ std::optional<std::size_t> TrussGraph::nodeId(const Node& node) const {
   return it->second;
 }
 
-std::vector<int> TrussGraph::distances(std::span<const std::size_t> from, std::span<const char> present) const {
-  TrussSearch search(*this);
-  search.run(from, present);
-  std::vector<int> dist(nodeCount());
-  for (std::size_t n = 0; n < dist.size(); ++n) dist[n] = search.distance(n);
-  return dist;
+std::vector<int> TrussGraph::distances(std::span<const std::size_t> from, std::span<const char> mask) const {
+  return bfsDistances(present(mask), nodeCount(), from);
 }
 
 std::optional<std::vector<std::size_t>> TrussGraph::shortestPath(std::span<const std::size_t> from,
