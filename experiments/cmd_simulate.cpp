@@ -7,10 +7,11 @@
 #include "agents/summary.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
+#include "core/parse_integer.hpp"
 #include "core/text_io.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/options.hpp"
-#include "core/parse_integer.hpp"
+#include "planning/check_plan.hpp"
 #include "planning/plan_io.hpp"
 #include "planning/planner.hpp"
 #include "planning/structure_ref.hpp"
@@ -47,7 +48,7 @@ agents::HingeTiming timingFrom(const po::variables_map& vm) {
 }
 
 planning::Plan planFrom(const std::vector<std::string>& inputs) {
-  if (inputs.size() == 1) return planning::readPlan(inputs.front());
+  if (inputs.size() == 1) return planning::readCheckedPlan(inputs.front());
   if (inputs.size() != 2) throw UsageError("expected a plan file or SOURCE TARGET (usage: trussmorph " + synopsis() + ")");
   const planning::Structure source = structureArg(inputs[0], "source");
   const planning::Structure target = structureArg(inputs[1], "target");
@@ -88,7 +89,7 @@ int runSimulateCommand(const Args& args, std::ostream& out) {
   }
   if (!vm->count("input")) throw UsageError("missing PLAN or SOURCE TARGET (usage: trussmorph " + synopsis() + ")");
   sim.robots = integerOption<int>(*vm, "robots");
-  if (sim.robots < 1) throw UsageError("--robots must be at least 1, got " + std::to_string(sim.robots));
+  agents::checkRobotCount(sim.robots);
   const std::string policyName = (*vm)["policy"].as<std::string>();
   sim.policy = agents::findDispatchPolicy(policyName);
   if (!sim.policy) {

@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "core/errors.hpp"
+#include "core/excerpt.hpp"
 #include "core/parse_integer.hpp"
 #include "core/text_io.hpp"
 #include "planning/builtin.hpp"
@@ -23,7 +24,7 @@ constexpr std::uint64_t kMaxCubes = 1'000'000;
 // Reports a malformed reference as "<origin>: '<text>': <why>".
 class RefParser {
  public:
-  RefParser(const std::string& text, const std::string& origin) : text_(text), where_(origin + ": '" + text + "'") {}
+  RefParser(const std::string& text, const std::string& origin) : text_(text), where_(origin + ": '" + core::excerpt(text) + "'") {}
 
   [[noreturn]] void fail(const std::string& why) const { throw DataError(where_ + ": " + why); }
 
@@ -76,7 +77,7 @@ std::map<std::string, std::uint64_t> parseRandomKeys(const RefParser& p, const s
     const std::size_t equals = item.find('=');
     const std::string key(item.substr(0, equals));
     if (equals == std::string_view::npos || keys.count(key)) {
-      p.fail("expected distinct key=value items, got '" + std::string(item) + "'");
+      p.fail("expected distinct key=value items, got '" + core::excerpt(item) + "'");
     }
     keys[key] = p.number<std::uint64_t>(item.substr(equals + 1));
   }
@@ -84,7 +85,7 @@ std::map<std::string, std::uint64_t> parseRandomKeys(const RefParser& p, const s
     if (!keys.count(key)) p.fail("missing " + key + "=");
   }
   for (const auto& [key, value] : keys) {
-    if (std::find(required.begin(), required.end(), key) == required.end()) p.fail("unknown key '" + key + "'");
+    if (std::find(required.begin(), required.end(), key) == required.end()) p.fail("unknown key '" + core::excerpt(key) + "'");
   }
   if (keys.at("cubes") < 1 || keys.at("cubes") > kMaxCubes) {
     p.fail("cubes must be between 1 and " + std::to_string(kMaxCubes));
@@ -138,6 +139,9 @@ std::optional<std::vector<std::pair<StructureRef, StructureRef>>> parseRandomFam
   if (!startsWith(text, kRandom) || text.find("count=") == std::string::npos) return std::nullopt;
   const RefParser p(text, origin);
   const auto keys = parseRandomKeys(p, {"count", "cubes", "seed"});
+  if (keys.at("count") < 1 || keys.at("count") > kMaxRandomPairs) {
+    p.fail("count must be between 1 and " + std::to_string(kMaxRandomPairs));
+  }
   const int cubes = static_cast<int>(keys.at("cubes"));
   std::vector<std::pair<StructureRef, StructureRef>> pairs;
   for (std::uint64_t i = 0; i < keys.at("count"); ++i) {
