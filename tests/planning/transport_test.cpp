@@ -47,7 +47,12 @@ Problem randomProblem(std::mt19937_64& rng, int trial) {
 // Boost.Graph's min-cost max-flow on the same transport as an explicit network: source -> each
 // supply bar -> its two end cells -> along the bars (each way, cost 1 per hop, unbounded) -> the
 // end cells of each demand bar -> the demand bar -> sink; unit capacities elsewhere. Returns
-// (units sent, their cost).
+// (units sent, their cost). Costs are doubles: Boost adds each vertex's Dijkstra distance to its
+// potential, and a vertex the source cannot reach (in a component with no supply left) has
+// distance numeric_limits<Cost>::max(), so with integer costs the second such round overflows
+// (undefined; UBSan stops there). With doubles it goes to +inf, which nothing reads again (a
+// vertex cut off from the source stays cut off), and every cost that matters is a small integer,
+// exact in a double.
 std::pair<long, long> boostMinCostFlow(const GridGraph& grid, const std::vector<std::array<std::size_t, 2>>& supplies,
                                        const std::vector<std::array<std::size_t, 2>>& demands) {
   using Traits = boost::adjacency_list_traits<boost::vecS, boost::vecS, boost::directedS>;
@@ -56,7 +61,7 @@ std::pair<long, long> boostMinCostFlow(const GridGraph& grid, const std::vector<
       boost::property<boost::edge_capacity_t, long,
                       boost::property<boost::edge_residual_capacity_t, long,
                                       boost::property<boost::edge_reverse_t, Traits::edge_descriptor,
-                                                      boost::property<boost::edge_weight_t, long>>>>>;
+                                                      boost::property<boost::edge_weight_t, double>>>>>;
   const std::size_t cells = num_vertices(grid);
   const std::size_t source = cells + supplies.size() + demands.size();
   const std::size_t sink = source + 1;
@@ -64,7 +69,7 @@ std::pair<long, long> boostMinCostFlow(const GridGraph& grid, const std::vector<
   auto capacity = get(boost::edge_capacity, net);
   auto reverse = get(boost::edge_reverse, net);
   auto weight = get(boost::edge_weight, net);
-  auto arc = [&](std::size_t u, std::size_t v, long cap, long cost) {
+  auto arc = [&](std::size_t u, std::size_t v, long cap, double cost) {
     const auto e = add_edge(u, v, net).first;
     const auto back = add_edge(v, u, net).first;
     capacity[e] = cap, capacity[back] = 0;
@@ -88,11 +93,11 @@ std::pair<long, long> boostMinCostFlow(const GridGraph& grid, const std::vector<
   auto residual = get(boost::edge_residual_capacity, net);
   long sent = 0;
   for (const auto& e : boost::make_iterator_range(out_edges(source, net))) sent += capacity[e] - residual[e];
-  long cost = 0;
+  double cost = 0;
   for (const auto& e : boost::make_iterator_range(edges(net))) {
-    if (capacity[e] > 0) cost += weight[e] * (capacity[e] - residual[e]);
+    if (capacity[e] > 0) cost += weight[e] * static_cast<double>(capacity[e] - residual[e]);
   }
-  return {sent, cost};
+  return {sent, static_cast<long>(cost)};
 }
 
 }  // namespace
