@@ -1,10 +1,10 @@
 #!/usr/bin/python3
 """Times two builds of trussmorph side by side, in one run: before and after a change.
 
-    bench/compare_builds.py OLD_BUILD NEW_BUILD [--runs 5] [--parts builtin,1k,10k,simulate,engine] [--out DIR]
+    bench/compare_builds.py OLD_BUILD NEW_BUILD [--runs 5] [--warmup 1] [--parts builtin,1k,10k,simulate,engine] [--out DIR]
 
 OLD_BUILD and NEW_BUILD are Release build directories (each with experiments/trussmorph and
-bench/trussmorph-bench). Every case runs once per build as a warm-up, then --runs times per build
+bench/trussmorph-bench). Every case runs --warmup times per build uncounted, then --runs times per build
 in turn (old, new, old, new, ...), so drift in the machine's speed hits both alike. A case's figure
 is the CPU seconds (user + system, from wait4) of its whole processes; the ratio new/old is taken
 run by run and its median [min, max] printed. The engine case instead reads the engine part of
@@ -87,18 +87,31 @@ def plan_cases(binary, parts, work):
     return cases
 
 
+def summary_line(rows, case):
+    """The Markdown table row of one case."""
+    old = [r for r in rows if r["case"] == case and r["build"] == "old"]
+    new = [r for r in rows if r["case"] == case and r["build"] == "new"]
+    ratios = [n["cpu_s"] / o["cpu_s"] for o, n in zip(old, new)]
+    peaks = ""
+    if old[0]["peak_mib"] != "":
+        peaks = f"{max(r['peak_mib'] for r in old):.1f} / {max(r['peak_mib'] for r in new):.1f}"
+    return (f"| {case} | {spread([r['cpu_s'] for r in old])} | {spread([r['cpu_s'] for r in new])} | "
+            f"{spread(ratios)} | {peaks} |")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("old_build")
     parser.add_argument("new_build")
     parser.add_argument("--runs", type=int, default=5)
+    parser.add_argument("--warmup", type=int, default=1, help="uncounted runs per build first (default 1)")
     parser.add_argument("--parts", default=",".join(PARTS))
     parser.add_argument("--out", default="compare-out")
     args = parser.parse_args()
     parts = args.parts.split(",")
     unknown = [p for p in parts if p not in PARTS]
-    if unknown or args.runs < 1:
-        parser.error(f"unknown part {unknown[0]!r}" if unknown else "--runs must be at least 1")
+    if unknown or args.runs < 1 or args.warmup < 0:
+        parser.error(f"unknown part {unknown[0]!r}" if unknown else "--runs must be at least 1, --warmup at least 0")
     builds = {name: os.path.abspath(path) for name, path in (("old", args.old_build), ("new", args.new_build))}
     binary = {name: os.path.join(path, "experiments", "trussmorph") for name, path in builds.items()}
     bench = {name: os.path.join(path, "bench", "trussmorph-bench") for name, path in builds.items()}
@@ -121,15 +134,17 @@ def main():
                 cases.append(("10k box, K = 64", "simulate", sim))
         for label, kind, commands in cases:
             print(f"{label} ({kind}) ...", file=sys.stderr, flush=True)
-            for who in builds:
-                cpu_run(commands[who])
+            for _ in range(args.warmup):
+                for who in builds:
+                    cpu_run(commands[who])
             for run in range(args.runs):
                 for who in builds:
                     cpu, peak = cpu_run(commands[who])
                     rows.append({"case": f"{label} ({kind})", "run": run, "build": who, "cpu_s": cpu, "peak_mib": peak})
+            print(summary_line(rows, f"{label} ({kind})"), file=sys.stderr, flush=True)
         if "engine" in parts:
             print("engine hold ...", file=sys.stderr, flush=True)
-            for run in range(-1, args.runs):
+            for run in range(-args.warmup, args.runs):
                 for who in builds:
                     figures = engine_run(bench[who], os.path.join(work, f"engine-{who}"))
                     if run < 0:
@@ -146,15 +161,7 @@ def main():
     print("| case | old | new | new/old per run, median [min, max] | peak MiB old / new |")
     print("| --- | --- | --- | --- | --- |")
     for case in dict.fromkeys(r["case"] for r in rows):
-        old = [r for r in rows if r["case"] == case and r["build"] == "old"]
-        new = [r for r in rows if r["case"] == case and r["build"] == "new"]
-        ratios = [n["cpu_s"] / o["cpu_s"] for o, n in zip(old, new)]
-        peaks = ""
-        if old[0]["peak_mib"] != "":
-            peaks = f"{max(r['peak_mib'] for r in old):.1f} / {max(r['peak_mib'] for r in new):.1f}"
-        print(f"| {case} | {spread([r['cpu_s'] for r in old])} | {spread([r['cpu_s'] for r in new])} | "
-              f"{spread(ratios)} | {peaks} |")
-
+        print(summary_line(rows, case))
 
 if __name__ == "__main__":
     main()
