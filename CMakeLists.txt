@@ -55,6 +55,7 @@ if(TRUSSMORPH_BUILD_TESTS)
 endif()
 
 if(TRUSSMORPH_FUZZ)
+  enable_testing()
   add_subdirectory(tests/fuzz)
 endif()
 
