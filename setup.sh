@@ -14,7 +14,8 @@ PACKAGES=(build-essential cmake git pkg-config
           libspdlog-dev nlohmann-json3-dev catch2
           python3 python3-matplotlib python3-pandas
           chromium libjs-three
-          slurm-wlm munge)
+          slurm-wlm munge
+          clang-14 libclang-rt-14-dev)
 
 as_root() {
   if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
