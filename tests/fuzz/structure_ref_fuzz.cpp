@@ -1,7 +1,7 @@
-// Structure references and pairs as given on the command line (--pair SRC->TGT, generator
-// references, random families): a pair the spec accepts round-trips through the canonical spec,
-// and a small generator or built-in reference the grammar accepts also loads, the same structure
-// every time.
+// Structure references as given on the command line: the input as one reference (plan SRC TGT,
+// simulate, generate) and as a pair (--pair SRC->TGT, all-builtin, random families). A reference
+// keeps its text, a pair the spec accepts round-trips through the canonical spec, and a built-in or
+// small generator reference the grammar accepts also loads, the same structure every time.
 #include <nlohmann/json.hpp>
 
 #include "experiments/sweep/spec.hpp"
@@ -24,23 +24,30 @@ bool tiny(const trussmorph::planning::StructureRef& ref) {
   return true;
 }
 
+// Loads a built-in or tiny generator reference twice; the same structure both times.
+void loadsTheSame(const trussmorph::planning::StructureRef& ref) {
+  using namespace trussmorph;
+  if (!tiny(ref)) return;
+  fuzz::requireProperty(planning::loadStructure(ref) == planning::loadStructure(ref), "a generator gave two structures");
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace trussmorph;
   if (size > 200) return 0;
+  fuzz::fuzzOne(data, size, [](const std::string& text) {
+    const planning::StructureRef ref = planning::parseStructureRef(text, "structure reference");
+    fuzz::requireProperty(ref.text == text, "a structure reference does not keep its text");
+    loadsTheSame(ref);
+  });
   return fuzz::fuzzOne(data, size, [](const std::string& text) {
     const nlohmann::json doc = {{"pairs", {text}}};
     const experiments::SweepSpec spec = experiments::parseSweepSpec(doc, "command line", "/fuzz");
     const experiments::SweepSpec back = experiments::parseSweepSpec(experiments::toJson(spec), "back", "/elsewhere");
     fuzz::requireProperty(back == spec, "pairs written and read again differ");
     for (const experiments::SweepPair& pair : spec.pairs) {
-      for (const std::string& ref : {pair.source, pair.target}) {
-        const planning::StructureRef parsed = planning::parseStructureRef(ref, "ref");
-        if (!tiny(parsed)) continue;
-        const planning::Structure s = planning::loadStructure(parsed);
-        fuzz::requireProperty(s == planning::loadStructure(parsed), "a generator gave two structures");
-      }
+      for (const std::string& side : {pair.source, pair.target}) loadsTheSame(planning::parseStructureRef(side, "ref"));
     }
   });
 }
