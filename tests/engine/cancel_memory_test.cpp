@@ -12,7 +12,13 @@ namespace {
 constexpr char testName[] = "cancelling far-future events in a loop keeps memory bounded";
 }  // namespace
 
-#if defined(__SANITIZE_ADDRESS__)
+// g++ says __SANITIZE_ADDRESS__, clang __has_feature(address_sanitizer).
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TRUSSMORPH_TEST_UNDER_ASAN
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) || defined(TRUSSMORPH_TEST_UNDER_ASAN)
 
 TEST_CASE(testName) { WARN("skipped: AddressSanitizer replaces operator new"); }
 

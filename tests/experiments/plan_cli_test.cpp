@@ -95,13 +95,13 @@ TEST_CASE("the baseline matcher gives the same placement, split and matching opt
   REQUIRE(baseline.status == 0);
   // The pairs may differ between equal optima, and with them the move order; these may not.
   const std::vector<std::pair<std::string, char>> fields{{"placement ", '\n'}, {"kept ", ','}, {"(matching optimum ", ')'}};
-  for (const auto& [field, end] : fields) {
+  for (const std::pair<std::string, char>& field : fields) {
     auto line = [&](const std::string& out) {
-      const std::size_t at = out.find(field);
+      const std::size_t at = out.find(field.first);
       REQUIRE(at != std::string::npos);
-      return out.substr(at, out.find(end, at) - at);
+      return out.substr(at, out.find(field.second, at) - at);
     };
-    INFO(field);
+    INFO(field.first);
     REQUIRE(line(pruned.out) == line(baseline.out));
   }
 }
