@@ -14,11 +14,8 @@ namespace trussmorph::planning {
 
 namespace {
 
-// Generated structures have at most this many cubes (a large box has about 6 bars per cube).
-constexpr int kMaxCubes = 1'000'000;
-
 void checkCubeCount(const std::string& name, double cubes) {
-  if (cubes > kMaxCubes) throw UsageError(name + ": more than the limit of " + std::to_string(kMaxCubes) + " cubes");
+  if (cubes > kMaxGeneratedCubes) throw UsageError(name + ": more than the limit of " + std::to_string(kMaxGeneratedCubes) + " cubes");
 }
 
 Structure box(std::string name, int width, int depth, int height) {

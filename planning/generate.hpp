@@ -10,8 +10,12 @@
 
 namespace trussmorph::planning {
 
-// Names "box-WxDxH", "tower-H", "random-N-sS". Non-positive sizes and more than a million cubes
-// throw UsageError.
+// Generated structures have at most this many cubes (a large box has about 6 bars per cube;
+// docs/formats.md).
+inline constexpr int kMaxGeneratedCubes = 1'000'000;
+
+// Names "box-WxDxH", "tower-H", "random-N-sS". Non-positive sizes and more than
+// kMaxGeneratedCubes cubes throw UsageError.
 Structure generateBox(int width, int depth, int height);  // cubes at min corners [0,W)x[0,D)x[0,H)
 Structure generateTower(int height);                      // a 1x1xH box
 // A face-connected set of `cubes` unit cubes with at least one on the ground, grown at random

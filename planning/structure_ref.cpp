@@ -19,7 +19,7 @@ namespace {
 constexpr std::string_view kBox = "box:";
 constexpr std::string_view kTower = "tower:";
 constexpr std::string_view kRandom = "random:";
-constexpr std::uint64_t kMaxCubes = 1'000'000;
+constexpr auto kMaxCubes = static_cast<std::uint64_t>(kMaxGeneratedCubes);
 
 // Reports a malformed reference as "<origin>: '<text>': <why>".
 class RefParser {
