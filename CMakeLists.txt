@@ -9,7 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(TRUSSMORPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TRUSSMORPH_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(TRUSSMORPH_BUILD_BENCH "Build the benchmarks" ON)
-option(TRUSSMORPH_FUZZ "Build the libFuzzer targets (clang) instead of the tests" OFF)
+option(TRUSSMORPH_FUZZ "Also build the libFuzzer targets (clang, with TRUSSMORPH_SANITIZE): coverage on everything" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(TRUSSMORPH_SANITIZE)
@@ -17,9 +17,13 @@ if(TRUSSMORPH_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The fuzz targets link against the sanitizer build's own libraries (docs/decisions.md, #15), so
+# every object gets libFuzzer's coverage instrumentation; the targets themselves add -fsanitize=fuzzer.
 if(TRUSSMORPH_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
+  if(NOT TRUSSMORPH_SANITIZE OR NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TRUSSMORPH_FUZZ needs clang and TRUSSMORPH_SANITIZE (the `sanitize` preset sets both)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED CONFIG)

@@ -3,8 +3,9 @@
 #   ./setup.sh main   — Release build, then the main job: the default sweep into results/ (runs.csv,
 #                       plots), Table I beside the paper, makespan by robots, and a 3D replay page
 #                       results/replay-G1-G3.html (its path printed)
-#   ./setup.sh test   — Release and sanitizer builds, the whole test suite on both, each libFuzzer
-#                       target for 5 s (docs/reliability.md), the quick bench
+#   ./setup.sh test   — Release and sanitizer (clang) builds, the whole test suite on both (the
+#                       sanitizer suite also runs each libFuzzer target for 5 s, docs/reliability.md),
+#                       the quick bench
 #                       and its scaling plot
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -65,8 +66,6 @@ case "${1:-}" in
     ctest --preset release
     build sanitize
     ctest --preset sanitize
-    build fuzz
-    ctest --preset fuzz
     ./build/release/bench/trussmorph-bench --quick --out build/release/bench-quick
     /usr/bin/python3 bench/plot_scaling.py build/release/bench-quick/planner.csv \
       -o build/release/bench-quick/planner-scaling.png
