@@ -155,6 +155,10 @@ HingeTiming timingFromIni(const std::string& text, const std::string& origin, Hi
     parsed = po::parse_config_file(in, description, false);
   } catch (const po::unknown_option& e) {
     throw DataError(origin + ": unknown timing key '" + core::excerpt(e.get_option_name()) + "' (known: " + knownKeys() + ")");
+  } catch (const po::invalid_config_file_syntax& e) {
+    // Not e.what(): Boost substitutes the line for "%invalid_line%" until none is left, which
+    // never ends when the line itself holds that placeholder.
+    throw DataError(origin + ": expected 'key = value', a [section] or a # comment, got '" + core::excerpt(e.tokens()) + "'");
   } catch (const po::error& e) {
     throw DataError(origin + ": " + core::excerpt(e.what(), 4 * core::kExcerptLength));
   }

@@ -258,3 +258,10 @@ TEST_CASE("#11 a plan whose top level is an array says it expected an object, an
   CHECK(demo.status == 64);
   CHECK_THAT(demo.err, Catch::Contains("--jobs must be at least 1"));
 }
+
+TEST_CASE("a timing file line that holds Boost's placeholder %invalid_line% is refused with 65 at once, not a hang (found by timing_ini_fuzz)") {
+  const CliRun run = runTrussmorph({"simulate", "G1", "G3", "--timing", data + "timing-placeholder-line.ini"});
+  CHECK(run.status == 65);
+  CHECK_THAT(run.err, Catch::Contains("timing-placeholder-line.ini: expected 'key = value'") &&
+                          Catch::Contains("got '%invalid_line%'"));
+}
