@@ -3,7 +3,9 @@
 #   ./setup.sh main   — Release build, then the main job: the default sweep into results/ (runs.csv,
 #                       plots), Table I beside the paper, makespan by robots, and a 3D replay page
 #                       results/replay-G1-G3.html (its path printed)
-#   ./setup.sh test   — Release and sanitizer builds, the whole test suite on both, the quick bench
+#   ./setup.sh test   — Release and sanitizer (clang) builds, the whole test suite on both (the
+#                       sanitizer suite also runs each libFuzzer target for 5 s, docs/reliability.md),
+#                       the quick bench
 #                       and its scaling plot
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -13,7 +15,8 @@ PACKAGES=(build-essential cmake git
           libspdlog-dev nlohmann-json3-dev catch2
           python3 python3-matplotlib python3-pandas
           chromium libjs-three
-          slurm-wlm munge)
+          slurm-wlm munge
+          clang-14 libclang-rt-14-dev)
 
 as_root() {
   if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
