@@ -9,13 +9,14 @@
 #include "bench/pairs.hpp"
 #include "bench/power_fit.hpp"
 #include "bench/repeat.hpp"
+#include "planning/matchers.hpp"
 #include "planning/planner.hpp"
 
 namespace trussmorph::bench {
 
 namespace {
 
-using planning::MatcherKind;
+using planning::MatcherEntry;
 
 // A pair's answer: whether a placement was found, its matching cost and the placement.
 struct Answer {
@@ -53,10 +54,10 @@ struct Figures {
 };
 
 // match() on every pair.
-Figures matchPairs(const std::vector<BenchPair>& pairs, MatcherKind kind) {
+Figures matchPairs(const std::vector<BenchPair>& pairs, const MatcherEntry& matcher) {
   Figures f;
   for (const BenchPair& p : pairs) {
-    const std::optional<planning::Matching> m = planning::match(p.source, p.target, kind);
+    const std::optional<planning::Matching> m = planning::match(p.source, p.target, matcher);
     if (!m) {
       f.answers.emplace_back();
       continue;
@@ -71,9 +72,9 @@ Figures matchPairs(const std::vector<BenchPair>& pairs, MatcherKind kind) {
 }
 
 // plan() (matching, move order and its replay check) on every pair: how many came out ok.
-std::vector<double> planPairs(const std::vector<BenchPair>& pairs, MatcherKind kind) {
+std::vector<double> planPairs(const std::vector<BenchPair>& pairs, const MatcherEntry& matcher) {
   double ok = 0;
-  for (const BenchPair& p : pairs) ok += planning::plan(p.source, p.target, planning::PlanOptions{kind}).status == planning::PlanStatus::ok;
+  for (const BenchPair& p : pairs) ok += planning::plan(p.source, p.target, planning::PlanOptions{&matcher}).status == planning::PlanStatus::ok;
   return {ok};
 }
 
@@ -155,14 +156,14 @@ class PlannerBench {
     const Row row{name, builtin ? "" : std::to_string(pairs.front().bars()) + "->" + std::to_string(pairs.front().target.bars.size())};
     const double n = static_cast<double>(pairs.front().bars());
     const Budget budget{config_.repetitions, limitSeconds(), config_.quick ? 5.0 : 60.0};
-    const auto measure = [&](MatcherKind kind, bool withPlan) {
-      std::cerr << "planner: " << name << ", " << planning::toString(kind) << "\n";
-      Measured m{repeatInChildren([&] { return matchPairs(pairs, kind).encode(); }, budget), std::nullopt};
-      if (withPlan && m.match.ok()) m.plan = repeatInChildren([&] { return planPairs(pairs, kind); }, budget);
+    const auto measure = [&](const MatcherEntry& matcher, bool withPlan) {
+      std::cerr << "planner: " << name << ", " << matcher.name << "\n";
+      Measured m{repeatInChildren([&] { return matchPairs(pairs, matcher).encode(); }, budget), std::nullopt};
+      if (withPlan && m.match.ok()) m.plan = repeatInChildren([&] { return planPairs(pairs, matcher); }, budget);
       return m;
     };
 
-    const Measured pruned = measure(MatcherKind::pruned, true);
+    const Measured pruned = measure(*planning::findMatcher("pruned"), true);
     const std::optional<Figures> prunedFigures = addRow(row, "pruned", pruned, std::nullopt);
     if (prunedFigures && !builtin) {
       prunedPoints_[family].emplace_back(n, pruned.match.cpu.median);
@@ -179,7 +180,7 @@ class PlannerBench {
                          " of CPU for match() (skip above " + secondsText(baselineSkipSeconds()) + ")");
       return;
     }
-    const Measured baseline = measure(MatcherKind::baseline, builtin);
+    const Measured baseline = measure(*planning::findMatcher("baseline"), builtin);
     std::optional<double> speedup;
     if (prunedFigures && baseline.match.ok()) speedup = baseline.match.cpu.median / pruned.match.cpu.median;
     const std::optional<Figures> baselineFigures = addRow(row, "baseline", baseline, speedup);

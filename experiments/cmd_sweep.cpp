@@ -118,7 +118,9 @@ int runSweepCommand(const Args& args, std::ostream& out) {
       "set", po::value<std::vector<std::string>>(), "timing override KEY=VALUE for every variant (repeatable)")(
       "replicates", po::value<std::string>(), "runs per configuration, each with its own seed (default 1)")(
       "base-seed", po::value<std::string>(), "base seed; run seeds are mixed from it and the run id (default 1)")(
-      "matcher", po::value<std::string>(), "pruned (default) or baseline")(
+      "matcher", po::value<std::string>(),
+      ("matcher: " + core::described(planning::matchers()) + " (default " + std::string(planning::defaultMatcher().name) +
+       ")").c_str())(
       "no-check", "skip the simulator's self-check at every structural change")(
       "max-events", po::value<std::string>(), "simulator event cap (default 0: from the plan size)")(
       "output,o", po::value<std::string>()->default_value("runs.csv"), "the runs CSV; runs.meta.json is written beside it")(

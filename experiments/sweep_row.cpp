@@ -139,7 +139,7 @@ core::CsvRecord runRow(const SweepSpec& spec, const std::string& specId, const S
   row.set("robots", run.robots);
   row.set("replicate", run.replicate);
   row.set("seed", run.seed);
-  row.set("matcher", planning::toString(spec.matcher));
+  row.set("matcher", spec.matcher->name);
   if (outcome.plan) setPlan(row, *outcome.plan);
   if (outcome.sim) setSim(row, *outcome.sim, outcome.status == RunStatus::ok, outcome.simWallSeconds);
   row.set("trussmorph_version", versionString());

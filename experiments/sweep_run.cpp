@@ -39,7 +39,7 @@ ResolvedTiming resolveTiming(const TimingVariant& variant) {
   return resolved;
 }
 
-PlannedPair planPair(const SweepPair& pair, planning::MatcherKind matcher) {
+PlannedPair planPair(const SweepPair& pair, const planning::MatcherEntry* matcher) {
   PlannedPair planned;
   try {
     planned.source = planning::loadStructure(pair.source);

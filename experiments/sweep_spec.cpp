@@ -167,9 +167,10 @@ SweepSpec parseSweepSpec(const json& doc, const std::string& origin, const std::
   }
   if (doc.contains("base_seed")) spec.baseSeed = unsignedAt(doc["base_seed"], origin + ": base_seed");
   if (doc.contains("matcher")) {
-    const auto matcher = planning::matcherFromString(stringAt(doc["matcher"], origin + ": matcher"));
-    if (!matcher) fail(origin + ": matcher", "expected pruned or baseline, got " + doc["matcher"].dump());
-    spec.matcher = *matcher;
+    spec.matcher = planning::findMatcher(stringAt(doc["matcher"], origin + ": matcher"));
+    if (!spec.matcher) {
+      fail(origin + ": matcher", "expected " + core::alternatives(planning::matchers()) + ", got " + doc["matcher"].dump());
+    }
   }
   if (doc.contains("check")) {
     if (!doc["check"].is_boolean()) fail(origin + ": check", "expected true or false, got " + doc["check"].dump());
@@ -196,7 +197,7 @@ json toJson(const SweepSpec& spec) {
           {"pairs", pairs},            {"timings", timings},
           {"policies", policies},      {"robots", spec.robots},
           {"replicates", spec.replicates}, {"base_seed", spec.baseSeed},
-          {"matcher", std::string(planning::toString(spec.matcher))}, {"check", spec.check},
+          {"matcher", std::string(spec.matcher->name)}, {"check", spec.check},
           {"max_events", spec.maxEvents}};
 }
 

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "agents/dispatch_policies.hpp"
-#include "planning/matcher.hpp"
+#include "planning/matchers.hpp"
 
 namespace trussmorph::experiments {
 
@@ -39,7 +39,7 @@ struct SweepSpec {
   std::vector<int> robots{1};
   int replicates = 1;
   std::uint64_t baseSeed = 1;
-  planning::MatcherKind matcher = planning::MatcherKind::pruned;
+  const planning::MatcherEntry* matcher = &planning::defaultMatcher();
   bool check = true;             // the simulator's self-check (SimOptions::check)
   std::uint64_t maxEvents = 0;   // SimOptions::maxEvents
 };

@@ -14,7 +14,10 @@ add_library(trussmorph_planning
   grid_graph.cpp
   assignment.cpp
   transport.cpp
-  matcher.cpp
+  placement_search.cpp
+  pruned_matcher.cpp
+  baseline_matcher.cpp
+  matchers.cpp
   live_structure.cpp
   move_order.cpp
   planner.cpp

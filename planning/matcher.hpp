@@ -1,25 +1,21 @@
-// Algorithm 1: the placement of the target and the per-type assignment of minimum total hop cost.
-//   Matching m = match(source, target, MatcherKind::pruned);
-//   m.cost, m.placement, m.assigned[k] = {source element, target bar index}
+// Algorithm 1: the placement of the target and the per-type assignment of minimum total hop cost,
+// found by a matcher: an object behind one interface, each in its own file, listed in matchers.hpp.
+//   std::optional<Matching> m = match(source, target, defaultMatcher());
+//   m->cost, m->placement, m->pairs[k] = {source element, placed target bar index}
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string_view>
 #include <utility>
 #include <vector>
 
 #include "planning/placement.hpp"
+#include "core/registry.hpp"
 #include "planning/structure.hpp"
 
 namespace trussmorph::planning {
-
-// baseline: every placement, dense cost matrix, Hungarian (the paper's method).
-// pruned: skips placements whose proven lower bound cannot beat the best found, and solves each
-// assignment as a min-cost flow over the truss graph (transport.hpp); same placement and cost.
-enum class MatcherKind { baseline, pruned };
-std::optional<MatcherKind> matcherFromString(std::string_view name);
-std::string_view toString(MatcherKind kind);
 
 struct MatchStats {
   std::size_t placements = 0;  // candidate placements considered
@@ -43,8 +39,25 @@ struct Matching {
 // move: the exact optimum of that restricted problem (>= matching.cost).
 Matching reassign(const Structure& source, const Matching& matching, const std::vector<std::size_t>& leftovers);
 
+namespace matching {
+class Workspace;
+struct Best;
+}  // namespace matching
+
+// A search over the placements of a pair (placement_search.hpp) for the best by the key order
+// there: lowest cost, then fewest moving elements, then rotation, dx, dy. Every matcher finds the
+// same best placement and cost; they differ in how much work it takes. Counts what it evaluates,
+// prunes and finds infeasible in `stats`; nullopt when no placement is feasible.
+class Matcher {
+ public:
+  virtual ~Matcher() = default;
+  virtual std::optional<matching::Best> best(matching::Workspace& placements, MatchStats& stats) const = 0;
+};
+
+using MatcherEntry = core::RegistryEntry<std::unique_ptr<Matcher> (*)()>;
+
 // nullopt when every placement is infeasible (no placed target shares a node with the source
 // while elements must move).
-std::optional<Matching> match(const Structure& source, const Structure& target, MatcherKind kind);
+std::optional<Matching> match(const Structure& source, const Structure& target, const MatcherEntry& matcher);
 
 }  // namespace trussmorph::planning

@@ -19,7 +19,7 @@ PlanOutcome plan(const Structure& source, const Structure& target, const PlanOpt
   validate(target, originOf(target, "target"));
   PlanOutcome out;
   out.plan.source = source;
-  const std::optional<Matching> matching = match(source, target, options.matcher);
+  const std::optional<Matching> matching = match(source, target, *options.matcher);
   if (!matching) {
     out.status = PlanStatus::infeasible;
     out.reason = "no placement of " + originOf(target, "target") + " shares a node with " + originOf(source, "source") +

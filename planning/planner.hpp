@@ -5,14 +5,14 @@
 
 #include <string>
 
-#include "planning/matcher.hpp"
+#include "planning/matchers.hpp"
 #include "planning/plan.hpp"
 #include "planning/structure.hpp"
 
 namespace trussmorph::planning {
 
 struct PlanOptions {
-  MatcherKind matcher = MatcherKind::pruned;
+  const MatcherEntry* matcher = &defaultMatcher();  // never null: an entry of matchers()
 };
 
 enum class PlanStatus { ok, infeasible };

@@ -1,28 +1,17 @@
 #include <catch2/catch.hpp>
 
-#include <set>
-#include <string>
+#include <string_view>
 
 #include "agents/dispatch_policies.hpp"
 #include "agents/summary.hpp"
 #include "tests/agents/sim_fixtures.hpp"
+#include "tests/registry_checks.hpp"
 
 using namespace trussmorph::agents;
 using namespace trussmorph::agents::testing;
 
 TEST_CASE("every registered dispatch policy is found by its name and nothing else is", "[dispatch][registry]") {
-  REQUIRE(dispatchPolicies().size() >= 2);
-  std::set<std::string_view> names;
-  for (const DispatchPolicyEntry& entry : dispatchPolicies()) {
-    INFO(entry.name);
-    CHECK(findDispatchPolicy(entry.name) == &entry);
-    CHECK(names.insert(entry.name).second);
-    CHECK_FALSE(entry.summary.empty());
-    // Names go into comma-separated flags, "a|b" synopses and CSV cells unquoted.
-    CHECK(entry.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz-") == std::string_view::npos);
-    CHECK(findDispatchPolicy(std::string(entry.name) + "x") == nullptr);
-  }
-  CHECK(findDispatchPolicy("") == nullptr);
+  trussmorph::testing::requireWellFormedRegistry(dispatchPolicies(), [](std::string_view n) { return findDispatchPolicy(n); });
   CHECK(findDispatchPolicy("Parallel") == nullptr);
   CHECK(&defaultDispatchPolicy() == &dispatchPolicies().front());
   CHECK(defaultDispatchPolicy().name == "sequential");
@@ -45,7 +34,7 @@ TEST_CASE("every registered dispatch policy's factory gives a policy that runs a
   }
 }
 
-TEST_CASE("the sequential policy admits nothing while a move is in flight; parallel looks ahead up to 64 moves",
+TEST_CASE("the sequential policy offers one move at a time and parallel 4 per robot, at most 64",
           "[dispatch][registry]") {
   const std::unique_ptr<DispatchPolicy> sequential = findDispatchPolicy("sequential")->make();
   const std::unique_ptr<DispatchPolicy> parallel = findDispatchPolicy("parallel")->make();

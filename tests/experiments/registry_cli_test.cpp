@@ -4,6 +4,7 @@
 #include <string>
 
 #include "agents/dispatch_policies.hpp"
+#include "planning/matchers.hpp"
 #include "tests/experiments/run_cli.hpp"
 
 using trussmorph::testing::CliRun;
@@ -52,4 +53,22 @@ TEST_CASE("an unknown dispatch policy is refused naming every registered one", "
   const CliRun sweep = runTrussmorph({"sweep", "--pair", "G1->G2", "--policies", "sequential,chaos", "--list"});
   CHECK(sweep.status == 65);
   CHECK_THAT(sweep.err, Catch::Contains("policies[1]") && Catch::Contains("unknown policy \"chaos\" (" + expected + ")"));
+}
+
+TEST_CASE("the help of plan and sweep lists every registered matcher with its summary", "[cli][registry]") {
+  const std::string plan = helpOf("plan");
+  requireListsEvery(plan, trussmorph::planning::matchers());
+  CHECK_THAT(plan, Catch::Contains("--matcher " + trussmorph::core::joinedNames(trussmorph::planning::matchers(), "|")));
+  CHECK_THAT(plan, Catch::Contains("(=" + std::string(trussmorph::planning::defaultMatcher().name) + ")"));
+  requireListsEvery(helpOf("sweep"), trussmorph::planning::matchers());
+}
+
+TEST_CASE("an unknown matcher is refused naming every registered one", "[cli][registry][errors]") {
+  const std::string expected = "expected " + trussmorph::core::alternatives(trussmorph::planning::matchers());
+  const CliRun plan = runTrussmorph({"plan", "G2", "G3", "--matcher", "greedy"});
+  CHECK(plan.status == 64);
+  CHECK_THAT(plan.err, Catch::Contains("--matcher: " + expected + ", got 'greedy'"));
+  const CliRun sweep = runTrussmorph({"sweep", "--pair", "G1->G2", "--matcher", "greedy", "--list"});
+  CHECK(sweep.status == 65);
+  CHECK_THAT(sweep.err, Catch::Contains("matcher: " + expected + ", got \"greedy\""));
 }

@@ -4,6 +4,7 @@ trussmorph_add_test(planning_tests
     grid_graph_test.cpp
     transport_test.cpp
     matcher_test.cpp
+    matchers_test.cpp
     planner_test.cpp
     check_plan_test.cpp
     plan_io_test.cpp

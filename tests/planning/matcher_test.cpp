@@ -5,7 +5,7 @@
 #include "brute_force_matcher.hpp"
 #include "planning/builtin.hpp"
 #include "planning/generate.hpp"
-#include "planning/matcher.hpp"
+#include "planning/matchers.hpp"
 #include "random_structures.hpp"
 
 using namespace trussmorph::planning;
@@ -21,7 +21,7 @@ void requireSameMatching(const Matching& a, const Matching& b) {
 
 }  // namespace
 
-TEST_CASE("the matcher's cost and placement equal an independent brute force on random small pairs") {
+TEST_CASE("every registered matcher's cost and placement equal an independent brute force on random small pairs") {
   std::mt19937_64 rng(2024);
   int compared = 0;
   int infeasible = 0;
@@ -30,21 +30,20 @@ TEST_CASE("the matcher's cost and placement equal an independent brute force on 
     const Structure source = testing::randomBarStructure(rng, 2 + static_cast<int>(rng() % 8), 2, body);
     const Structure target = testing::randomBarStructure(rng, 2 + static_cast<int>(rng() % 8), 2, body);
     const auto reference = testing::bruteForceMatch(source, target, 12);
-    const auto pruned = match(source, target, MatcherKind::pruned);
-    const auto baseline = match(source, target, MatcherKind::baseline);
+    const auto first = match(source, target, matchers().front());
     INFO("trial " << trial);
-    REQUIRE(reference.has_value() == pruned.has_value());
-    REQUIRE(baseline.has_value() == pruned.has_value());
-    if (!reference) {
-      ++infeasible;
-      continue;
+    for (const MatcherEntry& matcher : matchers()) {
+      INFO(matcher.name);
+      const auto m = match(source, target, matcher);
+      REQUIRE(reference.has_value() == m.has_value());
+      if (!reference) continue;
+      REQUIRE_FALSE(reference->tooLarge);
+      REQUIRE(m->cost == reference->cost);
+      REQUIRE(m->placement == Placement{reference->rotation, reference->dx, reference->dy});
+      REQUIRE(m->pairs.size() == reference->moving);
+      requireSameMatching(*m, *first);
     }
-    REQUIRE_FALSE(reference->tooLarge);
-    REQUIRE(pruned->cost == reference->cost);
-    REQUIRE(pruned->placement == Placement{reference->rotation, reference->dx, reference->dy});
-    REQUIRE(pruned->pairs.size() == reference->moving);
-    requireSameMatching(*pruned, *baseline);
-    ++compared;
+    reference ? ++compared : ++infeasible;
   }
   REQUIRE(compared >= 300);
 }
@@ -57,7 +56,7 @@ TEST_CASE("the matcher agrees with brute force on random polycubes with random d
     const Structure target = testing::randomDiagonalPolycube(rng, 1 + static_cast<int>(rng() % 2), 2);
     const auto reference = testing::bruteForceMatch(source, target, 11);
     if (!reference || reference->tooLarge) continue;
-    const auto pruned = match(source, target, MatcherKind::pruned);
+    const auto pruned = match(source, target, *findMatcher("pruned"));
     INFO("trial " << trial);
     REQUIRE(pruned);
     REQUIRE(pruned->cost == reference->cost);
@@ -74,8 +73,8 @@ TEST_CASE("the pruned matcher returns the baseline's answer on every built-in pa
       if (i == j) continue;
       const Structure s = *builtinStructure(names[i]);
       const Structure t = *builtinStructure(names[j]);
-      const auto pruned = match(s, t, MatcherKind::pruned);
-      const auto baseline = match(s, t, MatcherKind::baseline);
+      const auto pruned = match(s, t, *findMatcher("pruned"));
+      const auto baseline = match(s, t, *findMatcher("baseline"));
       INFO(names[i] << " -> " << names[j]);
       REQUIRE(pruned);
       REQUIRE(baseline);
@@ -88,7 +87,7 @@ TEST_CASE("the pruned matcher returns the baseline's answer on every built-in pa
 
 TEST_CASE("matching a structure onto itself keeps every bar at zero cost") {
   const Structure g3 = *builtinStructure("G3");
-  const auto m = match(g3, g3, MatcherKind::pruned);
+  const auto m = match(g3, g3, *findMatcher("pruned"));
   REQUIRE(m);
   REQUIRE(m->cost == 0);
   REQUIRE(m->kept.size() == g3.bars.size());
@@ -99,12 +98,12 @@ TEST_CASE("matching a structure onto itself keeps every bar at zero cost") {
 TEST_CASE("leftovers and unbuilt bars account for the size difference per type") {
   const Structure g1 = *builtinStructure("G1");
   const Structure g6 = *builtinStructure("G6");
-  const auto down = match(g1, g6, MatcherKind::pruned);
+  const auto down = match(g1, g6, *findMatcher("pruned"));
   REQUIRE(down);
   REQUIRE(down->kept.size() + down->pairs.size() + down->leftovers.size() == g1.bars.size());
   REQUIRE(down->kept.size() + down->pairs.size() + down->unbuilt.size() == g6.bars.size());
   REQUIRE(down->leftovers.size() == 8);  // 52-46 sides + 31-29 diagonals
-  const auto up = match(g6, g1, MatcherKind::pruned);
+  const auto up = match(g6, g1, *findMatcher("pruned"));
   REQUIRE(up);
   REQUIRE(up->kept.size() + up->pairs.size() + up->unbuilt.size() == g1.bars.size());
   REQUIRE(up->unbuilt.size() == 8);
@@ -113,8 +112,8 @@ TEST_CASE("leftovers and unbuilt bars account for the size difference per type")
 TEST_CASE("a target with fourfold symmetry is solved in one orientation, with the baseline's answer") {
   const Structure tower = generateTower(12);
   const Structure column = generateBox(2, 2, 3);
-  const auto pruned = match(tower, column, MatcherKind::pruned);
-  const auto baseline = match(tower, column, MatcherKind::baseline);
+  const auto pruned = match(tower, column, *findMatcher("pruned"));
+  const auto baseline = match(tower, column, *findMatcher("baseline"));
   REQUIRE(pruned);
   REQUIRE(baseline);
   requireSameMatching(*pruned, *baseline);
