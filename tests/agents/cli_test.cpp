@@ -28,7 +28,7 @@ void expectFailure(const std::vector<std::string>& args, int status, const std::
 
 }  // namespace
 
-TEST_CASE("simulate writes a trace that check-trace accepts; same inputs, same bytes", "[cli][agents]") {
+TEST_CASE("simulate writes a trace that check-trace accepts and the same inputs give the same bytes", "[cli][agents]") {
   ScratchDir dir;
   REQUIRE(runTrussmorph({"plan", "G1", "G2", "-o", dir.file("plan.json")}).status == 0);
   const CliRun a = runTrussmorph({"simulate", dir.file("plan.json"), "--robots", "4", "--policy", "parallel", "--seed",
