@@ -3,6 +3,7 @@ configure_file(version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 add_library(trussmorph_core
   log.cpp
   text_io.cpp
+  excerpt.cpp
   atomic_file.cpp
   number_format.cpp
   csv.cpp

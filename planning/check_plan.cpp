@@ -6,7 +6,9 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "core/errors.hpp"
 #include "planning/live_structure.hpp"
+#include "planning/plan_io.hpp"
 
 namespace trussmorph::planning {
 
@@ -216,6 +218,13 @@ PlanCheck checkPlan(const Plan& plan) {
     return fail("summary.cost " + std::to_string(s.cost) + " is below matching_cost " + std::to_string(s.matchingCost));
   }
   return result;
+}
+
+Plan readCheckedPlan(const std::string& path) {
+  Plan plan = readPlan(path);
+  const PlanCheck check = checkPlan(plan);
+  if (!check.ok) throw DataError(path + ": the plan does not check: " + check.violation);
+  return plan;
 }
 
 }  // namespace trussmorph::planning

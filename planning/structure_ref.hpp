@@ -37,7 +37,10 @@ StructureRef parseStructureRef(const std::string& text, const std::string& origi
 // The canonical reference text of a random polycube: "random:cubes=N,seed=S".
 std::string randomStructureRef(int cubes, std::uint64_t seed);
 
-// "random:cubes=N,count=C,seed=S" (sweeps): C pairs of random polycubes, pair i being (seed S+2i,
+// The most pairs one random family expands to (docs/formats.md).
+inline constexpr std::uint64_t kMaxRandomPairs = 1'000'000;
+
+// "random:cubes=N,count=C,seed=S" (sweeps; 1 <= C <= kMaxRandomPairs): C pairs of random polycubes, pair i being (seed S+2i,
 // seed S+2i+1). nullopt when `text` is not such a family; DataError naming `origin` when it is
 // malformed.
 std::optional<std::vector<std::pair<StructureRef, StructureRef>>> parseRandomFamily(const std::string& text,

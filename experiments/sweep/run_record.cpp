@@ -9,6 +9,7 @@
 #include "agents/hinge_timing.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
+#include "core/excerpt.hpp"
 #include "core/parse_integer.hpp"
 #include "core/version.hpp"
 
@@ -33,7 +34,7 @@ void parse(std::string_view field, double& value, const std::string& where) {
   const char* end = field.data() + field.size();
   const auto [stop, error] = std::from_chars(field.data(), end, value);
   if (field.empty() || error != std::errc() || stop != end || !std::isfinite(value)) {
-    throw DataError(where + ": expected a finite number, got '" + std::string(field) + "'");
+    throw DataError(where + ": expected a finite number, got '" + core::excerpt(field) + "'");
   }
 }
 void parse(std::string_view field, std::integral auto& value, const std::string& where) {
@@ -41,7 +42,7 @@ void parse(std::string_view field, std::integral auto& value, const std::string&
 }
 void parse(std::string_view field, RunStatus& value, const std::string& where) {
   const std::optional<RunStatus> status = runStatusFromString(field);
-  if (!status) throw DataError(where + ": unknown status '" + std::string(field) + "'");
+  if (!status) throw DataError(where + ": unknown status '" + core::excerpt(field) + "'");
   value = *status;
 }
 template <typename T>

@@ -8,6 +8,7 @@ trussmorph_add_test(experiments_tests
     sweep_resume_test.cpp
     sweep_shard_test.cpp
     sweep_plot_test.cpp
+    hostile_input_test.cpp
     run_record_test.cpp
     registry_cli_test.cpp
   LIBS trussmorph::cli trussmorph::sweep)

@@ -1,0 +1,46 @@
+// Structure references and pairs as given on the command line (--pair SRC->TGT, generator
+// references, random families): a pair the spec accepts round-trips through the canonical spec,
+// and a small generator or built-in reference the grammar accepts also loads, the same structure
+// every time.
+#include <nlohmann/json.hpp>
+
+#include "experiments/sweep/spec.hpp"
+#include "fuzz_support.hpp"
+#include "planning/structure_ref.hpp"
+
+namespace {
+
+// A built-in or a generator whose sizes are single digits (bigger ones take long to build).
+bool tiny(const trussmorph::planning::StructureRef& ref) {
+  using Kind = trussmorph::planning::StructureRef::Kind;
+  if (ref.kind == Kind::builtin) return true;
+  if (ref.kind == Kind::file) return false;
+  const std::string sizes = ref.text.substr(0, ref.text.find("seed="));
+  std::size_t run = 0;
+  for (char c : sizes) {
+    run = c >= '0' && c <= '9' ? run + 1 : 0;
+    if (run > 1) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace trussmorph;
+  if (size > 200) return 0;
+  return fuzz::fuzzOne(data, size, [](const std::string& text) {
+    const nlohmann::json doc = {{"pairs", {text}}};
+    const experiments::SweepSpec spec = experiments::parseSweepSpec(doc, "command line", "/fuzz");
+    const experiments::SweepSpec back = experiments::parseSweepSpec(experiments::toJson(spec), "back", "/elsewhere");
+    fuzz::requireProperty(back == spec, "pairs written and read again differ");
+    for (const experiments::SweepPair& pair : spec.pairs) {
+      for (const std::string& ref : {pair.source, pair.target}) {
+        const planning::StructureRef parsed = planning::parseStructureRef(ref, "ref");
+        if (!tiny(parsed)) continue;
+        const planning::Structure s = planning::loadStructure(parsed);
+        fuzz::requireProperty(s == planning::loadStructure(parsed), "a generator gave two structures");
+      }
+    }
+  });
+}
