@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Diffs the plans and traces of two trussmorph binaries (before/after a change) on the bench's pairs.
 
-    bench/diff_outputs.py OLD_TRUSSMORPH NEW_TRUSSMORPH [--sizes builtin,random,1k,10k] [-j 2] [--work DIR] [--reuse-old]
+    bench/diff_outputs.py OLD_TRUSSMORPH NEW_TRUSSMORPH [--sizes builtin,random,1k,10k] [--pairs NAME,...] [-j 2]
+                          [--work DIR] [--reuse-old]
 
 Pairs: the 15 built-in pairs Gi->Gj (i<j), 32 random polycube pairs (6..21 cubes, seeds 2k+1 ->
 2k+2), and bench/pairs.cpp's box, tower and random pairs of ~1,000 and ~10,000 bars. Each binary
@@ -125,6 +126,7 @@ def main():
     parser.add_argument("old")
     parser.add_argument("new")
     parser.add_argument("--sizes", default="builtin,random,1k,10k", help="comma list of builtin, random, 1k, 10k")
+    parser.add_argument("--pairs", help="comma list of pair names to keep (G1-G2, random0, box-10k, tower-1k...; default: all)")
     parser.add_argument("-j", "--jobs", type=int, default=2)
     parser.add_argument("--work", help="directory for the plans and structures (default: a temporary one)")
     parser.add_argument("--reuse-old", action="store_true",
@@ -138,6 +140,12 @@ def main():
     work = args.work or tempfile.mkdtemp(prefix="trussmorph-diff-")
     os.makedirs(work, exist_ok=True)
     pairs = generated_pairs(binaries["old"], sizes, work)
+    if args.pairs:
+        keep = set(args.pairs.split(","))
+        unknown = keep - {name for name, _, _ in pairs}
+        if unknown:
+            parser.error(f"--pairs: no pair {', '.join(sorted(unknown))} in --sizes {args.sizes}")
+        pairs = [p for p in pairs if p[0] in keep]
 
     counts = {"same": 0, "equal": 0, "DIFFERENT": 0, "failed": 0}
 
