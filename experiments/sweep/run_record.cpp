@@ -236,7 +236,7 @@ RunRecord runRecord(const SweepSpec& spec, const std::string& specId, const Swee
   r.robots = run.robots;
   r.replicate = run.replicate;
   r.seed = run.seed;
-  r.matcher = planning::toString(spec.matcher);
+  r.matcher = spec.matcher->name;
   if (outcome.plan) setPlan(r, *outcome.plan);
   if (outcome.sim) setSim(r, *outcome.sim, outcome.status == RunStatus::ok, outcome.simWallSeconds);
   r.version = core::versionString();
