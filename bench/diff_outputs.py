@@ -1,18 +1,18 @@
 #!/usr/bin/python3
 """Diffs the plans and traces of two trussmorph binaries (before/after a change) on the bench's pairs.
 
-    bench/diff_outputs.py OLD_TRUSSMORPH NEW_TRUSSMORPH [--sizes builtin,random,1k,10k] [--pairs NAME,...] [-j 2]
-                          [--work DIR] [--reuse-old]
+    bench/diff_outputs.py OLD_TRUSSMORPH NEW_TRUSSMORPH [--sizes builtin,random,1k,10k] [--pairs NAME,...] [--robots 1,4,16,64]
+                          [-j 2] [--work DIR] [--reuse-old]
 
 Pairs: the 15 built-in pairs Gi->Gj (i<j), 32 random polycube pairs (6..21 cubes, seeds 2k+1 ->
 2k+2), and bench/pairs.cpp's box, tower and random pairs of ~1,000 and ~10,000 bars. Each binary
-plans each pair (its own plan file); then simulates its plan with K in {1, 4, 16, 64} robots under
+plans each pair (its own plan file); then simulates its plan with K in {1, 4, 16, 64} (--robots) robots under
 both policies (sequential, parallel), writing the trace and the JSON summary.
 
 Verdict per case: "same" when the plan files, traces and summaries (less wall_time_s) are
 byte-identical; "equal" when the bytes differ but placement, matching cost, plan cost and makespan
 agree (the documented tie rule of docs/decisions.md "#9 graph layer"); "DIFFERENT" otherwise.
-Exit status 1 when any case is DIFFERENT or a run fails, 0 otherwise. Needs nothing but python3.
+Every case's verdict is printed, then the counts. Exit status 1 when any case is DIFFERENT or a run fails, 0 otherwise. Needs nothing but python3.
 """
 import argparse
 import concurrent.futures
@@ -127,6 +127,8 @@ def main():
     parser.add_argument("new")
     parser.add_argument("--sizes", default="builtin,random,1k,10k", help="comma list of builtin, random, 1k, 10k")
     parser.add_argument("--pairs", help="comma list of pair names to keep (G1-G2, random0, box-10k, tower-1k...; default: all)")
+    parser.add_argument("--robots", default=",".join(map(str, ROBOTS)),
+                        help="comma list of robot counts to simulate (default: 1,4,16,64)")
     parser.add_argument("-j", "--jobs", type=int, default=2)
     parser.add_argument("--work", help="directory for the plans and structures (default: a temporary one)")
     parser.add_argument("--reuse-old", action="store_true",
@@ -147,6 +149,7 @@ def main():
             parser.error(f"--pairs: no pair {', '.join(sorted(unknown))} in --sizes {args.sizes}")
         pairs = [p for p in pairs if p[0] in keep]
 
+    robots = [int(k) for k in args.robots.split(",")]
     counts = {"same": 0, "equal": 0, "DIFFERENT": 0, "failed": 0}
 
     def report(label, future):
@@ -155,8 +158,7 @@ def main():
         except RuntimeError as e:
             verdict, detail, planned = "failed", str(e), False
         counts[verdict] += 1
-        if verdict != "same":
-            print(f"{verdict:9} {label}  {detail}", flush=True)
+        print(f"{verdict:9} {label}  {detail}".rstrip(), flush=True)
         return planned
 
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
@@ -166,7 +168,7 @@ def main():
             if report(f"plan {name}", future):
                 planned.append(name)
         sims = [(f"simulate {name} K={k} {policy}", pool.submit(simulate_case, binaries, work, name, k, policy))
-                for name in planned for k in ROBOTS for policy in POLICIES]
+                for name in planned for k in robots for policy in POLICIES]
         for label, future in sims:
             report(label, future)
     total = sum(counts.values())
