@@ -156,8 +156,8 @@ def main():
         writer = csv.DictWriter(f, fieldnames=["case", "run", "build", "cpu_s", "peak_mib"])
         writer.writeheader()
         writer.writerows(rows)
-    print(f"old: {builds['old']}\nnew: {builds['new']}\n{args.runs} runs per build, in turn after a warm-up; "
-          "CPU seconds (engine: CPU ns per event), median [min, max]\n")
+    print(f"old: {builds['old']}\nnew: {builds['new']}\n{args.runs} runs per build, in turn, after "
+          f"{args.warmup} uncounted; CPU seconds (engine: CPU ns per event), median [min, max]\n")
     print("| case | old | new | new/old per run, median [min, max] | peak MiB old / new |")
     print("| --- | --- | --- | --- | --- |")
     for case in dict.fromkeys(r["case"] for r in rows):
