@@ -26,9 +26,9 @@ import subprocess
 import sys
 import tempfile
 
+from diff_outputs import generated_pairs
+
 PARTS = ("builtin", "1k", "10k", "simulate", "engine")
-# bench/pairs.cpp: per size class (box from, box to, tower height, random cubes).
-SIZE_CLASSES = {"1k": ((8, 8, 2), (8, 4, 4), 80, 110), "10k": ((24, 16, 4), (16, 16, 6), 768, 1150)}
 
 
 def cpu_run(commands):
@@ -57,33 +57,21 @@ def spread(values):
     return f"{statistics.median(values):.3g} [{min(values):.3g}, {max(values):.3g}]"
 
 
-def generated(binary, work, name, *args):
-    path = os.path.join(work, name + ".json")
-    if not os.path.exists(path):
-        subprocess.run([binary, "generate", *args, "-o", path], check=True, stdout=subprocess.DEVNULL)
-    return path
-
-
 def plan_cases(binary, parts, work):
-    """(part, label, [(source, target)]) for the plan cases; structures made by `binary`."""
+    """(part, label, [(source, target)]) for the plan cases, on diff_outputs.py's pairs; the 10k box
+    pair is also listed (part None) when only its simulation is asked for."""
+    sizes = [p for p in ("builtin", "1k", "10k") if p in parts or (p == "10k" and "simulate" in parts)]
+    pairs = generated_pairs(binary, sizes, work)
     cases = []
-    if "builtin" in parts:
-        names = [f"G{i}" for i in range(1, 7)]
-        cases.append(("builtin", "15 built-in pairs", [(a, b) for i, a in enumerate(names) for b in names[i + 1:]]))
-    for size, (box_from, box_to, tower, cubes) in SIZE_CLASSES.items():
-        if size not in parts and not (size == "10k" and "simulate" in parts):
+    builtin = [(a, b) for name, a, b in pairs if name.startswith("G")]
+    if builtin:
+        cases.append(("builtin", "15 built-in pairs", builtin))
+    for name, a, b in pairs:
+        if name.startswith("G"):
             continue
-        box = lambda d: generated(binary, work, "box-" + "x".join(map(str, d)), "box", "x".join(map(str, d)))
-        pairs = {
-            "box": (box(box_from), box(box_to)),
-            "tower": (generated(binary, work, f"tower-{tower}", "tower", str(tower)), box((2, 2, tower // 4))),
-            "random": (generated(binary, work, f"random-{cubes}-s1", "random", "--cubes", str(cubes), "--seed", "1"),
-                       generated(binary, work, f"random-{cubes}-s2", "random", "--cubes", str(cubes), "--seed", "2")),
-        }
-        if size in parts:
-            cases += [(size, f"{size} {kind}", [pair]) for kind, pair in pairs.items()]
-        else:
-            cases.append((None, "10k box", [pairs["box"]]))
+        kind, size = name.split("-")
+        if size in parts or name == "box-10k":
+            cases.append((size if size in parts else None, f"{size} {kind}", [(a, b)]))
     return cases
 
 
