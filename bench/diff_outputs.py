@@ -2,12 +2,12 @@
 """Diffs the plans and traces of two trussmorph binaries (before/after a change) on the bench's pairs.
 
     bench/diff_outputs.py OLD_TRUSSMORPH NEW_TRUSSMORPH [--sizes builtin,random,1k,10k] [--pairs NAME,...] [--robots 1,4,16,64]
-                          [-j 2] [--work DIR] [--reuse-old]
+                          [--policies sequential,parallel] [-j 2] [--work DIR] [--reuse-old]
 
 Pairs: the 15 built-in pairs Gi->Gj (i<j), 32 random polycube pairs (6..21 cubes, seeds 2k+1 ->
 2k+2), and bench/pairs.cpp's box, tower and random pairs of ~1,000 and ~10,000 bars. Each binary
 plans each pair (its own plan file); then simulates its plan with K in {1, 4, 16, 64} (--robots) robots under
-both policies (sequential, parallel), writing the trace and the JSON summary.
+both policies (sequential, parallel; --policies), writing the trace and the JSON summary.
 
 Verdict per case: "same" when the plan files, traces and summaries (less wall_time_s) are
 byte-identical; "equal" when the bytes differ but placement, matching cost, plan cost and makespan
@@ -129,6 +129,8 @@ def main():
     parser.add_argument("--pairs", help="comma list of pair names to keep (G1-G2, random0, box-10k, tower-1k...; default: all)")
     parser.add_argument("--robots", default=",".join(map(str, ROBOTS)),
                         help="comma list of robot counts to simulate (default: 1,4,16,64)")
+    parser.add_argument("--policies", default=",".join(POLICIES),
+                        help="comma list of dispatch policies to simulate (default: sequential,parallel)")
     parser.add_argument("-j", "--jobs", type=int, default=2)
     parser.add_argument("--work", help="directory for the plans and structures (default: a temporary one)")
     parser.add_argument("--reuse-old", action="store_true",
@@ -150,6 +152,10 @@ def main():
         pairs = [p for p in pairs if p[0] in keep]
 
     robots = [int(k) for k in args.robots.split(",")]
+    policies = args.policies.split(",")
+    unknown = set(policies) - set(POLICIES)
+    if unknown:
+        parser.error(f"--policies: unknown {', '.join(sorted(unknown))}")
     counts = {"same": 0, "equal": 0, "DIFFERENT": 0, "failed": 0}
 
     def report(label, future):
@@ -168,7 +174,7 @@ def main():
             if report(f"plan {name}", future):
                 planned.append(name)
         sims = [(f"simulate {name} K={k} {policy}", pool.submit(simulate_case, binaries, work, name, k, policy))
-                for name in planned for k in robots for policy in POLICIES]
+                for name in planned for k in robots for policy in policies]
         for label, future in sims:
             report(label, future)
     total = sum(counts.values())
