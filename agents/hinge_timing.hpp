@@ -5,6 +5,7 @@
 //   double g = t.value("grip_s");          // any key of timingKeys(), by name
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -61,6 +62,8 @@ void setTimingValue(HingeTiming& timing, const std::string& key, const std::stri
 // Boost.Program_options INI syntax ("key = value" lines, '#' comments) over `base`;
 // throws DataError naming `origin` on a syntax error, an unknown key or a bad value.
 HingeTiming timingFromIni(const std::string& text, const std::string& origin, HingeTiming base = {});
+// The largest timing file read (a complete one is under 2 KB).
+inline constexpr std::uint64_t kMaxTimingFileBytes = std::uint64_t{1} << 20;  // 1 MiB
 
 // The effective values in the same INI syntax, one commented line per key.
 std::string timingToIni(const HingeTiming& timing);

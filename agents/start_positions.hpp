@@ -32,6 +32,8 @@ StartPositions defaultStartPositions(const planning::Structure& source, int robo
 // One line per robot: "depot" or a bar "(x,y,z)-(x,y,z)" ('#' starts a comment, blank lines
 // are skipped). Throws DataError naming `origin` and the line when the count differs from
 // `robots`, a bar is malformed, not in the source, not touching the ground, or taken twice.
+// The largest start file read (kMaxRobots lines of about 20 bytes each fit many times over).
+inline constexpr std::uint64_t kMaxStartFileBytes = std::uint64_t{16} << 20;  // 16 MiB
 StartPositions readStartPositions(const std::string& text, const std::string& origin,
                                   const planning::Structure& source, int robots);
 

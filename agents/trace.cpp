@@ -139,7 +139,7 @@ Trace readTraceCsv(const std::string& text, const std::string& origin) {
   return trace;
 }
 
-Trace readTraceFile(const std::string& path) { return readTraceCsv(core::readTextFile(path), path); }
+Trace readTraceFile(const std::string& path) { return readTraceCsv(core::readTextFile(path, kMaxTraceFileBytes), path); }
 
 std::optional<planning::Bar> rowBar(const TraceRow& row) {
   if (!row.a || !row.b) return std::nullopt;

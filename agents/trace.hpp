@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -37,6 +38,8 @@ void writeTraceCsv(const Trace& trace, std::ostream& out);
 std::string traceCsv(const Trace& trace);
 Trace readTraceCsv(const std::string& text, const std::string& origin);
 // Throws MissingInputError when the file cannot be opened.
+// The largest trace file readTraceFile accepts (K = 64 on the 10k box pair writes 12 MB).
+inline constexpr std::uint64_t kMaxTraceFileBytes = std::uint64_t{4} << 30;  // 4 GiB
 Trace readTraceFile(const std::string& path);
 
 // The row's bar, when it names one.

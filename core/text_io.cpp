@@ -1,19 +1,33 @@
 #include "core/text_io.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 
 #include "core/errors.hpp"
+#include "core/excerpt.hpp"
 
 namespace trussmorph::core {
 
 namespace {
 
 using nlohmann::json;
+
+constexpr std::uint64_t kMiB = std::uint64_t{1} << 20;
+constexpr std::uint64_t kGiB = std::uint64_t{1} << 30;
+
+// A path in a message gets more room than other excerpts: directories make paths long.
+constexpr std::size_t kPathExcerptLength = 200;
+
+// "64 MiB", "4 GiB", or plain bytes.
+std::string byteCount(std::uint64_t bytes) {
+  if (bytes % kGiB == 0) return std::to_string(bytes / kGiB) + " GiB";
+  if (bytes % kMiB == 0) return std::to_string(bytes / kMiB) + " MiB";
+  return std::to_string(bytes) + " bytes";
+}
 
 // Turns nlohmann's 1-based index of the last byte read into a 1-based line and column.
 std::pair<std::size_t, std::size_t> lineAndColumn(const std::string& text, std::size_t byte) {
@@ -80,16 +94,33 @@ json parseJsonText(const std::string& text, const std::string& origin) {
   }
 }
 
-std::string readTextFile(const std::string& path) {
-  std::error_code ignored;
-  if (std::filesystem::is_directory(path, ignored)) throw MissingInputError("cannot read '" + path + "': is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw MissingInputError("cannot open '" + path + "': " + std::strerror(errno));
-  try {
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  } catch (const std::ios_base::failure& e) {
-    throw MissingInputError("cannot read '" + path + "': " + e.what());
+void requirePathWithoutNul(const std::string& path, const std::string& where) {
+  if (path.find('\0') != std::string::npos) {
+    throw DataError(where + ": the path '" + excerpt(path, kPathExcerptLength) + "' holds a NUL byte");
   }
+}
+
+std::string readTextFile(const std::string& path, std::uint64_t maxBytes) {
+  requirePathWithoutNul(path, "cannot open a file");
+  const std::string shown = excerpt(path, kPathExcerptLength);
+  const auto tooLarge = [&] {
+    return DataError(shown + ": larger than " + byteCount(maxBytes) + ", the most this kind of input may be (docs/formats.md)");
+  };
+  std::error_code ignored;
+  const std::filesystem::file_status status = std::filesystem::status(path, ignored);
+  if (std::filesystem::is_directory(status)) throw MissingInputError("cannot read '" + shown + "': is a directory");
+  if (std::filesystem::is_regular_file(status) && std::filesystem::file_size(path, ignored) > maxBytes) throw tooLarge();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw MissingInputError("cannot open '" + shown + "': " + std::strerror(errno));
+  std::string text;
+  std::array<char, 1 << 16> chunk{};
+  while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) {
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (text.size() + got > maxBytes) throw tooLarge();
+    text.append(chunk.data(), got);
+  }
+  if (in.bad()) throw MissingInputError("cannot read '" + shown + "': " + std::strerror(errno));
+  return text;
 }
 
 }  // namespace trussmorph::core

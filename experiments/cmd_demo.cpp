@@ -31,7 +31,7 @@ SweepSpec defaultSweep() {
 // runs.csv read back.
 class RunsTable {
  public:
-  explicit RunsTable(const std::string& path) : rows_(readRunRecords(core::readTextFile(path), path, false)) {}
+  explicit RunsTable(const std::string& path) : rows_(readRunRecords(core::readTextFile(path, kMaxRunsFileBytes), path, false)) {}
   // The first row of `pair` with `policy` and `robots`, or null.
   const RunRecord* find(const std::string& pair, const std::string& policy, int robots) const {
     for (const auto& [id, row] : rows_) {

@@ -35,7 +35,7 @@ agents::HingeTiming timingFrom(const po::variables_map& vm) {
   agents::HingeTiming timing;
   if (vm.count("timing")) {
     const std::string path = vm["timing"].as<std::string>();
-    timing = agents::timingFromIni(core::readTextFile(path), path);
+    timing = agents::timingFromIni(core::readTextFile(path, agents::kMaxTimingFileBytes), path);
   }
   if (vm.count("set")) {
     for (const std::string& item : vm["set"].as<std::vector<std::string>>()) {
@@ -101,7 +101,7 @@ int runSimulateCommand(const Args& args, std::ostream& out) {
   const planning::Plan plan = planFrom((*vm)["input"].as<std::vector<std::string>>());
   if (vm->count("starts")) {
     const std::string path = (*vm)["starts"].as<std::string>();
-    sim.starts = agents::readStartPositions(core::readTextFile(path), path, plan.source, sim.robots);
+    sim.starts = agents::readStartPositions(core::readTextFile(path, agents::kMaxStartFileBytes), path, plan.source, sim.robots);
   }
 
   const auto wallStart = std::chrono::steady_clock::now();

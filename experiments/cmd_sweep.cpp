@@ -45,7 +45,7 @@ json specDocument(const po::variables_map& vm) {
   json doc = json::object();
   if (vm.count("spec")) {
     const std::string path = vm["spec"].as<std::string>();
-    doc = core::parseJsonText(core::readTextFile(path), path);
+    doc = core::parseJsonText(core::readTextFile(path, kMaxSweepFileBytes), path);
     if (!doc.is_object()) throw DataError(path + ": expected a JSON object with at least \"pairs\"");
   }
   const auto strings = [&](const std::string& flag) { return vm[flag].as<std::vector<std::string>>(); };

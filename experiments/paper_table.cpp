@@ -14,6 +14,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The reference Table I is a few hundred bytes.
+constexpr std::uint64_t kMaxPaperTableBytes = std::uint64_t{1} << 20;  // 1 MiB
 const core::CsvRecord kHeader = {"source", "target", "moving_trusses", "cost_steps", "total_queue"};
 const fs::path kRelative = fs::path("shared") / "reference" / "table1.csv";
 
@@ -38,7 +40,7 @@ std::optional<std::string> findPaperTable(std::vector<std::string>& tried) {
 }
 
 std::vector<PaperRow> readPaperTable(const std::string& path) {
-  std::string text = core::readTextFile(path);
+  std::string text = core::readTextFile(path, kMaxPaperTableBytes);
   if (!text.empty() && text.back() != '\n') text += '\n';  // a whole file: its last line need not end in LF
   const core::CsvText csv = core::parseCsv(text, path);
   if (csv.records.empty() || csv.records.front() != kHeader) {

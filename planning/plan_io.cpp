@@ -156,7 +156,7 @@ Plan planFromJson(const nlohmann::json& doc, const std::string& origin) {
   return plan;
 }
 
-Plan readPlan(const std::string& path) { return planFromJson(core::parseJsonText(core::readTextFile(path), path), path); }
+Plan readPlan(const std::string& path) { return planFromJson(core::parseJsonText(core::readTextFile(path, kMaxPlanFileBytes), path), path); }
 
 void writePlan(const Plan& plan, const std::string& path) { core::writeFileAtomically(path, toJson(plan).dump(1) + "\n"); }
 

@@ -3,6 +3,7 @@
 //   Plan back = readPlan("plan.json");            // throws DataError naming the item
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -13,6 +14,8 @@ namespace trussmorph::planning {
 
 nlohmann::json toJson(const Plan& plan);
 Plan planFromJson(const nlohmann::json& doc, const std::string& origin);
+// The largest plan file readPlan accepts (a 10k-bar tower's plan is about 110 MB).
+inline constexpr std::uint64_t kMaxPlanFileBytes = std::uint64_t{1} << 30;  // 1 GiB
 Plan readPlan(const std::string& path);
 void writePlan(const Plan& plan, const std::string& path);
 

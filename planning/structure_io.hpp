@@ -3,6 +3,7 @@
 //   writeStructure(s, "tower.json");              // atomically: complete file or none
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +15,8 @@ namespace trussmorph::planning {
 // Parses {"name": ..., "cubes": [[x,y,z]...], "bars": [[[x,y,z],[x,y,z]]...]} and validates it.
 // Throws DataError naming `origin`, the item and the reason.
 Structure structureFromJson(const nlohmann::json& doc, const std::string& origin);
+// The largest structure file a structure reference may name (a 10,000-bar structure is about 300 KB).
+inline constexpr std::uint64_t kMaxStructureFileBytes = std::uint64_t{64} << 20;  // 64 MiB
 nlohmann::json toJson(const Structure& structure);
 // The file text: {"name", "bars"} with one bar per line, in structure order; same structure,
 // same bytes.

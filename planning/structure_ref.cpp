@@ -1,6 +1,7 @@
 #include "planning/structure_ref.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <string_view>
 
@@ -126,6 +127,8 @@ StructureRef parseStructureRef(const std::string& text, const std::string& origi
     return randomRef(static_cast<int>(keys.at("cubes")), keys.at("seed"));
   } else if (builtinStructure(text)) {
     ref.kind = StructureRef::Kind::builtin;
+  } else {
+    core::requirePathWithoutNul(text, origin);
   }
   return ref;
 }
@@ -141,6 +144,9 @@ std::optional<std::vector<std::pair<StructureRef, StructureRef>>> parseRandomFam
   const auto keys = parseRandomKeys(p, {"count", "cubes", "seed"});
   if (keys.at("count") < 1 || keys.at("count") > kMaxRandomPairs) {
     p.fail("count must be between 1 and " + std::to_string(kMaxRandomPairs));
+  }
+  if (keys.at("seed") > std::numeric_limits<std::uint64_t>::max() - (2 * keys.at("count") - 1)) {
+    p.fail("the family's last seed, seed + 2 * count - 1, is above " + std::to_string(std::numeric_limits<std::uint64_t>::max()));
   }
   const int cubes = static_cast<int>(keys.at("cubes"));
   std::vector<std::pair<StructureRef, StructureRef>> pairs;
@@ -164,7 +170,7 @@ Structure loadStructure(const StructureRef& ref) {
     case StructureRef::Kind::file:
       break;
   }
-  return structureFromJson(core::parseJsonText(core::readTextFile(ref.text), ref.text), ref.text);
+  return structureFromJson(core::parseJsonText(core::readTextFile(ref.text, kMaxStructureFileBytes), ref.text), ref.text);
 }
 
 Structure loadStructure(const std::string& ref) { return loadStructure(parseStructureRef(ref, "structure reference")); }

@@ -30,8 +30,8 @@ const std::string& structureRefGrammar();
 
 // Text starting with "box:", "tower:" or "random:" is a generator and must be well formed (sizes
 // >= 1, at most a million cubes); a built-in name is a built-in; anything else is a file path
-// (not opened here; write ./box:1 for a file of that name). Throws DataError
-// "<origin>: '<text>': <reason>".
+// (not opened here; write ./box:1 for a file of that name) and may not hold a NUL byte. Throws
+// DataError "<origin>: '<text>': <reason>".
 StructureRef parseStructureRef(const std::string& text, const std::string& origin);
 
 // The canonical reference text of a random polycube: "random:cubes=N,seed=S".
@@ -42,7 +42,7 @@ inline constexpr std::uint64_t kMaxRandomPairs = 1'000'000;
 
 // "random:cubes=N,count=C,seed=S" (sweeps; 1 <= C <= kMaxRandomPairs): C pairs of random polycubes, pair i being (seed S+2i,
 // seed S+2i+1). nullopt when `text` is not such a family; DataError naming `origin` when it is
-// malformed.
+// malformed or its last seed S+2C-1 would pass 2^64-1.
 std::optional<std::vector<std::pair<StructureRef, StructureRef>>> parseRandomFamily(const std::string& text,
                                                                                      const std::string& origin);
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <mutex>
 #include <string>
@@ -51,6 +52,8 @@ std::string runsCsvText(const std::map<std::size_t, RunRecord>& rows);
 // runHeader(); with `allowTornTail` an unterminated last line is dropped (a write cut short by a
 // kill), otherwise it is an error. Throws DataError naming `origin` and the record for a bad header,
 // a wrong field count, a field that does not read as its column's type, a duplicated run_id.
+// The largest runs table read back (kMaxSweepRuns rows of a few hundred bytes).
+inline constexpr std::uint64_t kMaxRunsFileBytes = std::uint64_t{8} << 30;  // 8 GiB
 std::map<std::size_t, RunRecord> readRunRecords(const std::string& text, const std::string& origin, bool allowTornTail);
 
 }  // namespace trussmorph::experiments

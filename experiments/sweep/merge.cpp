@@ -50,7 +50,7 @@ MergeReport mergeParts(const std::vector<std::string>& parts, const std::string&
     merged.resumed.insert(merged.resumed.end(), meta.resumed.begin(), meta.resumed.end());
     merged.started = std::min(merged.started, meta.started);
     merged.finished = meta.finished.empty() || merged.finished.empty() ? "" : std::max(merged.finished, meta.finished);
-    for (auto& [id, row] : readRunRecords(core::readTextFile(part), part, false)) {
+    for (auto& [id, row] : readRunRecords(core::readTextFile(part, kMaxRunsFileBytes), part, false)) {
       const std::string run = "run " + std::to_string(id);
       if (row.specId != meta.specId) {
         throw DataError(part + ": " + run + " has spec_id " + row.specId + ", its meta says " + meta.specId);

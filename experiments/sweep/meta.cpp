@@ -101,7 +101,7 @@ SweepMeta metaFromJson(const nlohmann::json& doc, const std::string& origin) {
 }
 
 SweepMeta readMeta(const std::string& path) {
-  return metaFromJson(core::parseJsonText(core::readTextFile(path), path), path);
+  return metaFromJson(core::parseJsonText(core::readTextFile(path, kMaxMetaFileBytes), path), path);
 }
 
 std::string changedSpecKeys(const nlohmann::json& before, const nlohmann::json& after) {

@@ -4,6 +4,7 @@
 //   SweepMeta old = readMeta("out/runs.meta.json");   // MissingInputError / DataError
 #pragma once
 
+#include <cstdint>
 #include <cstddef>
 #include <map>
 #include <string>
@@ -37,6 +38,8 @@ nlohmann::json toJson(const SweepMeta& meta);
 // at most kMaxSweepRuns, runs_in_shard at most runs_total, shard index below count).
 SweepMeta metaFromJson(const nlohmann::json& doc, const std::string& origin);
 void writeMeta(const SweepMeta& meta, const std::string& path);
+// The largest metadata file readMeta accepts (it holds the spec and one line per shard).
+inline constexpr std::uint64_t kMaxMetaFileBytes = std::uint64_t{64} << 20;  // 64 MiB
 SweepMeta readMeta(const std::string& path);
 
 // Now, as "YYYY-MM-DDTHH:MM:SSZ"; and this machine's host name.

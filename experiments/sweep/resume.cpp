@@ -46,7 +46,7 @@ std::map<std::size_t, RunRecord> previousRows(const SweepPaths& paths, const Swe
   std::map<std::size_t, RunRecord> rows;
   for (const std::string& path : {paths.csv, paths.partial}) {
     if (!exists(path)) continue;
-    for (auto& [run, row] : readRunRecords(core::readTextFile(path), path, path == paths.partial)) {
+    for (auto& [run, row] : readRunRecords(core::readTextFile(path, kMaxRunsFileBytes), path, path == paths.partial)) {
       const std::string runName = path + ": run " + std::to_string(run);
       if (row.specId != id) refuse(paths, runName + " has spec_id " + row.specId + ", this spec is " + id);
       if (run >= runsTotal || !shard.contains(run)) {

@@ -30,7 +30,7 @@ ResolvedTiming resolveTiming(const TimingVariant& variant) {
   ResolvedTiming resolved;
   try {
     agents::HingeTiming timing;
-    if (!variant.file.empty()) timing = agents::timingFromIni(core::readTextFile(variant.file), variant.file);
+    if (!variant.file.empty()) timing = agents::timingFromIni(core::readTextFile(variant.file, agents::kMaxTimingFileBytes), variant.file);
     for (const auto& [key, value] : variant.set) setTimingValue(timing, key, value, "timing '" + variant.name + "'");
     resolved.timing = timing;
   } catch (const Error& e) {

@@ -8,6 +8,7 @@
 #include "agents/start_positions.hpp"
 #include "core/errors.hpp"
 #include "core/excerpt.hpp"
+#include "core/text_io.hpp"
 #include "planning/builtin.hpp"
 #include "planning/structure_ref.hpp"
 
@@ -44,6 +45,7 @@ const json& arrayAt(const json& value, const std::string& where) {
 // A file path as one spelling: absolute, symbolic links and "." / ".." resolved against the file
 // system as far as it exists (relative paths against `baseDir`, or the working directory).
 std::string canonicalPath(const std::string& text, const std::string& where, const std::filesystem::path& baseDir) {
+  core::requirePathWithoutNul(text, where);
   std::error_code error;
   const std::filesystem::path absolute = std::filesystem::absolute(baseDir / std::filesystem::path(text), error);
   std::filesystem::path canonical = error ? std::filesystem::path() : std::filesystem::weakly_canonical(absolute, error);

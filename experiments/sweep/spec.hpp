@@ -55,6 +55,8 @@ inline constexpr std::uint64_t kMaxSweepRuns = 10'000'000;
 // `origin`, the item and the reason for an unknown key, a wrong type, a bad value or more than
 // kMaxSweepRuns runs. Relative file paths are resolved against `baseDir` (empty: the working
 // directory) and made canonical, so a spec's identity does not depend on how a path is spelled.
+// The largest sweep file read (thousands of pairs fit in a few hundred KB).
+inline constexpr std::uint64_t kMaxSweepFileBytes = std::uint64_t{16} << 20;  // 16 MiB
 SweepSpec parseSweepSpec(const nlohmann::json& doc, const std::string& origin, const std::filesystem::path& baseDir);
 
 // Canonical form: every list expanded (families into pairs), every default written out; parsing it

@@ -265,3 +265,35 @@ TEST_CASE("a timing file line that holds Boost's placeholder %invalid_line% is r
   CHECK_THAT(run.err, Catch::Contains("timing-placeholder-line.ini: expected 'key = value'") &&
                           Catch::Contains("got '%invalid_line%'"));
 }
+
+TEST_CASE("a sweep pair whose file path holds a NUL byte is refused with 65, not resolved to another file (found by structure_ref_fuzz)") {
+  ScratchDir dir;
+  const CliRun run = runTrussmorph({"sweep", "--spec", data + "sweep-pair-path-with-nul.json", "-o", dir.file("runs.csv"), "-q"});
+  CHECK(run.status == 65);
+  CHECK_THAT(run.err, Catch::Contains("sweep-pair-path-with-nul.json") && Catch::Contains("holds a NUL byte") &&
+                          Catch::Contains("\\x00"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("runs.csv")));
+}
+
+TEST_CASE("a random family whose last seed would pass 2^64-1 is refused with 65, not wrapped to seed 0") {
+  const CliRun wraps = runTrussmorph({"sweep", "--pair", "random:cubes=6,count=2,seed=18446744073709551613", "--list"});
+  CHECK(wraps.status == 65);
+  CHECK_THAT(wraps.err, Catch::Contains("seed + 2 * count - 1, is above 18446744073709551615"));
+  const CliRun fits = runTrussmorph({"sweep", "--pair", "random:cubes=6,count=2,seed=18446744073709551612", "--list"});
+  CHECK(fits.status == 0);
+  CHECK_THAT(fits.out, Catch::Contains("seed=18446744073709551615") && !Catch::Contains("seed=0"));
+}
+
+TEST_CASE("an endless device as a structure, timing or sweep file is refused with 65 at that format's size limit") {
+  const CliRun structure = runTrussmorph({"plan", "/dev/zero", "G1", "-o", "/dev/null"});
+  CHECK(structure.status == 65);
+  CHECK_THAT(structure.err, Catch::Contains("/dev/zero: larger than 64 MiB"));
+  const CliRun timing = runTrussmorph({"simulate", "G1", "G3", "--timing", "/dev/zero"});
+  CHECK(timing.status == 65);
+  CHECK_THAT(timing.err, Catch::Contains("/dev/zero: larger than 1 MiB"));
+  ScratchDir dir;
+  const CliRun sweep = runTrussmorph({"sweep", "--spec", "/dev/zero", "-o", dir.file("runs.csv"), "-q"});
+  CHECK(sweep.status == 65);
+  CHECK_THAT(sweep.err, Catch::Contains("/dev/zero: larger than 16 MiB"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("runs.csv")));
+}

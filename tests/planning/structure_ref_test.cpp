@@ -94,3 +94,13 @@ TEST_CASE("a random family gives count pairs of consecutive seeds, and only name
   CHECK_FALSE(parseRandomFamily("G1", "t"));
   CHECK_THROWS_WITH(parseRandomFamily("random:cubes=40,count=x,seed=7", "t"), Catch::StartsWith("t: 'random:cubes=40,count=x,seed=7'"));
 }
+
+TEST_CASE("a random family ends at seed 2^64-1 at the latest, and a file reference may not hold a NUL byte") {
+  const auto last = parseRandomFamily("random:cubes=4,count=2,seed=18446744073709551612", "t");
+  REQUIRE(last);
+  CHECK((*last)[1].second.seed == 18446744073709551615ULL);
+  CHECK_THROWS_AS(parseRandomFamily("random:cubes=4,count=2,seed=18446744073709551613", "t"), DataError);
+  CHECK_THROWS_AS(parseRandomFamily("random:cubes=4,count=1,seed=18446744073709551615", "t"), DataError);
+  CHECK_THROWS_WITH(parseStructureRef(std::string("a.json\0b", 8), "t"), "t: the path 'a.json\\x00b' holds a NUL byte");
+  CHECK(parseStructureRef("a.json", "t").kind == Kind::file);
+}
