@@ -1,16 +1,10 @@
-// Replaces the global operator new of this test binary to see the largest allocation made
-// while a loop of schedule-and-cancel runs: keys of cancelled events must not pile up.
-// AddressSanitizer owns operator new, so under it the check is skipped.
+// The heap in use before and after a loop of schedule-and-cancel: keys of cancelled events must
+// not pile up. The count comes from the allocator of the build: AddressSanitizer's under it,
+// glibc's otherwise (neither replaces operator new, so the test means the same in both builds).
 #include "engine/simulation.hpp"
 
 #include <catch2/catch.hpp>
 #include <cstddef>
-#include <cstdlib>
-#include <new>
-
-namespace {
-constexpr char testName[] = "cancelling far-future events in a loop keeps memory bounded";
-}  // namespace
 
 // g++ says __SANITIZE_ADDRESS__, clang __has_feature(address_sanitizer).
 #if defined(__has_feature)
@@ -19,41 +13,36 @@ constexpr char testName[] = "cancelling far-future events in a loop keeps memory
 #endif
 #endif
 #if defined(__SANITIZE_ADDRESS__) || defined(TRUSSMORPH_TEST_UNDER_ASAN)
-
-TEST_CASE(testName) { WARN("skipped: AddressSanitizer replaces operator new"); }
-
+#include <sanitizer/allocator_interface.h>
 #else
+#include <malloc.h>
+#endif
 
 namespace {
 
-bool tracking = false;
-std::size_t largestAllocation = 0;
+std::size_t heapInUse() {
+#if defined(__SANITIZE_ADDRESS__) || defined(TRUSSMORPH_TEST_UNDER_ASAN)
+  return __sanitizer_get_current_allocated_bytes();
+#else
+  const struct mallinfo2 info = mallinfo2();
+  return info.uordblks + info.hblkhd;
+#endif
+}
 
 }  // namespace
 
-void* operator new(std::size_t size) {
-  if (tracking && size > largestAllocation) largestAllocation = size;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-
-TEST_CASE(testName) {
+TEST_CASE("cancelling far-future events in a loop keeps memory bounded") {
   trussmorph::engine::Simulation sim;
   int fired = 0;
   sim.schedule(1.0, [&fired] { ++fired; });
-  largestAllocation = 0;
-  tracking = true;
+  const std::size_t before = heapInUse();
   for (int i = 0; i < 200000; ++i) {
     const auto handle = sim.schedule(1000.0, [] {});
     sim.cancel(handle);
   }
-  tracking = false;
-  CHECK(largestAllocation < 4096);
+  const std::size_t after = heapInUse();
+  CHECK(after < before + 64 * 1024);  // 200,000 kept keys would be megabytes
   CHECK(sim.pending() == 1);
   CHECK(sim.run() == 1);
   CHECK(fired == 1);
 }
-
-#endif
