@@ -50,15 +50,6 @@ std::vector<int> TrussGraph::distances(std::span<const std::size_t> from, std::s
   return bfsDistances(present(mask), nodeCount(), from);
 }
 
-std::optional<std::vector<std::size_t>> TrussGraph::shortestPath(std::span<const std::size_t> from,
-                                                                  std::span<const std::size_t> to,
-                                                                  std::span<const char> present) const {
-  TrussSearch search(*this);
-  search.run(from, present, to);
-  if (!search.nearest()) return std::nullopt;
-  return search.pathTo(*search.nearest());
-}
-
 std::vector<char> TrussGraph::bridges(std::span<const char> present) const {
   const std::size_t n = nodes_.size();
   std::vector<char> isBridge(bars_.size(), 0);

@@ -1,7 +1,6 @@
 // The truss as a graph over a fixed set of bar locations (a Boost.Graph through present(mask)): nodes, hop distances, paths, bridges.
 // A `present` mask (one char per bar, empty = all present) selects the bars that exist right now.
 //   TrussGraph g(unionOfSourceAndTarget);  auto d = g.distances({g.nodeId(n).value()});
-//   auto path = g.shortestPath(fromNodes, toNodes, present);   // node ids, or nullopt
 //   TrussSearch search(g);  search.run(fromNodes, present, toNodes);   // reused buffers, stops early
 #pragma once
 
@@ -119,11 +118,6 @@ class TrussGraph {
 
   // Hop counts from the nearest of `from` to every node through present bars; unreachable = -1.
   std::vector<int> distances(std::span<const std::size_t> from, std::span<const char> present = {}) const;
-  // A shortest node path from any of `from` to any of `to` through present bars, ties broken by
-  // node id so the result is deterministic; nullopt when none exists.
-  std::optional<std::vector<std::size_t>> shortestPath(std::span<const std::size_t> from,
-                                                        std::span<const std::size_t> to,
-                                                        std::span<const char> present = {}) const;
   // One char per bar: 1 when the bar is present and removing it splits the present bars in two.
   std::vector<char> bridges(std::span<const char> present) const;
 

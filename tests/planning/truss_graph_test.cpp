@@ -75,7 +75,6 @@ TEST_CASE("a reused, early-stopping TrussSearch agrees with a plain full BFS") {
         while (ref.dist[path.back()] > 0) path.push_back(ref.parent[path.back()]);
         std::reverse(path.begin(), path.end());
         REQUIRE(search.pathTo(*nearest) == path);
-        if (maxHops == TrussSearch::unlimited) REQUIRE(g.shortestPath(from, to, present) == path);
       }
       REQUIRE(g.distances(from, present) == ref.dist);
     }
