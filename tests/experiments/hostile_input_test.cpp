@@ -19,12 +19,11 @@ using trussmorph::testing::readWholeFile;
 using trussmorph::testing::runTrussmorph;
 using trussmorph::testing::ScratchDir;
 using trussmorph::testing::shellQuote;
+using trussmorph::testing::writeWholeFile;
 
 namespace {
 
 const std::string data = std::string(TRUSSMORPH_TEST_DATA) + "/hostile/";
-
-void write(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 // `trussmorph args...` with stdout into /dev/full; the exit status.
 int statusWithFullStdout(const std::vector<std::string>& args) {
@@ -73,13 +72,13 @@ TEST_CASE("#1 structures at the edge of the coordinate range plan, check and sim
 TEST_CASE("#2 JSON nested 65,500 levels deep is refused with 65 in every JSON input") {
   ScratchDir dir;
   const std::string deep = dir.file("deep.json");
-  write(deep, std::string(65500, '[') + std::string(65500, ']'));
+  writeWholeFile(deep, std::string(65500, '[') + std::string(65500, ']'));
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"plan", deep, "G1", "-o", "/dev/null"}, {"check", deep}, {"sweep", deep, "--list"},
         {"simulate", deep}, {"merge", dir.file("runs.csv"), "-o", dir.file("merged.csv")}}) {
     if (args[0] == "merge") {
-      write(dir.file("runs.csv"), "");
-      write(dir.file("runs.meta.json"), std::string(65500, '[') + std::string(65500, ']'));
+      writeWholeFile(dir.file("runs.csv"), "");
+      writeWholeFile(dir.file("runs.meta.json"), std::string(65500, '[') + std::string(65500, ']'));
     }
     INFO(args[0]);
     const CliRun run = runTrussmorph(args);
@@ -98,7 +97,7 @@ TEST_CASE("#3 check-trace refuses robot ids 2^64-1, 2^32 and 10^10 against the t
   const std::size_t row = trace.find('\n', trace.find('\n') + 1) + 1;  // the second data row
   for (const std::string id : {"18446744073709551615", "4294967296", "10000000000"}) {
     INFO(id);
-    write(dir.file("bad.csv"), trace.substr(0, row) + id + trace.substr(trace.find(',', row)));
+    writeWholeFile(dir.file("bad.csv"), trace.substr(0, row) + id + trace.substr(trace.find(',', row)));
     const CliRun run = runTrussmorph({"check-trace", dir.file("bad.csv"), dir.file("plan.json")});
     CHECK(run.status == 1);
     CHECK_THAT(run.out, Catch::Contains("robot id " + id));
@@ -114,21 +113,21 @@ TEST_CASE("#4 integers out of range are refused, never wrapped, in structure, pl
   const auto plan = nlohmann::json::parse(readWholeFile(dir.file("plan.json")));
   auto rotated = plan;
   rotated["placement"]["rotation_deg"] = 4294967386ULL;  // 2^32 + 90
-  write(dir.file("rotated.json"), rotated.dump());
+  writeWholeFile(dir.file("rotated.json"), rotated.dump());
   const CliRun rotation = runTrussmorph({"check", dir.file("rotated.json")});
   CHECK(rotation.status == 65);
   CHECK_THAT(rotation.err, Catch::Contains("rotation_deg") && Catch::Contains("out of range"));
   auto costly = plan;
   costly["summary"]["matching_cost"] = 18446744073709551615ULL;
-  write(dir.file("costly.json"), costly.dump());
+  writeWholeFile(dir.file("costly.json"), costly.dump());
   const CliRun cost = runTrussmorph({"check", dir.file("costly.json")});
   CHECK(cost.status == 65);
   CHECK_THAT(cost.err, Catch::Contains("matching_cost") && Catch::Contains("out of range"));
-  write(dir.file("starts.txt"), "(4294967296,0,0)-(4294967297,0,0)\n");
+  writeWholeFile(dir.file("starts.txt"), "(4294967296,0,0)-(4294967297,0,0)\n");
   const CliRun starts = runTrussmorph({"simulate", dir.file("plan.json"), "--starts", dir.file("starts.txt")});
   CHECK(starts.status == 65);
   const std::string trace = readWholeFile(dir.file("trace.csv"));
-  write(dir.file("far.csv"), std::string(trace.substr(0, trace.find('\n') + 1)) + "0,start,0,0,,4294967296,0,0,,,\n");
+  writeWholeFile(dir.file("far.csv"), std::string(trace.substr(0, trace.find('\n') + 1)) + "0,start,0,0,,4294967296,0,0,,,\n");
   const CliRun far = runTrussmorph({"check-trace", dir.file("far.csv"), dir.file("plan.json")});
   CHECK(far.status == 65);
   CHECK_THAT(far.err, Catch::Contains("far.csv:2"));
@@ -140,7 +139,7 @@ TEST_CASE("#5 bytes after a NUL are not ignored in structure and plan files") {
   CHECK_THAT(structure.err, Catch::Contains("NUL byte"));
   ScratchDir dir;
   REQUIRE(runTrussmorph({"plan", "G1", "G2", "-o", dir.file("plan.json")}).status == 0);
-  write(dir.file("nul.json"), readWholeFile(dir.file("plan.json")) + std::string(1, '\0') + " garbage {{{");
+  writeWholeFile(dir.file("nul.json"), readWholeFile(dir.file("plan.json")) + std::string(1, '\0') + " garbage {{{");
   const CliRun plan = runTrussmorph({"check", dir.file("nul.json")});
   CHECK(plan.status == 65);
   CHECK_THAT(plan.err, Catch::Contains("NUL byte"));
@@ -167,7 +166,7 @@ TEST_CASE("#7 -o onto a FIFO writes through it and onto a symlink replaces its t
   CHECK(fifo.status == 0);
   CHECK_THAT(received, Catch::Contains("\"bars\""));
   CHECK(std::filesystem::is_fifo(dir.file("fifo")));
-  write(dir.file("real.json"), "old");
+  writeWholeFile(dir.file("real.json"), "old");
   std::filesystem::create_symlink("real.json", dir.file("link.json"));
   REQUIRE(runTrussmorph({"generate", "tower", "2", "-o", dir.file("link.json")}).status == 0);
   CHECK(std::filesystem::is_symlink(dir.file("link.json")));
@@ -190,7 +189,7 @@ TEST_CASE("#9 inputs that ask for unbounded work are refused at once: runs_total
   REQUIRE(runTrussmorph({"sweep", "--pair", "G1->G2", "-o", dir.file("runs.csv"), "-q"}).status == 0);
   auto meta = nlohmann::json::parse(readWholeFile(dir.file("runs.meta.json")));
   meta["runs_total"] = 1000000000000000ULL;
-  write(dir.file("runs.meta.json"), meta.dump());
+  writeWholeFile(dir.file("runs.meta.json"), meta.dump());
   const CliRun merge = runTrussmorph({"merge", dir.file("runs.csv"), "-o", dir.file("merged.csv")});
   CHECK(merge.status == 65);
   CHECK_THAT(merge.err, Catch::Contains("runs_total"));
@@ -205,7 +204,7 @@ TEST_CASE("#9 inputs that ask for unbounded work are refused at once: runs_total
 TEST_CASE("#10 a sweep resumes and merges whether its spec's paths are spelled relative or absolute") {
   ScratchDir dir;
   std::filesystem::copy_file(data + "coordinate-edge.json", dir.file("edge.json"));
-  write(dir.file("spec.json"), R"({"pairs": ["edge.json->G1"], "robots": [1, 2]})");
+  writeWholeFile(dir.file("spec.json"), R"({"pairs": ["edge.json->G1"], "robots": [1, 2]})");
   const std::string relative = "cd " + shellQuote(dir.path().string()) + " && " + shellQuote(TRUSSMORPH_CLI) +
                                " sweep spec.json --shard 0/2 -o part.csv -q >/dev/null 2>&1";
   REQUIRE(std::system(relative.c_str()) == 0);
@@ -220,13 +219,13 @@ TEST_CASE("#10 a sweep resumes and merges whether its spec's paths are spelled r
 
 TEST_CASE("#11 messages cap echoed values and escape control bytes") {
   ScratchDir dir;
-  write(dir.file("long.json"), "{\"name\": 7, \"cubes\": [[0,0,0]], \"bars\": [[\"" + std::string(1 << 20, 'x') + "\"]]}");
+  writeWholeFile(dir.file("long.json"), "{\"name\": 7, \"cubes\": [[0,0,0]], \"bars\": [[\"" + std::string(1 << 20, 'x') + "\"]]}");
   const CliRun longValue = runTrussmorph({"plan", dir.file("long.json"), "G1", "-o", "/dev/null"});
   CHECK(longValue.status == 65);
   CHECK(longValue.err.size() < 400);
   planAndTrace(dir);
   const std::string trace = readWholeFile(dir.file("trace.csv"));
-  write(dir.file("ctl.csv"), trace.substr(0, trace.find('\n') + 1) + "0,\x1b[31mred" + std::string(1 << 20, 'y') + ",0,0,,,,,,,\n");
+  writeWholeFile(dir.file("ctl.csv"), trace.substr(0, trace.find('\n') + 1) + "0,\x1b[31mred" + std::string(1 << 20, 'y') + ",0,0,,,,,,,\n");
   const CliRun control = runTrussmorph({"check-trace", dir.file("ctl.csv"), dir.file("plan.json")});
   CHECK(control.status == 65);
   CHECK_THAT(control.err, Catch::Contains("\\x1B[31mred"));
@@ -239,7 +238,7 @@ TEST_CASE("#11 simulate names a plan file that does not check, and check-trace c
   planAndTrace(dir);
   auto plan = nlohmann::json::parse(readWholeFile(dir.file("plan.json")));
   plan["summary"]["cost"] = plan["summary"]["cost"].get<long>() + 1;
-  write(dir.file("bad-plan.json"), plan.dump());
+  writeWholeFile(dir.file("bad-plan.json"), plan.dump());
   REQUIRE(runTrussmorph({"check", dir.file("bad-plan.json")}).status == 1);
   const CliRun simulate = runTrussmorph({"simulate", dir.file("bad-plan.json")});
   CHECK(simulate.status == 65);

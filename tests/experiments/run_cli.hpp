@@ -61,6 +61,11 @@ inline std::string readWholeFile(const std::filesystem::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// Writes `text` as the whole file (bytes as they are).
+inline void writeWholeFile(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
 // Runs `trussmorph args...` with stdin from /dev/null and waits for it.
 inline CliRun runTrussmorph(const std::vector<std::string>& args) {
   const ScratchDir capture;

@@ -22,6 +22,7 @@ using namespace trussmorph::planning;
 namespace fs = std::filesystem;
 using trussmorph::testing::readWholeFile;
 using trussmorph::testing::ScratchDir;
+using trussmorph::testing::writeWholeFile;
 
 namespace {
 
@@ -38,8 +39,6 @@ std::size_t countOfType(const Structure& s, BarType type) {
   return static_cast<std::size_t>(
       std::count_if(s.bars.begin(), s.bars.end(), [&](const Bar& b) { return typeOf(b) == type; }));
 }
-
-void writeText(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 // The message and exit code of the error loading `nameOrPath` throws; fails the test if none.
 struct LoadFailure {
@@ -76,7 +75,7 @@ TEST_CASE("Built-in structures G1 to G5 have 52 sides and 31 diagonals, G6 has 4
 
 TEST_CASE("A built-in name takes precedence over a file of the same name") {
   ScratchDir dir;
-  writeText(dir.file("G2"), R"({"cubes": [[0, 0, 0]]})");
+  writeWholeFile(dir.file("G2"), R"({"cubes": [[0, 0, 0]]})");
   const fs::path previous = fs::current_path();
   fs::current_path(dir.path());
   const Structure s = loadStructure("G2");
@@ -147,7 +146,7 @@ TEST_CASE("A bar listed twice, reversed, or also a cube bar is kept once, and th
 
 TEST_CASE("A structure's name defaults to the file's stem") {
   ScratchDir dir;
-  writeText(dir.file("my-tower.json"), R"({"cubes": [[0, 0, 0], [0, 0, 1]]})");
+  writeWholeFile(dir.file("my-tower.json"), R"({"cubes": [[0, 0, 0], [0, 0, 1]]})");
   CHECK(loadStructure(dir.file("my-tower.json")).name == "my-tower");
 }
 
