@@ -17,7 +17,7 @@ namespace trussmorph::planning {
 struct StructureRef {
   enum class Kind { builtin, box, tower, random, file };
   Kind kind = Kind::file;
-  std::string text;  // as written; for a file, its path
+  std::string text;  // as written (a random polycube's canonical, randomStructureRef); for a file, its path
   int width = 0;     // box
   int depth = 0;     // box
   int height = 0;    // box, tower

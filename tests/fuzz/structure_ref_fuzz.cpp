@@ -1,6 +1,6 @@
 // Structure references as given on the command line: the input as one reference (plan SRC TGT,
 // simulate, generate) and as a pair (--pair SRC->TGT, all-builtin, random families). A reference
-// keeps its text, a pair the spec accepts round-trips through the canonical spec, and a built-in or
+// keeps its text (a random polycube's is canonical: "cubes=0401" reads as "cubes=401"), a pair the spec accepts round-trips through the canonical spec, and a built-in or
 // small generator reference the grammar accepts also loads, the same structure every time.
 #include <nlohmann/json.hpp>
 
@@ -38,7 +38,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size > 200) return 0;
   fuzz::fuzzOne(data, size, [](const std::string& text) {
     const planning::StructureRef ref = planning::parseStructureRef(text, "structure reference");
-    fuzz::requireProperty(ref.text == text, "a structure reference does not keep its text");
+    if (ref.kind == planning::StructureRef::Kind::random) {
+      const planning::StructureRef again = planning::parseStructureRef(ref.text, "canonical");
+      fuzz::requireProperty(ref.text == planning::randomStructureRef(ref.cubes, ref.seed) && again.text == ref.text &&
+                                again.cubes == ref.cubes && again.seed == ref.seed,
+                            "a random reference's canonical text names another polycube");
+    } else {
+      fuzz::requireProperty(ref.text == text, "a structure reference does not keep its text");
+    }
     loadsTheSame(ref);
   });
   return fuzz::fuzzOne(data, size, [](const std::string& text) {
