@@ -35,6 +35,7 @@ if(GIT_FOUND)
 endif()
 
 add_subdirectory(engine)
+add_subdirectory(mechanics)
 add_subdirectory(planning)
 add_subdirectory(agents)
 add_subdirectory(experiments)

@@ -13,6 +13,7 @@ add_library(trussmorph_agents
   executor.cpp
   summary.cpp
   check_trace.cpp
+  structural_loads.cpp
 )
 target_include_directories(trussmorph_agents PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(trussmorph_agents

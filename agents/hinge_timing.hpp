@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "mechanics/parameters.hpp"
 #include "planning/lattice.hpp"
 
 namespace trussmorph::agents {
@@ -20,7 +21,7 @@ inline constexpr double kMaxHingeDeg = 180.0;
 
 // Defaults and their reasoning: docs/timing.md (the paper gives no timings).
 struct HingeTiming {
-  double side_length_m = 0.30;       // length of a side bar; diagonals are sqrt(2), body bars sqrt(3) times it
+  double side_length_m = mechanics::kDefaultSideLengthM;  // a side bar; diagonals sqrt(2), body bars sqrt(3) times
   double hinge_rate_deg_s = 30.0;    // hinge swing speed of the linear actuators
   double rotate_rate_deg_s = 45.0;   // rotation of the robot about the gripped bar
   double translate_speed_m_s = 0.05; // wheeled grippers rolling along a bar

@@ -4,6 +4,8 @@ add_library(trussmorph_cli
   cli.cpp
   options.cpp
   cmd_plan.cpp
+  cmd_analyse.cpp
+  mechanics_options.cpp
   cmd_generate.cpp
   cmd_demo.cpp
   cmd_sweep.cpp

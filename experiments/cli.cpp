@@ -23,6 +23,7 @@ struct Command {
 constexpr std::array kCommands{
     Command{"plan", "plan the reconfiguration of SOURCE into TARGET, write the plan file", runPlanCommand},
     Command{"check", "replay a plan file and report the first violated invariant", runCheckCommand},
+    Command{"analyse", "structural analysis of a structure: forces, utilisation, deflection, mechanisms", runAnalyseCommand},
     Command{"generate", "write a generated structure file (box, tower, random polycube)", runGenerateCommand},
     Command{"simulate", "simulate K hinge robots executing a plan; makespan, counts, trace", runSimulateCommand},
     Command{"check-trace", "replay a simulation trace against its plan, report the first broken rule", runCheckTraceCommand},

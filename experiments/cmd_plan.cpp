@@ -1,15 +1,77 @@
 #include <iostream>
 
+#include "agents/structural_loads.hpp"
+#include "agents/trace.hpp"
 #include "experiments/commands.hpp"
+#include "experiments/mechanics_options.hpp"
 #include "experiments/options.hpp"
+#include "experiments/sweep_csv.hpp"
+#include "planning/atomic_file.hpp"
 #include "experiments/plan_report.hpp"
 #include "planning/check_plan.hpp"
 #include "planning/errors.hpp"
 #include "planning/plan_io.hpp"
 #include "planning/planner.hpp"
+#include "planning/structural_check.hpp"
 #include "planning/structure_io.hpp"
 
 namespace trussmorph::experiments {
+
+namespace {
+
+std::string stepsCsv(const planning::StructuralReport& r) {
+  std::string out = "step,move,event,bars,mechanism,max_utilisation,worst_bar,max_deflection_m\n";
+  for (const planning::StructuralStep& s : r.steps) {
+    out += csvRecord({std::to_string(s.step), s.move ? std::to_string(*s.move) : "",
+                      s.event ? std::string(planning::toString(*s.event)) : "start", std::to_string(s.bars),
+                      s.mechanism ? "1" : "0", s.mechanism ? "" : formatDouble(s.maxUtilisation),
+                      s.worstBar && !s.mechanism ? planning::toString(*s.worstBar) : "",
+                      s.mechanism ? "" : formatDouble(s.maxDeflectionM)});
+  }
+  return out;
+}
+
+std::string describeStep(const planning::StructuralStep& s) {
+  std::string text = "step " + std::to_string(s.step);
+  if (s.move) text += " (move " + std::to_string(*s.move) + ", " + std::string(planning::toString(*s.event)) + ")";
+  if (s.mechanism) {
+    text += ": mechanism, a zero-energy mode moves";
+    for (std::size_t i = 0; i < s.modeNodes.size() && i < 8; ++i) {
+      text += ' ';
+      text += planning::toString(s.modeNodes[i]);
+    }
+    if (s.modeNodes.size() > 8) text += " ... (" + std::to_string(s.modeNodes.size()) + " nodes)";
+    return text;
+  }
+  text += ": utilisation " + formatDouble(s.maxUtilisation);
+  if (s.worstBar) text += " at bar " + planning::toString(*s.worstBar);
+  return text;
+}
+
+// check --structural: the analysis after every detach and attach, steps.csv, the worst step.
+int checkStructurally(const planning::Plan& plan, const po::variables_map& vm, const std::string& path, std::ostream& out) {
+  const MechanicsChoice choice = mechanicsFrom(vm);
+  std::vector<planning::StructuralChange> changes;
+  if (vm.count("trace")) {
+    const std::string tracePath = vm["trace"].as<std::string>();
+    changes = agents::traceChanges(plan, agents::readTraceFile(tracePath), choice.params);
+  } else {
+    changes = planning::planChanges(plan);
+  }
+  const planning::StructuralReport r = planning::checkStructural(plan, changes, choice.params, choice.model);
+  const std::string stepsPath = vm["steps"].as<std::string>();
+  planning::writeFileAtomically(stepsPath, stepsCsv(r));
+  out << path << ": structural check, model " << mechanics::toString(choice.model)
+      << (vm.count("trace") ? ", robots from the trace" : ", self-weight and stored elements") << "\n";
+  out << "steps       " << r.steps.size() << " (the source and after each detach and attach), written to " << stepsPath << "\n";
+  out << "mechanisms  " << r.mechanisms << " steps\n";
+  out << "over limit  " << r.overLimit << " steps (utilisation > 1)\n";
+  out << "max util.   " << formatDouble(r.maxUtilisation) << "\n";
+  if (r.worstStep) out << "worst       " << describeStep(r.steps[*r.worstStep]) << "\n";
+  return r.mechanisms == 0 && r.overLimit == 0 ? 0 : 1;
+}
+
+}  // namespace
 
 int runPlanCommand(const Args& args, std::ostream& out) {
   const std::string synopsis = "plan SOURCE TARGET [-o PLAN.json] [--matcher pruned|baseline]";
@@ -44,14 +106,25 @@ int runPlanCommand(const Args& args, std::ostream& out) {
 }
 
 int runCheckCommand(const Args& args, std::ostream& out) {
-  const std::string synopsis = "check PLAN.json";
+  const std::string synopsis =
+      "check PLAN.json [--structural [--trace TRACE] [--steps steps.csv] [--model frame|pin] [--mechanics FILE] "
+      "[--set KEY=VALUE]...]";
   po::options_description options("check options");
-  options.add_options()("plan", po::value<std::string>(), "the plan file to replay");
+  options.add_options()("plan", po::value<std::string>(), "the plan file to replay")(
+      "structural", "also analyse the structure after every detach and attach (docs/mechanics.md)")(
+      "trace", po::value<std::string>(), "with --structural: the robots' positions and loads from this simulation trace")(
+      "steps", po::value<std::string>()->default_value("steps.csv"), "with --structural: write the per-step CSV here");
+  addMechanicsOptions(options);
   po::positional_options_description positional;
   positional.add("plan", 1);
   const auto vm = parseCommandLine(args, options, positional, synopsis, out);
   if (!vm) return 0;
+  if (vm->count("print-mechanics")) {
+    out << mechanics::mechanicsToIni(mechanicsFrom(*vm).params);
+    return 0;
+  }
   const std::string path = requiredArg(*vm, "plan", synopsis);
+  if (!vm->count("structural") && vm->count("trace")) throw UsageError("--trace needs --structural");
   const planning::Plan plan = planning::readPlan(path);
   const planning::PlanCheck check = planning::checkPlan(plan);
   if (!check.ok) {
@@ -60,6 +133,7 @@ int runCheckCommand(const Args& args, std::ostream& out) {
   }
   out << path << ": ok (" << plan.moves.size() << " moves replayed, every invariant holds)\n";
   printPlanSummary(out, plan, nullptr);
+  if (vm->count("structural")) return checkStructurally(plan, *vm, path, out);
   return 0;
 }
 

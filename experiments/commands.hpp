@@ -13,6 +13,7 @@ using Args = std::vector<std::string>;
 
 int runPlanCommand(const Args& args, std::ostream& out);
 int runCheckCommand(const Args& args, std::ostream& out);
+int runAnalyseCommand(const Args& args, std::ostream& out);
 int runGenerateCommand(const Args& args, std::ostream& out);
 int runDemoCommand(const Args& args, std::ostream& out);
 int runSweepCommand(const Args& args, std::ostream& out);

@@ -19,7 +19,9 @@ add_library(trussmorph_planning
   planner.cpp
   check_plan.cpp
   plan_io.cpp
+  structural_members.cpp
+  structural_check.cpp
 )
 target_include_directories(trussmorph_planning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(trussmorph_planning
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog)
+  PUBLIC trussmorph_mechanics Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog)

@@ -13,5 +13,6 @@ endfunction()
 
 add_subdirectory(engine)
 add_subdirectory(planning)
+add_subdirectory(mechanics)
 add_subdirectory(agents)
 add_subdirectory(experiments)

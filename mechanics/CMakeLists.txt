@@ -1,0 +1,9 @@
+add_library(trussmorph_mechanics
+  model.cpp
+  parameters.cpp
+  element.cpp
+  structure_solver.cpp
+  analysis.cpp
+)
+target_include_directories(trussmorph_mechanics PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(trussmorph_mechanics PUBLIC Eigen3::Eigen Boost::program_options)

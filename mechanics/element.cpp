@@ -1,0 +1,118 @@
+#include "mechanics/element.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Geometry>
+
+namespace trussmorph::mechanics {
+
+namespace {
+
+// Rows: the local x (along the bar), y and z axes. The tube is round, so any perpendicular pair
+// serves; y is taken perpendicular to the global axis the bar is least aligned with.
+Eigen::Matrix3d localAxes(const Eigen::Vector3d& delta) {
+  const Eigen::Vector3d x = delta.normalized();
+  Eigen::Index least = 0;
+  x.cwiseAbs().minCoeff(&least);
+  const Eigen::Vector3d helper = Eigen::Vector3d::Unit(least);
+  const Eigen::Vector3d y = x.cross(helper).normalized();
+  const Eigen::Vector3d z = x.cross(y);
+  Eigen::Matrix3d rows;
+  rows.row(0) = x;
+  rows.row(1) = y;
+  rows.row(2) = z;
+  return rows;
+}
+
+Eigen::Matrix<double, 12, 12> localFrameStiffness(double length, const MechanicsParams& p) {
+  const double e = p.youngs_modulus_pa;
+  const double axial = e * p.areaM2() / length;
+  const double torsion = p.shear_modulus_pa * p.polarMomentM4() / length;
+  const double ei = e * p.secondMomentM4();
+  const double k12 = 12 * ei / std::pow(length, 3);
+  const double k6 = 6 * ei / (length * length);
+  const double k4 = 4 * ei / length;
+  const double k2 = 2 * ei / length;
+  Eigen::Matrix<double, 12, 12> k = Eigen::Matrix<double, 12, 12>::Zero();
+  // axial (0, 6) and torsion (3, 9)
+  k(0, 0) = k(6, 6) = axial;
+  k(0, 6) = k(6, 0) = -axial;
+  k(3, 3) = k(9, 9) = torsion;
+  k(3, 9) = k(9, 3) = -torsion;
+  // bending in the x-y plane: v (1, 7) with rotation about z (5, 11)
+  k(1, 1) = k(7, 7) = k12;
+  k(1, 7) = k(7, 1) = -k12;
+  k(1, 5) = k(5, 1) = k(1, 11) = k(11, 1) = k6;
+  k(7, 5) = k(5, 7) = k(7, 11) = k(11, 7) = -k6;
+  k(5, 5) = k(11, 11) = k4;
+  k(5, 11) = k(11, 5) = k2;
+  // bending in the x-z plane: w (2, 8) with rotation about y (4, 10); the signs flip with the
+  // right-hand rule (a positive rotation about y lowers w).
+  k(2, 2) = k(8, 8) = k12;
+  k(2, 8) = k(8, 2) = -k12;
+  k(2, 4) = k(4, 2) = k(2, 10) = k(10, 2) = -k6;
+  k(8, 4) = k(4, 8) = k(8, 10) = k(10, 8) = k6;
+  k(4, 4) = k(10, 10) = k4;
+  k(4, 10) = k(10, 4) = k2;
+  return k;
+}
+
+Eigen::Matrix<double, 12, 12> frameTransform(const Eigen::Vector3d& delta) {
+  const Eigen::Matrix3d r = localAxes(delta);
+  Eigen::Matrix<double, 12, 12> t = Eigen::Matrix<double, 12, 12>::Zero();
+  for (int block = 0; block < 4; ++block) t.block<3, 3>(3 * block, 3 * block) = r;
+  return t;
+}
+
+}  // namespace
+
+int dofsPerNode(Model model) { return model == Model::frame ? 6 : 3; }
+
+ElementMatrix elementStiffness(Model model, const Eigen::Vector3d& delta, const MechanicsParams& params) {
+  const double length = params.side_length_m * delta.norm();
+  if (model == Model::pin) {
+    const Eigen::Vector3d n = delta.normalized();
+    const Eigen::Matrix3d block = params.youngs_modulus_pa * params.areaM2() / length * (n * n.transpose());
+    ElementMatrix k(6, 6);
+    k << block, -block, -block, block;
+    return k;
+  }
+  const Eigen::Matrix<double, 12, 12> t = frameTransform(delta);
+  return t.transpose() * localFrameStiffness(length, params) * t;
+}
+
+MemberEndForces memberEndForces(Model model, const Eigen::Vector3d& delta, const MechanicsParams& params,
+                                const ElementVector& displacements) {
+  const double length = params.side_length_m * delta.norm();
+  MemberEndForces out;
+  if (model == Model::pin) {
+    const Eigen::Vector3d n = delta.normalized();
+    const Eigen::Vector3d stretch = displacements.segment<3>(3) - displacements.segment<3>(0);
+    out.axialN = params.youngs_modulus_pa * params.areaM2() / length * n.dot(stretch);
+    return out;
+  }
+  const Eigen::Matrix<double, 12, 12> t = frameTransform(delta);
+  const Eigen::Matrix<double, 12, 1> local = localFrameStiffness(length, params) * (t * displacements);
+  out.axialN = -local(0);
+  out.momentNm = std::max(local.segment<3>(3).norm(), local.segment<3>(9).norm());
+  return out;
+}
+
+double utilisation(Model model, const MemberEndForces& forces, double lengthM, const MechanicsParams& params) {
+  const double area = params.areaM2();
+  const double inertia = params.secondMomentM4();
+  const double bendingStress = forces.momentNm * (params.outer_diameter_m / 2) / inertia;
+  const double stress = std::abs(forces.axialN) / area + (model == Model::frame ? bendingStress : 0.0);
+  double u = stress / params.yield_stress_pa;
+  if (forces.axialN < 0) {
+    const double effective = params.buckling_length_factor * lengthM;
+    const double euler = std::numbers::pi * std::numbers::pi * params.youngs_modulus_pa * inertia / (effective * effective);
+    u = std::max(u, -forces.axialN / euler);
+  }
+  if (model == Model::frame) u = std::max(u, forces.momentNm / params.hub_moment_limit_nm);
+  return u;
+}
+
+}  // namespace trussmorph::mechanics

@@ -1,0 +1,205 @@
+#include "mechanics/parameters.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <sstream>
+
+#include <boost/program_options.hpp>
+
+#include "planning/errors.hpp"
+
+namespace trussmorph::mechanics {
+
+namespace {
+
+namespace po = boost::program_options;
+
+struct KeyInfo {
+  MechanicsKey key;
+  double MechanicsParams::*value;
+};
+
+const std::vector<KeyInfo>& keyInfos() {
+  static const std::vector<KeyInfo> infos{
+      {{"side_length_m", "length of a side bar in metres (diagonals sqrt(2), body bars sqrt(3) times); same key as the timing model"},
+       &MechanicsParams::side_length_m},
+      {{"youngs_modulus_pa", "Young's modulus E of the bar material, Pa"}, &MechanicsParams::youngs_modulus_pa},
+      {{"shear_modulus_pa", "shear modulus G of the bar material, Pa"}, &MechanicsParams::shear_modulus_pa},
+      {{"outer_diameter_m", "outer diameter of the round tube, m"}, &MechanicsParams::outer_diameter_m},
+      {{"wall_m", "wall thickness of the tube, m (less than the outer radius)"}, &MechanicsParams::wall_m},
+      {{"bar_mass_kg", "mass of a side bar with its connector ends, kg (other bars in proportion to length)"},
+       &MechanicsParams::bar_mass_kg},
+      {{"robot_mass_kg", "mass of one hinge robot, kg"}, &MechanicsParams::robot_mass_kg},
+      {{"gravity_m_s2", "gravitational acceleration, m/s^2 (acts along -z)"}, &MechanicsParams::gravity_m_s2},
+      {{"yield_stress_pa", "yield stress of the bar material, Pa"}, &MechanicsParams::yield_stress_pa},
+      {{"buckling_length_factor", "effective-length factor K of Euler buckling, P_cr = pi^2 E I / (K L)^2"},
+       &MechanicsParams::buckling_length_factor},
+      {{"hub_moment_limit_nm", "moment (bending and torsion) a screwed hub connection carries, N m (frame model)"},
+       &MechanicsParams::hub_moment_limit_nm},
+  };
+  return infos;
+}
+
+enum class Derived { area, secondMoment };
+
+std::optional<Derived> derivedKey(std::string_view name) {
+  if (name == "area_m2") return Derived::area;
+  if (name == "second_moment_m4") return Derived::secondMoment;
+  return std::nullopt;
+}
+
+double derivedValue(const MechanicsParams& params, Derived which) {
+  return which == Derived::area ? params.areaM2() : params.secondMomentM4();
+}
+
+const KeyInfo* findKey(std::string_view name) {
+  for (const KeyInfo& info : keyInfos()) {
+    if (info.key.name == name) return &info;
+  }
+  return nullptr;
+}
+
+std::string knownKeys() {
+  std::string names;
+  for (const KeyInfo& info : keyInfos()) names += std::string(info.key.name) + ", ";
+  return names + "area_m2, second_moment_m4 (derived)";
+}
+
+std::string formatNumber(double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+double parseNumber(const std::string& key, const std::string& value, const std::string& origin) {
+  double number = 0;
+  const char* end = value.data() + value.size();
+  const auto [stop, error] = std::from_chars(value.data(), end, number);
+  if (error != std::errc() || stop != end) {
+    throw DataError(origin + ": " + key + " = '" + value.substr(0, 40) + "': not a number");
+  }
+  if (!std::isfinite(number)) throw DataError(origin + ": " + key + ": not a finite number");
+  return number;
+}
+
+void checkDerived(const MechanicsParams& params, Derived which, const std::string& key, double given,
+                  const std::string& origin) {
+  const double expected = derivedValue(params, which);
+  if (std::abs(given - expected) > 1e-9 * std::abs(expected)) {
+    throw DataError(origin + ": " + key + " = " + formatNumber(given) +
+                    ": derived from outer_diameter_m and wall_m, which give " + formatNumber(expected) +
+                    " (set those instead)");
+  }
+}
+
+}  // namespace
+
+double MechanicsParams::areaM2() const {
+  const double inner = outer_diameter_m - 2 * wall_m;
+  return std::numbers::pi / 4 * (outer_diameter_m * outer_diameter_m - inner * inner);
+}
+
+double MechanicsParams::secondMomentM4() const {
+  const double inner = outer_diameter_m - 2 * wall_m;
+  return std::numbers::pi / 64 * (std::pow(outer_diameter_m, 4) - std::pow(inner, 4));
+}
+
+double MechanicsParams::polarMomentM4() const { return 2 * secondMomentM4(); }
+
+double MechanicsParams::barLengthM(int squaredLatticeLength) const {
+  return side_length_m * std::sqrt(static_cast<double>(squaredLatticeLength));
+}
+
+double MechanicsParams::barMassKg(int squaredLatticeLength) const {
+  return bar_mass_kg * std::sqrt(static_cast<double>(squaredLatticeLength));
+}
+
+const std::vector<MechanicsKey>& mechanicsKeys() {
+  static const std::vector<MechanicsKey> keys = [] {
+    std::vector<MechanicsKey> out;
+    for (const KeyInfo& info : keyInfos()) out.push_back(info.key);
+    return out;
+  }();
+  return keys;
+}
+
+void validate(const MechanicsParams& params, const std::string& origin) {
+  for (const KeyInfo& info : keyInfos()) {
+    const double value = params.*info.value;
+    const std::string where = origin + ": " + std::string(info.key.name);
+    if (!std::isfinite(value)) throw DataError(where + ": not a finite number");
+    if (value <= 0) throw DataError(where + " = " + formatNumber(value) + ": must be greater than 0");
+  }
+  if (2 * params.wall_m >= params.outer_diameter_m) {
+    throw DataError(origin + ": wall_m = " + formatNumber(params.wall_m) +
+                    ": must be less than half of outer_diameter_m = " + formatNumber(params.outer_diameter_m));
+  }
+}
+
+void setMechanicsValue(MechanicsParams& params, const std::string& key, const std::string& value,
+                       const std::string& origin) {
+  if (const auto derived = derivedKey(key)) {
+    checkDerived(params, *derived, key, parseNumber(key, value, origin), origin);
+    return;
+  }
+  const KeyInfo* info = findKey(key);
+  if (!info) throw DataError(origin + ": unknown mechanics key '" + key.substr(0, 40) + "' (known: " + knownKeys() + ")");
+  const double number = parseNumber(key, value, origin);
+  if (number <= 0) throw DataError(origin + ": " + key + " = " + formatNumber(number) + ": must be greater than 0");
+  MechanicsParams changed = params;
+  changed.*(info->value) = number;
+  validate(changed, origin);
+  params = changed;
+}
+
+MechanicsParams mechanicsFromIni(const std::string& text, const std::string& origin, MechanicsParams base) {
+  po::options_description description;
+  for (const KeyInfo& info : keyInfos()) {
+    description.add_options()(std::string(info.key.name).c_str(), po::value<std::string>());
+  }
+  description.add_options()("area_m2", po::value<std::string>())("second_moment_m4", po::value<std::string>());
+  std::istringstream in(text);
+  po::parsed_options parsed(&description);
+  try {
+    parsed = po::parse_config_file(in, description, false);
+  } catch (const po::unknown_option& e) {
+    throw DataError(origin + ": unknown mechanics key '" + e.get_option_name().substr(0, 40) + "' (known: " +
+                    knownKeys() + ")");
+  } catch (const po::error& e) {
+    throw DataError(origin + ": " + e.what());
+  }
+  // Settable keys first, whatever the order in the file; the wall is checked against the
+  // diameter once both are read; derived values last, against the final section.
+  for (const po::option& option : parsed.options) {
+    if (option.value.size() != 1) throw DataError(origin + ": " + option.string_key + ": expected one value");
+    if (derivedKey(option.string_key)) continue;
+    const KeyInfo* info = findKey(option.string_key);
+    const double number = parseNumber(option.string_key, option.value.front(), origin);
+    base.*(info->value) = number;
+  }
+  validate(base, origin);
+  for (const po::option& option : parsed.options) {
+    if (const auto derived = derivedKey(option.string_key)) {
+      checkDerived(base, *derived, option.string_key, parseNumber(option.string_key, option.value.front(), origin),
+                   origin);
+    }
+  }
+  return base;
+}
+
+std::string mechanicsToIni(const MechanicsParams& params) {
+  std::ostringstream out;
+  out << "# trussmorph structural parameters (Boost.Program_options INI syntax); see docs/mechanics.md\n";
+  for (const KeyInfo& info : keyInfos()) {
+    out << "# " << info.key.meaning << "\n" << info.key.name << " = " << formatNumber(params.*info.value) << "\n";
+  }
+  out << "# derived: tube cross-section area, m^2 (read back only if it matches)\narea_m2 = "
+      << formatNumber(params.areaM2()) << "\n";
+  out << "# derived: second moment of area about a diameter, m^4 (read back only if it matches)\nsecond_moment_m4 = "
+      << formatNumber(params.secondMomentM4()) << "\n";
+  return out.str();
+}
+
+}  // namespace trussmorph::mechanics

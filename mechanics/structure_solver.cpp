@@ -1,0 +1,319 @@
+#include "mechanics/structure_solver.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include "mechanics/element.hpp"
+#include "planning/errors.hpp"
+
+namespace trussmorph::mechanics {
+
+namespace {
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+using Factor = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>>;
+
+// A pivot of the LDL^T factorisation this small against its row's diagonal means a zero-energy
+// mode: docs/mechanics.md ("Mechanisms") says why 1e-10 separates the two cases on the lattice.
+constexpr double kPivotTolerance = 1e-10;
+// Equilibrium the solve must meet, relative to the load; anything worse is a bug, not data.
+constexpr double kEquilibriumTolerance = 1e-6;
+
+std::string toString(const Point& p) {
+  return "(" + std::to_string(p.x) + "," + std::to_string(p.y) + "," + std::to_string(p.z) + ")";
+}
+
+Eigen::Vector3d delta(const Member& m) { return Eigen::Vector3d(m.b.x - m.a.x, m.b.y - m.a.y, m.b.z - m.a.z); }
+
+}  // namespace
+
+struct StructureSolver::Impl {
+  MechanicsParams params;
+  Model model;
+  int perNode;
+  std::vector<Member> members;
+  std::vector<Point> nodes;               // sorted
+  std::vector<int> firstDof;              // per node: its first free dof, -1 on the ground
+  std::vector<std::array<std::size_t, 2>> ends;  // per member: node indices of a and b
+  std::vector<ElementMatrix> stiffness;   // per member, global coordinates
+  std::vector<std::vector<int>> slots;    // per member: value index of each (row, col) entry, -1 if fixed
+  std::vector<int> diagonalSlot;          // per free dof
+  SparseMatrix matrix;
+  Factor factor;
+  double parkStiffness = 1;
+  Eigen::Index dofs = 0;
+
+  std::size_t nodeIndex(const Point& p) const {
+    const auto it = std::lower_bound(nodes.begin(), nodes.end(), p);
+    return it != nodes.end() && *it == p ? static_cast<std::size_t>(it - nodes.begin()) : nodes.size();
+  }
+
+  int dofOf(std::size_t node, int local) const { return firstDof[node] < 0 ? -1 : firstDof[node] + local; }
+
+  int elementDof(std::size_t member, int k) const {
+    return dofOf(ends[member][static_cast<std::size_t>(k / perNode)], k % perNode);
+  }
+
+  int slotOf(int row, int col) const {
+    const int* inner = matrix.innerIndexPtr();
+    const int begin = matrix.outerIndexPtr()[col];
+    const int end = matrix.outerIndexPtr()[col + 1];
+    const int* found = std::lower_bound(inner + begin, inner + end, row);
+    return static_cast<int>(found - inner);
+  }
+
+  void build(std::span<const Member> universe) {
+    validate(params, "mechanics parameters");
+    members.assign(universe.begin(), universe.end());
+    for (const Member& m : members) {
+      if (m.a == m.b) throw DataError("member " + toString(m.a) + "-" + toString(m.b) + ": its ends coincide");
+      nodes.push_back(m.a);
+      nodes.push_back(m.b);
+    }
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    firstDof.assign(nodes.size(), -1);
+    int next = 0;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      if (nodes[i].z != 0) {
+        firstDof[i] = next;
+        next += perNode;
+      }
+    }
+    dofs = next;
+    const int size = 2 * perNode;
+    std::vector<Eigen::Triplet<double, int>> pattern;
+    pattern.reserve(members.size() * static_cast<std::size_t>(size * size) + static_cast<std::size_t>(dofs));
+    for (int d = 0; d < dofs; ++d) pattern.emplace_back(d, d, 1.0);
+    ends.resize(members.size());
+    stiffness.resize(members.size());
+    for (std::size_t e = 0; e < members.size(); ++e) {
+      ends[e] = {nodeIndex(members[e].a), nodeIndex(members[e].b)};
+      stiffness[e] = elementStiffness(model, delta(members[e]), params);
+      for (int r = 0; r < size; ++r) {
+        for (int c = 0; c < size; ++c) {
+          const int row = elementDof(e, r);
+          const int col = elementDof(e, c);
+          if (row >= 0 && col >= 0) pattern.emplace_back(row, col, 1.0);
+        }
+      }
+    }
+    matrix.resize(dofs, dofs);
+    matrix.setFromTriplets(pattern.begin(), pattern.end());
+    matrix.makeCompressed();
+    slots.resize(members.size());
+    for (std::size_t e = 0; e < members.size(); ++e) {
+      slots[e].assign(static_cast<std::size_t>(size * size), -1);
+      for (int r = 0; r < size; ++r) {
+        for (int c = 0; c < size; ++c) {
+          const int row = elementDof(e, r);
+          const int col = elementDof(e, c);
+          if (row >= 0 && col >= 0) slots[e][static_cast<std::size_t>(r * size + c)] = slotOf(row, col);
+        }
+      }
+    }
+    diagonalSlot.resize(static_cast<std::size_t>(dofs));
+    for (int d = 0; d < dofs; ++d) diagonalSlot[static_cast<std::size_t>(d)] = slotOf(d, d);
+    // Absent nodes get this stiffness on their own dofs: decoupled and unloaded, they stay put.
+    parkStiffness = params.youngs_modulus_pa * params.areaM2() / params.side_length_m;
+    if (dofs > 0) factor.analyzePattern(matrix);
+  }
+
+  struct Loads {
+    Eigen::VectorXd free;                                   // per free dof
+    Eigen::Vector3d total = Eigen::Vector3d::Zero();        // resultant of every load
+    Eigen::Vector3d onGround = Eigen::Vector3d::Zero();     // resultant of the loads on ground nodes
+  };
+
+  Loads loadVector(std::span<const std::size_t> present, const LoadCase& loads, const std::vector<int>& use) const {
+    Loads out;
+    out.free = Eigen::VectorXd::Zero(dofs);
+    auto add = [&](std::size_t node, const Eigen::Vector3d& force) {
+      out.total += force;
+      if (firstDof[node] < 0) {
+        out.onGround += force;
+      } else {
+        out.free.segment<3>(firstDof[node]) += force;
+      }
+    };
+    const double g = params.gravity_m_s2;
+    for (const std::size_t e : present) {
+      const Eigen::Vector3d half(0, 0, -0.5 * params.barMassKg(members[e].squaredLength()) * g);
+      add(ends[e][0], half);
+      add(ends[e][1], half);
+    }
+    auto nodeFor = [&](const Point& p, const char* what) {
+      const std::size_t node = nodeIndex(p);
+      if (node == nodes.size() || use[node] == 0) {
+        throw DataError(std::string(what) + " at " + toString(p) + ": not a node of the structure");
+      }
+      return node;
+    };
+    for (const PointMass& m : loads.masses) {
+      if (!std::isfinite(m.kg) || m.kg < 0) throw DataError("mass at " + toString(m.at) + ": not a mass >= 0 kg");
+      add(nodeFor(m.at, "mass"), Eigen::Vector3d(0, 0, -m.kg * g));
+    }
+    for (const PointForce& p : loads.forces) {
+      if (!p.newtons.allFinite()) throw DataError("load at " + toString(p.at) + ": not a finite force");
+      add(nodeFor(p.at, "load"), p.newtons);
+    }
+    return out;
+  }
+
+  void assemble(std::span<const std::size_t> present, const std::vector<int>& use) {
+    double* values = matrix.valuePtr();
+    std::fill(values, values + matrix.nonZeros(), 0.0);
+    const int size = 2 * perNode;
+    for (const std::size_t e : present) {
+      const ElementMatrix& k = stiffness[e];
+      const std::vector<int>& slot = slots[e];
+      for (int r = 0; r < size; ++r) {
+        for (int c = 0; c < size; ++c) {
+          const int s = slot[static_cast<std::size_t>(r * size + c)];
+          if (s >= 0) values[s] += k(r, c);
+        }
+      }
+    }
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      if (use[n] != 0 || firstDof[n] < 0) continue;
+      for (int l = 0; l < perNode; ++l) values[diagonalSlot[static_cast<std::size_t>(firstDof[n] + l)]] = parkStiffness;
+    }
+  }
+
+  bool hasZeroPivot() const {
+    if (factor.info() != Eigen::Success) return true;
+    const auto& d = factor.vectorD();
+    const auto& p = factor.permutationP().indices();
+    const double* values = matrix.valuePtr();
+    for (Eigen::Index j = 0; j < dofs; ++j) {
+      const double diagonal = values[diagonalSlot[static_cast<std::size_t>(j)]];
+      if (!(d(p(j)) > kPivotTolerance * diagonal)) return true;
+    }
+    return false;
+  }
+
+  // A zero-energy mode by inverse iteration on K + sigma I (sigma far below every non-zero
+  // eigenvalue, so the iteration converges to the null space in a few steps).
+  std::vector<Point> modeNodes(const std::vector<int>& use) {
+    const double* values = matrix.valuePtr();
+    double scale = 0;
+    for (Eigen::Index j = 0; j < dofs; ++j) scale = std::max(scale, values[diagonalSlot[static_cast<std::size_t>(j)]]);
+    factor.setShift(1e-9 * scale);
+    factor.factorize(matrix);
+    Eigen::VectorXd x(dofs);
+    for (Eigen::Index j = 0; j < dofs; ++j) x(j) = 1.0 + 0.5 * std::sin(0.7 * static_cast<double>(j) + 1.0);
+    for (int iteration = 0; iteration < 6; ++iteration) {
+      x = factor.solve(x);
+      x /= x.cwiseAbs().maxCoeff();
+    }
+    factor.setShift(0);
+    std::vector<Point> out;
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      if (use[n] == 0 || firstDof[n] < 0) continue;
+      if (x.segment(firstDof[n], perNode).cwiseAbs().maxCoeff() > 1e-3) out.push_back(nodes[n]);
+    }
+    return out;
+  }
+
+  Analysis solve(std::span<const std::size_t> present, const LoadCase& loads) {
+    std::vector<int> use(nodes.size(), 0);
+    for (const std::size_t e : present) {
+      if (e >= members.size()) throw std::out_of_range("StructureSolver::solve: member index out of range");
+      ++use[ends[e][0]];
+      ++use[ends[e][1]];
+    }
+    Analysis out;
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      if (use[n] != 0) out.nodes.push_back(nodes[n]);
+    }
+    const Loads l = loadVector(present, loads, use);
+    const Eigen::VectorXd& f = l.free;
+    out.totalLoadN = l.total;
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(dofs);
+    if (dofs > 0) {
+      assemble(present, use);
+      factor.factorize(matrix);
+      if (hasZeroPivot()) {
+        out.mechanism = true;
+        out.modeNodes = modeNodes(use);
+        return out;
+      }
+      u = factor.solve(f);
+      const double load = f.norm();
+      out.residual = load > 0 ? (matrix * u - f).norm() / load : 0.0;
+    }
+    results(present, u, l.onGround, out);
+    return out;
+  }
+
+  void results(std::span<const std::size_t> present, const Eigen::VectorXd& u, const Eigen::Vector3d& groundLoads,
+               Analysis& out) const {
+    const int size = 2 * perNode;
+    Eigen::Vector3d groundEnds = Eigen::Vector3d::Zero();  // forces the elements take from the ground
+    out.members.reserve(present.size());
+    for (std::size_t i = 0; i < present.size(); ++i) {
+      const std::size_t e = present[i];
+      ElementVector ue = ElementVector::Zero(size);
+      for (int k = 0; k < size; ++k) {
+        const int d = elementDof(e, k);
+        if (d >= 0) ue(k) = u(d);
+      }
+      const Eigen::Vector3d d = delta(members[e]);
+      const MemberEndForces forces = memberEndForces(model, d, params, ue);
+      const double length = params.side_length_m * d.norm();
+      out.members.push_back({forces.axialN, forces.momentNm, utilisation(model, forces, length, params)});
+      if (out.members.back().utilisation > out.maxUtilisation || !out.worstMember) {
+        out.maxUtilisation = out.members.back().utilisation;
+        out.worstMember = i;
+      }
+      const ElementVector endForces = stiffness[e] * ue;
+      for (int side = 0; side < 2; ++side) {
+        if (firstDof[ends[e][static_cast<std::size_t>(side)]] < 0) groundEnds += endForces.segment<3>(side * perNode);
+      }
+    }
+    // Reaction = what the ground pushes on the structure: the element end forces at the ground
+    // minus the loads applied straight onto ground nodes.
+    out.displacements.reserve(out.nodes.size());
+    for (const Point& p : out.nodes) {
+      const std::size_t n = nodeIndex(p);
+      Eigen::Vector3d t = Eigen::Vector3d::Zero();
+      if (firstDof[n] >= 0) t = u.segment<3>(firstDof[n]);
+      out.displacements.push_back(t);
+      if (t.norm() > out.maxDeflectionM || !out.maxDeflectionNode) {
+        out.maxDeflectionM = t.norm();
+        out.maxDeflectionNode = p;
+      }
+    }
+    out.reactionN = groundEnds - groundLoads;
+    const double scale = std::max(out.totalLoadN.norm(), 1e-12);
+    if ((out.reactionN + out.totalLoadN).norm() > kEquilibriumTolerance * scale + 1e-9 ||
+        out.residual > kEquilibriumTolerance) {
+      throw std::logic_error("structural solve out of equilibrium: residual " + std::to_string(out.residual));
+    }
+  }
+};
+
+StructureSolver::StructureSolver(std::span<const Member> universe, const MechanicsParams& params, Model model)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->params = params;
+  impl_->model = model;
+  impl_->perNode = dofsPerNode(model);
+  impl_->build(universe);
+}
+
+StructureSolver::~StructureSolver() = default;
+
+Analysis StructureSolver::solve(std::span<const std::size_t> present, const LoadCase& loads) {
+  return impl_->solve(present, loads);
+}
+
+Model StructureSolver::model() const { return impl_->model; }
+const MechanicsParams& StructureSolver::params() const { return impl_->params; }
+
+}  // namespace trussmorph::mechanics

@@ -1,0 +1,6 @@
+trussmorph_add_test(mechanics_tests
+  SOURCES
+    parameters_test.cpp
+    closed_form_test.cpp
+    solver_test.cpp
+  LIBS trussmorph_planning)

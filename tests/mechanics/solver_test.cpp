@@ -1,0 +1,196 @@
+// The sparse solver against an independent dense assembly and FullPivLU solve on random
+// structures; equilibrium on every solve; mechanisms against the dense rank.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <map>
+#include <random>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "mechanics/analysis.hpp"
+#include "mechanics/element.hpp"
+#include "mechanics/structure_solver.hpp"
+#include "planning/builtin.hpp"
+#include "planning/generate.hpp"
+#include "planning/structural_members.hpp"
+#include "planning/structure.hpp"
+
+using namespace trussmorph::mechanics;
+namespace planning = trussmorph::planning;
+
+namespace {
+
+// Dense reference: its own dof numbering (nodes in order of first appearance), its own loads.
+struct Dense {
+  std::map<Point, int> dof;  // first dof of each free node
+  Eigen::MatrixXd k;
+  Eigen::VectorXd f;
+  Eigen::Vector3d weight = Eigen::Vector3d::Zero();
+};
+
+Dense denseSystem(const std::vector<Member>& members, const LoadCase& loads, const MechanicsParams& p, Model model) {
+  const int per = model == Model::frame ? 6 : 3;
+  Dense d;
+  int next = 0;
+  for (const Member& m : members) {
+    for (const Point& q : {m.a, m.b}) {
+      if (q.z != 0 && !d.dof.count(q)) {
+        d.dof[q] = next;
+        next += per;
+      }
+    }
+  }
+  d.k = Eigen::MatrixXd::Zero(next, next);
+  d.f = Eigen::VectorXd::Zero(next);
+  auto force = [&](const Point& q, const Eigen::Vector3d& v) {
+    d.weight += v;
+    if (q.z != 0) d.f.segment<3>(d.dof.at(q)) += v;
+  };
+  for (const Member& m : members) {
+    const Eigen::Vector3d delta(m.b.x - m.a.x, m.b.y - m.a.y, m.b.z - m.a.z);
+    const ElementMatrix ke = elementStiffness(model, delta, p);
+    const Point ends[2] = {m.a, m.b};
+    for (int r = 0; r < 2 * per; ++r) {
+      for (int c = 0; c < 2 * per; ++c) {
+        const Point& pr = ends[r / per];
+        const Point& pc = ends[c / per];
+        if (pr.z == 0 || pc.z == 0) continue;
+        d.k(d.dof.at(pr) + r % per, d.dof.at(pc) + c % per) += ke(r, c);
+      }
+    }
+    const double half = 0.5 * p.bar_mass_kg * delta.norm() * p.gravity_m_s2;
+    force(m.a, Eigen::Vector3d(0, 0, -half));
+    force(m.b, Eigen::Vector3d(0, 0, -half));
+  }
+  for (const PointMass& m : loads.masses) force(m.at, Eigen::Vector3d(0, 0, -m.kg * p.gravity_m_s2));
+  for (const PointForce& q : loads.forces) force(q.at, q.newtons);
+  return d;
+}
+
+// A random connected, grounded structure: a random polycube with some bars taken away.
+std::vector<Member> randomStructure(std::mt19937_64& rng, double keep) {
+  const int cubes = 1 + static_cast<int>(rng() % 4);
+  const auto full = planning::generateRandomPolycube(cubes, rng());
+  std::vector<planning::Bar> bars = full.bars;
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (std::size_t i = bars.size(); i-- > 0;) {
+    if (unit(rng) < keep) continue;
+    std::vector<planning::Bar> without = bars;
+    without.erase(without.begin() + static_cast<std::ptrdiff_t>(i));
+    if (planning::analyse(without).connectedAndGrounded()) bars = without;
+  }
+  return planning::toMembers(bars);
+}
+
+LoadCase randomLoads(std::mt19937_64& rng, const std::vector<Member>& members) {
+  std::uniform_real_distribution<double> newtons(-50, 50);
+  LoadCase loads;
+  for (int i = 0; i < 3; ++i) {
+    const Member& m = members[rng() % members.size()];
+    loads.forces.push_back({rng() % 2 ? m.a : m.b, Eigen::Vector3d(newtons(rng), newtons(rng), newtons(rng))});
+    loads.masses.push_back({rng() % 2 ? m.a : m.b, 1.5});
+  }
+  return loads;
+}
+
+}  // namespace
+
+TEST_CASE("the sparse solve agrees with a dense FullPivLU solve and is in equilibrium on random structures", "[mechanics][solver]") {
+  const MechanicsParams p;
+  std::mt19937_64 rng(14);
+  int solved = 0;
+  int mechanisms = 0;
+  for (const Model model : {Model::frame, Model::pin}) {
+    for (int trial = 0; trial < 40; ++trial) {
+      const std::vector<Member> members = randomStructure(rng, model == Model::frame ? 0.6 : 0.9);
+      const LoadCase loads = randomLoads(rng, members);
+      const Analysis a = analyse(members, loads, p, model);
+      const Dense d = denseSystem(members, loads, p, model);
+      Eigen::FullPivLU<Eigen::MatrixXd> lu(d.k);
+      lu.setThreshold(1e-10);
+      INFO(toString(model) << " trial " << trial << " bars " << members.size());
+      REQUIRE(a.mechanism == (lu.rank() < d.k.rows()));
+      CHECK(a.totalLoadN.isApprox(d.weight, 1e-12));
+      if (a.mechanism) {
+        // Every reported node moves in some zero-energy mode of the dense matrix.
+        const Eigen::MatrixXd kernel = lu.kernel();
+        for (const Point& q : a.modeNodes) {
+          const int per = model == Model::frame ? 6 : 3;
+          CHECK(kernel.middleRows(d.dof.at(q), per).norm() > 1e-6 * kernel.norm());
+        }
+        CHECK_FALSE(a.modeNodes.empty());
+        ++mechanisms;
+        continue;
+      }
+      ++solved;
+      const Eigen::VectorXd u = lu.solve(d.f);
+      CHECK((d.k * u - d.f).norm() <= 1e-9 * d.f.norm());
+      CHECK(a.residual <= 1e-9);
+      for (std::size_t i = 0; i < a.nodes.size(); ++i) {
+        if (a.nodes[i].z == 0) continue;
+        const Eigen::Vector3d dense = u.segment<3>(d.dof.at(a.nodes[i]));
+        CHECK((a.displacements[i] - dense).norm() <= 1e-7 * std::max(dense.norm(), u.norm()));
+      }
+      CHECK((a.reactionN + a.totalLoadN).norm() <= 1e-8 * a.totalLoadN.norm());
+      // Member axial forces from the dense displacements, through the element's own matrix.
+      for (std::size_t e = 0; e < members.size(); ++e) {
+        const Member& m = members[e];
+        const Eigen::Vector3d delta(m.b.x - m.a.x, m.b.y - m.a.y, m.b.z - m.a.z);
+        const Eigen::Vector3d ua = m.a.z == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(u.segment<3>(d.dof.at(m.a)));
+        const Eigen::Vector3d ub = m.b.z == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(u.segment<3>(d.dof.at(m.b)));
+        const double axial = p.youngs_modulus_pa * p.areaM2() / (p.side_length_m * delta.norm()) *
+                             delta.normalized().dot(ub - ua);
+        CHECK(a.members[e].axialN == Approx(axial).margin(1e-6 * (1 + std::abs(axial))));
+      }
+    }
+  }
+  CHECK(solved > 40);     // most random structures are stable; the comparison ran on them
+  CHECK(mechanisms > 5);  // and the mechanism verdict was tested on both sides
+}
+
+TEST_CASE("the six built-ins are free of mechanisms in both models", "[mechanics][mechanism]") {
+  for (const std::string& name : planning::builtinNames()) {
+    const auto members = planning::toMembers(planning::builtinStructure(name)->bars);
+    for (const Model model : {Model::frame, Model::pin}) {
+      INFO(name << " " << toString(model));
+      const Analysis a = analyse(members, {}, MechanicsParams{}, model);
+      CHECK_FALSE(a.mechanism);
+      CHECK(a.maxUtilisation > 0);
+      CHECK(a.maxUtilisation < 1);
+    }
+  }
+}
+
+TEST_CASE("a solver reused over subsets gives what a fresh analysis of each subset gives", "[mechanics][solver]") {
+  const MechanicsParams p;
+  const auto box = planning::generateBox(2, 2, 2);
+  const auto members = planning::toMembers(box.bars);
+  StructureSolver reused(members, p, Model::frame);
+  std::mt19937_64 rng(3);
+  for (int trial = 0; trial < 10; ++trial) {
+    std::vector<std::size_t> present;
+    std::vector<Member> subset;
+    std::vector<planning::Bar> bars;
+    for (std::size_t i = 0; i < members.size(); ++i) {
+      if (rng() % 4 == 0 && trial > 0) continue;
+      present.push_back(i);
+      subset.push_back(members[i]);
+    }
+    const Analysis a = reused.solve(present, {});
+    const Analysis b = analyse(subset, {}, p, Model::frame);
+    REQUIRE(a.mechanism == b.mechanism);
+    REQUIRE(a.members.size() == b.members.size());
+    for (std::size_t i = 0; i < a.members.size(); ++i) {
+      CHECK(a.members[i].axialN == Approx(b.members[i].axialN).margin(1e-9));
+    }
+    CHECK(a.maxUtilisation == Approx(b.maxUtilisation));
+  }
+}
+
+TEST_CASE("loads away from the structure's nodes are refused", "[mechanics][input]") {
+  const std::vector<Member> post{{{0, 0, 0}, {0, 0, 1}}};
+  const LoadCase loads{.masses = {}, .forces = {{{0, 0, 2}, Eigen::Vector3d(1, 0, 0)}}};
+  CHECK_THROWS_WITH(analyse(post, loads, MechanicsParams{}, Model::frame), Catch::Contains("(0,0,2): not a node"));
+}
