@@ -11,6 +11,7 @@ add_executable(trussmorph-bench
   engine_bench.cpp
   simulator_bench.cpp
   sweep_bench.cpp
+  mechanics_bench.cpp
 )
 target_include_directories(trussmorph-bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(trussmorph-bench PRIVATE

@@ -2,6 +2,7 @@ trussmorph_add_test(experiments_tests
   SOURCES
     generate_cli_test.cpp
     plan_cli_test.cpp
+    mechanics_cli_test.cpp
     sweep_spec_test.cpp
     sweep_csv_test.cpp
     sweep_cli_test.cpp
