@@ -3,7 +3,7 @@
 #include <map>
 #include <optional>
 
-#include "planning/errors.hpp"
+#include "core/errors.hpp"
 #include "planning/structural_members.hpp"
 
 namespace trussmorph::agents {

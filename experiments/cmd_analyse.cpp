@@ -4,13 +4,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/atomic_file.hpp"
+#include "core/csv.hpp"
+#include "core/errors.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/mechanics_options.hpp"
 #include "experiments/parse_integer.hpp"
-#include "experiments/sweep_csv.hpp"
 #include "mechanics/analysis.hpp"
-#include "planning/atomic_file.hpp"
-#include "planning/errors.hpp"
 #include "planning/structural_members.hpp"
 #include "planning/structure_io.hpp"
 
@@ -65,10 +65,10 @@ std::string forcesCsv(const planning::Structure& s, const mechanics::Analysis& a
   for (std::size_t i = 0; i < s.bars.size(); ++i) {
     const planning::Bar& b = s.bars[i];
     const auto type = planning::typeOf(b);
-    out += csvRecord({std::to_string(b.a.x), std::to_string(b.a.y), std::to_string(b.a.z), std::to_string(b.b.x),
+    out += core::csvRecord({std::to_string(b.a.x), std::to_string(b.a.y), std::to_string(b.a.z), std::to_string(b.b.x),
                       std::to_string(b.b.y), std::to_string(b.b.z), std::string(planning::toString(type)),
-                      formatDouble(p.barLengthM(static_cast<int>(type))), formatDouble(a.members[i].axialN),
-                      formatDouble(a.members[i].momentNm), formatDouble(a.members[i].utilisation)});
+                      core::csvDouble(p.barLengthM(static_cast<int>(type))), core::csvDouble(a.members[i].axialN),
+                      core::csvDouble(a.members[i].momentNm), core::csvDouble(a.members[i].utilisation)});
   }
   return out;
 }
@@ -100,7 +100,7 @@ int runAnalyseCommand(const Args& args, std::ostream& out) {
   const mechanics::Analysis a = mechanics::analyse(members, loads, choice.params, choice.model);
   if (vm->count("forces")) {
     if (a.mechanism) throw DataError(structure.name + ": a mechanism has no member forces (--forces not written)");
-    planning::writeFileAtomically((*vm)["forces"].as<std::string>(), forcesCsv(structure, a, choice.params));
+    core::writeFileAtomically((*vm)["forces"].as<std::string>(), forcesCsv(structure, a, choice.params));
   }
   if (vm->count("json")) {
     nlohmann::json doc;

@@ -2,14 +2,14 @@
 
 #include "agents/structural_loads.hpp"
 #include "agents/trace.hpp"
+#include "core/atomic_file.hpp"
+#include "core/csv.hpp"
+#include "core/errors.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/mechanics_options.hpp"
 #include "experiments/options.hpp"
-#include "experiments/sweep_csv.hpp"
-#include "planning/atomic_file.hpp"
 #include "experiments/plan_report.hpp"
 #include "planning/check_plan.hpp"
-#include "planning/errors.hpp"
 #include "planning/plan_io.hpp"
 #include "planning/planner.hpp"
 #include "planning/structural_check.hpp"
@@ -22,11 +22,11 @@ namespace {
 std::string stepsCsv(const planning::StructuralReport& r) {
   std::string out = "step,move,event,bars,mechanism,max_utilisation,worst_bar,max_deflection_m\n";
   for (const planning::StructuralStep& s : r.steps) {
-    out += csvRecord({std::to_string(s.step), s.move ? std::to_string(*s.move) : "",
+    out += core::csvRecord({std::to_string(s.step), s.move ? std::to_string(*s.move) : "",
                       s.event ? std::string(planning::toString(*s.event)) : "start", std::to_string(s.bars),
-                      s.mechanism ? "1" : "0", s.mechanism ? "" : formatDouble(s.maxUtilisation),
+                      s.mechanism ? "1" : "0", s.mechanism ? "" : core::csvDouble(s.maxUtilisation),
                       s.worstBar && !s.mechanism ? planning::toString(*s.worstBar) : "",
-                      s.mechanism ? "" : formatDouble(s.maxDeflectionM)});
+                      s.mechanism ? "" : core::csvDouble(s.maxDeflectionM)});
   }
   return out;
 }
@@ -43,7 +43,7 @@ std::string describeStep(const planning::StructuralStep& s) {
     if (s.modeNodes.size() > 8) text += " ... (" + std::to_string(s.modeNodes.size()) + " nodes)";
     return text;
   }
-  text += ": utilisation " + formatDouble(s.maxUtilisation);
+  text += ": utilisation " + core::csvDouble(s.maxUtilisation);
   if (s.worstBar) text += " at bar " + planning::toString(*s.worstBar);
   return text;
 }
@@ -60,13 +60,13 @@ int checkStructurally(const planning::Plan& plan, const po::variables_map& vm, c
   }
   const planning::StructuralReport r = planning::checkStructural(plan, changes, choice.params, choice.model);
   const std::string stepsPath = vm["steps"].as<std::string>();
-  planning::writeFileAtomically(stepsPath, stepsCsv(r));
+  core::writeFileAtomically(stepsPath, stepsCsv(r));
   out << path << ": structural check, model " << mechanics::toString(choice.model)
       << (vm.count("trace") ? ", robots from the trace" : ", self-weight and stored elements") << "\n";
   out << "steps       " << r.steps.size() << " (the source and after each detach and attach), written to " << stepsPath << "\n";
   out << "mechanisms  " << r.mechanisms << " steps\n";
   out << "over limit  " << r.overLimit << " steps (utilisation > 1)\n";
-  out << "max util.   " << formatDouble(r.maxUtilisation) << "\n";
+  out << "max util.   " << core::csvDouble(r.maxUtilisation) << "\n";
   if (r.worstStep) out << "worst       " << describeStep(r.steps[*r.worstStep]) << "\n";
   return r.mechanisms == 0 && r.overLimit == 0 ? 0 : 1;
 }

@@ -1,7 +1,7 @@
 #include "experiments/mechanics_options.hpp"
 
-#include "planning/errors.hpp"
-#include "planning/structure_io.hpp"
+#include "core/errors.hpp"
+#include "core/text_io.hpp"
 
 namespace trussmorph::experiments {
 
@@ -21,7 +21,7 @@ MechanicsChoice mechanicsFrom(const po::variables_map& vm) {
   choice.model = *model;
   if (vm.count("mechanics")) {
     const std::string path = vm["mechanics"].as<std::string>();
-    choice.params = mechanics::mechanicsFromIni(planning::readTextFile(path), path);
+    choice.params = mechanics::mechanicsFromIni(core::readTextFile(path), path);
   }
   if (vm.count("set")) {
     for (const std::string& item : vm["set"].as<std::vector<std::string>>()) {

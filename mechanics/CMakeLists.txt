@@ -6,4 +6,4 @@ add_library(trussmorph_mechanics
   analysis.cpp
 )
 target_include_directories(trussmorph_mechanics PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(trussmorph_mechanics PUBLIC Eigen3::Eigen Boost::program_options)
+target_link_libraries(trussmorph_mechanics PUBLIC trussmorph_core Eigen3::Eigen Boost::program_options)

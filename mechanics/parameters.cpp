@@ -8,7 +8,8 @@
 
 #include <boost/program_options.hpp>
 
-#include "planning/errors.hpp"
+#include "core/errors.hpp"
+#include "core/number_format.hpp"
 
 namespace trussmorph::mechanics {
 
@@ -67,12 +68,6 @@ std::string knownKeys() {
   return names + "area_m2, second_moment_m4 (derived)";
 }
 
-std::string formatNumber(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
-
 double parseNumber(const std::string& key, const std::string& value, const std::string& origin) {
   double number = 0;
   const char* end = value.data() + value.size();
@@ -88,8 +83,8 @@ void checkDerived(const MechanicsParams& params, Derived which, const std::strin
                   const std::string& origin) {
   const double expected = derivedValue(params, which);
   if (std::abs(given - expected) > 1e-9 * std::abs(expected)) {
-    throw DataError(origin + ": " + key + " = " + formatNumber(given) +
-                    ": derived from outer_diameter_m and wall_m, which give " + formatNumber(expected) +
+    throw DataError(origin + ": " + key + " = " + core::shortestDouble(given) +
+                    ": derived from outer_diameter_m and wall_m, which give " + core::shortestDouble(expected) +
                     " (set those instead)");
   }
 }
@@ -130,11 +125,11 @@ void validate(const MechanicsParams& params, const std::string& origin) {
     const double value = params.*info.value;
     const std::string where = origin + ": " + std::string(info.key.name);
     if (!std::isfinite(value)) throw DataError(where + ": not a finite number");
-    if (value <= 0) throw DataError(where + " = " + formatNumber(value) + ": must be greater than 0");
+    if (value <= 0) throw DataError(where + " = " + core::shortestDouble(value) + ": must be greater than 0");
   }
   if (2 * params.wall_m >= params.outer_diameter_m) {
-    throw DataError(origin + ": wall_m = " + formatNumber(params.wall_m) +
-                    ": must be less than half of outer_diameter_m = " + formatNumber(params.outer_diameter_m));
+    throw DataError(origin + ": wall_m = " + core::shortestDouble(params.wall_m) +
+                    ": must be less than half of outer_diameter_m = " + core::shortestDouble(params.outer_diameter_m));
   }
 }
 
@@ -147,7 +142,7 @@ void setMechanicsValue(MechanicsParams& params, const std::string& key, const st
   const KeyInfo* info = findKey(key);
   if (!info) throw DataError(origin + ": unknown mechanics key '" + key.substr(0, 40) + "' (known: " + knownKeys() + ")");
   const double number = parseNumber(key, value, origin);
-  if (number <= 0) throw DataError(origin + ": " + key + " = " + formatNumber(number) + ": must be greater than 0");
+  if (number <= 0) throw DataError(origin + ": " + key + " = " + core::shortestDouble(number) + ": must be greater than 0");
   MechanicsParams changed = params;
   changed.*(info->value) = number;
   validate(changed, origin);
@@ -193,12 +188,12 @@ std::string mechanicsToIni(const MechanicsParams& params) {
   std::ostringstream out;
   out << "# trussmorph structural parameters (Boost.Program_options INI syntax); see docs/mechanics.md\n";
   for (const KeyInfo& info : keyInfos()) {
-    out << "# " << info.key.meaning << "\n" << info.key.name << " = " << formatNumber(params.*info.value) << "\n";
+    out << "# " << info.key.meaning << "\n" << info.key.name << " = " << core::shortestDouble(params.*info.value) << "\n";
   }
   out << "# derived: tube cross-section area, m^2 (read back only if it matches)\narea_m2 = "
-      << formatNumber(params.areaM2()) << "\n";
+      << core::shortestDouble(params.areaM2()) << "\n";
   out << "# derived: second moment of area about a diameter, m^4 (read back only if it matches)\nsecond_moment_m4 = "
-      << formatNumber(params.secondMomentM4()) << "\n";
+      << core::shortestDouble(params.secondMomentM4()) << "\n";
   return out.str();
 }
 

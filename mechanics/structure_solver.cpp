@@ -10,7 +10,7 @@
 #include <Eigen/SparseCore>
 
 #include "mechanics/element.hpp"
-#include "planning/errors.hpp"
+#include "core/errors.hpp"
 
 namespace trussmorph::mechanics {
 

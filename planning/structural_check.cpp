@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "mechanics/structure_solver.hpp"
-#include "planning/errors.hpp"
+#include "core/errors.hpp"
 #include "planning/structural_members.hpp"
 
 namespace trussmorph::planning {

@@ -4,7 +4,6 @@ trussmorph_add_test(experiments_tests
     plan_cli_test.cpp
     mechanics_cli_test.cpp
     sweep_spec_test.cpp
-    sweep_csv_test.cpp
     sweep_cli_test.cpp
     sweep_resume_test.cpp
     sweep_shard_test.cpp

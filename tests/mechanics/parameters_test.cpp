@@ -4,7 +4,7 @@
 #include <numbers>
 
 #include "mechanics/parameters.hpp"
-#include "planning/errors.hpp"
+#include "core/errors.hpp"
 
 using namespace trussmorph;
 using namespace trussmorph::mechanics;
