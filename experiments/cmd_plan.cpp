@@ -1,4 +1,5 @@
 #include <iostream>
+#include <optional>
 
 #include "agents/structural_loads.hpp"
 #include "agents/trace.hpp"
@@ -74,17 +75,27 @@ int checkStructurally(const planning::Plan& plan, const po::variables_map& vm, c
 }  // namespace
 
 int runPlanCommand(const Args& args, std::ostream& out) {
-  const std::string synopsis = "plan SOURCE TARGET [-o PLAN.json] [--matcher pruned|baseline]";
+  const std::string synopsis =
+      "plan SOURCE TARGET [-o PLAN.json] [--matcher pruned|baseline] [--structural [--model frame|pin] "
+      "[--mechanics FILE] [--set KEY=VALUE]...]";
   po::options_description options("plan options");
   options.add_options()("source", po::value<std::string>(), "source structure: a file or a built-in name (G1..G6)")(
       "target", po::value<std::string>(), "target structure: a file or a built-in name")(
       "output,o", po::value<std::string>(), "write the plan file here")(
       "matcher", po::value<std::string>()->default_value("pruned"),
-      "pruned (default; exact, skips placements by a proven lower bound) or baseline (the paper's method)");
+      "pruned (default; exact, skips placements by a proven lower bound) or baseline (the paper's method)")(
+      "structural", "refuse the plan unless every intermediate state is free of mechanisms and within the limits");
+  addMechanicsOptions(options);
   po::positional_options_description positional;
   positional.add("source", 1).add("target", 1);
   const auto vm = parseCommandLine(args, options, positional, synopsis, out);
   if (!vm) return 0;
+  if (vm->count("print-mechanics")) {
+    out << mechanics::mechanicsToIni(mechanicsFrom(*vm).params);
+    return 0;
+  }
+  const std::optional<MechanicsChoice> structural =
+      vm->count("structural") ? std::optional<MechanicsChoice>(mechanicsFrom(*vm)) : std::nullopt;
   const std::string sourceName = requiredArg(*vm, "source", synopsis);
   const std::string targetName = requiredArg(*vm, "target", synopsis);
   const auto matcher = planning::matcherFromString((*vm)["matcher"].as<std::string>());
@@ -96,7 +107,21 @@ int runPlanCommand(const Args& args, std::ostream& out) {
     std::cerr << "trussmorph plan: " << source.name << " -> " << target.name << ": " << outcome.reason << "\n";
     return 1;
   }
+  if (structural) {
+    const auto changes = planning::planChanges(outcome.plan);
+    const planning::StructuralReport r =
+        planning::checkStructural(outcome.plan, changes, structural->params, structural->model);
+    if (r.firstUnsound) {
+      std::cerr << "trussmorph plan: " << source.name << " -> " << target.name << ": no structurally sound order found ("
+                << mechanics::toString(structural->model) << " model): the move order's " << describeStep(r.steps[*r.firstUnsound])
+                << "\n";
+      return 1;
+    }
+  }
   printPlanSummary(out, outcome.plan, &outcome.stats);
+  if (structural) {
+    out << "structural  every intermediate state sound (" << mechanics::toString(structural->model) << " model)\n";
+  }
   if (vm->count("output")) {
     const std::string path = (*vm)["output"].as<std::string>();
     planning::writePlan(outcome.plan, path);

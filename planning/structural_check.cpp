@@ -101,6 +101,7 @@ StructuralReport checkStructural(const Plan& plan, std::span<const StructuralCha
                        (!s.mechanism && !report.steps[*report.worstStep].mechanism &&
                         s.maxUtilisation > report.steps[*report.worstStep].maxUtilisation);
     if (worse) report.worstStep = s.step;
+    if (!report.firstUnsound && (s.mechanism || s.maxUtilisation > 1)) report.firstUnsound = s.step;
     report.steps.push_back(std::move(s));
   };
 

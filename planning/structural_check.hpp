@@ -49,6 +49,7 @@ struct StructuralStep {
 struct StructuralReport {
   std::vector<StructuralStep> steps;
   std::optional<std::size_t> worstStep;  // index into steps: the first mechanism, else the largest utilisation
+  std::optional<std::size_t> firstUnsound;  // the first step with a mechanism or a utilisation > 1
   std::size_t mechanisms = 0;            // steps with a mechanism
   std::size_t overLimit = 0;             // steps with max utilisation > 1
   double maxUtilisation = 0;             // over the steps without a mechanism
