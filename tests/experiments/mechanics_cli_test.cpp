@@ -49,7 +49,7 @@ TEST_CASE("a single post is a mechanism in pin (status 1, the moving node named)
   CHECK(nlohmann::json::parse(frame.out)["mechanism"] == false);
 }
 
-TEST_CASE("--print-mechanics prints a mechanics file that reads back to the same values", "[mechanics]") {
+TEST_CASE("the printed mechanics parameters are a mechanics file that reads back to the same values", "[mechanics]") {
   ScratchDir dir;
   const CliRun first = runTrussmorph({"analyse", "--print-mechanics", "--set", "wall_m=0.003"});
   REQUIRE(first.status == 0);
