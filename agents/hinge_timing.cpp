@@ -10,6 +10,7 @@
 #include <boost/program_options.hpp>
 
 #include "core/errors.hpp"
+#include "core/excerpt.hpp"
 #include "core/number_format.hpp"
 
 namespace trussmorph::agents {
@@ -20,29 +21,39 @@ namespace po = boost::program_options;
 
 enum class Kind { positive, duration, capacity };
 
+// The sane range of a value (docs/formats.md): wide enough for any robot, narrow enough that an
+// action's duration and a makespan of millions of actions stay finite and well above rounding.
+struct Range {
+  double least;
+  double most;
+};
+constexpr Range kDurationRange{0, 1e6};
+constexpr Range kRateRange{1e-3, 1e6};  // degrees per second
+
 struct KeyInfo {
   TimingKey key;
   Kind kind;
+  Range range;
   double HingeTiming::*real = nullptr;  // null for the capacity
 };
 
 const std::vector<KeyInfo>& keyInfos() {
   static const std::vector<KeyInfo> infos{
-      {{"side_length_m", "length of a side bar in metres (diagonals sqrt(2), body bars sqrt(3) times)"},
-       Kind::positive, &HingeTiming::side_length_m},
-      {{"hinge_rate_deg_s", "hinge swing rate, degrees per second"}, Kind::positive, &HingeTiming::hinge_rate_deg_s},
-      {{"rotate_rate_deg_s", "rotation about the gripped bar, degrees per second"}, Kind::positive,
+      {{"side_length_m", "m", "length of a side bar in metres (diagonals sqrt(2), body bars sqrt(3) times)"},
+       Kind::positive, {1e-3, 1e3}, &HingeTiming::side_length_m},
+      {{"hinge_rate_deg_s", "°/s", "hinge swing rate, degrees per second"}, Kind::positive, kRateRange, &HingeTiming::hinge_rate_deg_s},
+      {{"rotate_rate_deg_s", "°/s", "rotation about the gripped bar, degrees per second"}, Kind::positive, kRateRange,
        &HingeTiming::rotate_rate_deg_s},
-      {{"translate_speed_m_s", "travel along the gripped bar, metres per second"}, Kind::positive,
+      {{"translate_speed_m_s", "m/s", "travel along the gripped bar, metres per second"}, Kind::positive, {1e-6, 1e3},
        &HingeTiming::translate_speed_m_s},
-      {{"grip_s", "close a gripper on a bar, seconds"}, Kind::duration, &HingeTiming::grip_s},
-      {{"release_s", "open a gripper, seconds"}, Kind::duration, &HingeTiming::release_s},
-      {{"detach_s", "unscrew an element into the pod, seconds"}, Kind::duration, &HingeTiming::detach_s},
-      {{"attach_s", "screw an element from the pod into its location, seconds"}, Kind::duration,
+      {{"grip_s", "s", "close a gripper on a bar, seconds"}, Kind::duration, kDurationRange, &HingeTiming::grip_s},
+      {{"release_s", "s", "open a gripper, seconds"}, Kind::duration, kDurationRange, &HingeTiming::release_s},
+      {{"detach_s", "s", "unscrew an element into the pod, seconds"}, Kind::duration, kDurationRange, &HingeTiming::detach_s},
+      {{"attach_s", "s", "screw an element from the pod into its location, seconds"}, Kind::duration, kDurationRange,
        &HingeTiming::attach_s},
-      {{"store_s", "leave a carried element at a node connector, seconds"}, Kind::duration, &HingeTiming::store_s},
-      {{"retrieve_s", "take an element from a node connector, seconds"}, Kind::duration, &HingeTiming::retrieve_s},
-      {{"capacity", "elements the pod carries (integer >= 1)"}, Kind::capacity, nullptr},
+      {{"store_s", "s", "leave a carried element at a node connector, seconds"}, Kind::duration, kDurationRange, &HingeTiming::store_s},
+      {{"retrieve_s", "s", "take an element from a node connector, seconds"}, Kind::duration, kDurationRange, &HingeTiming::retrieve_s},
+      {{"capacity", "elements", "elements the pod carries (integer >= 1)"}, Kind::capacity, {1, 1e6}, nullptr},
   };
   return infos;
 }
@@ -66,25 +77,35 @@ std::string knownKeys() {
 void checkValue(const KeyInfo& info, double value, const std::string& origin) {
   const std::string where = origin + ": " + std::string(info.key.name);
   if (!std::isfinite(value)) throw DataError(where + ": not a finite number");
+  const Range range = info.range;
+  const std::string shown = where + " = " + core::shortestDouble(value);
+  const std::string allowed = " (allowed: " + core::shortestDouble(range.least) + " to " + core::shortestDouble(range.most) + ")";
   switch (info.kind) {
     case Kind::positive:
-      if (value <= 0) throw DataError(where + " = " + std::to_string(value) + ": must be greater than 0");
+      if (value <= 0) throw DataError(shown + ": must be greater than 0" + allowed);
       break;
     case Kind::duration:
-      if (value < 0) throw DataError(where + " = " + std::to_string(value) + ": a duration cannot be negative");
+      if (value < 0) throw DataError(shown + ": a duration cannot be negative" + allowed);
       break;
     case Kind::capacity:
-      if (value < 1 || value != std::floor(value) || value > 1e6) {
-        throw DataError(where + " = " + std::to_string(value) + ": must be a whole number of elements, at least 1");
+      if (value != std::floor(value) || value < 1) {
+        throw DataError(shown + ": must be a whole number of elements, at least 1" + allowed);
       }
       break;
   }
+  if (value < range.least || value > range.most) throw DataError(shown + ": out of range" + allowed);
 }
 
 }  // namespace
 
 double HingeTiming::barLengthM(const planning::Bar& bar) const {
   return side_length_m * std::sqrt(static_cast<double>(static_cast<int>(planning::typeOf(bar))));
+}
+
+double HingeTiming::value(std::string_view key) const {
+  const KeyInfo* info = findKey(key);
+  if (!info) throw DataError("unknown timing key '" + std::string(key) + "' (known: " + knownKeys() + ")");
+  return info->real ? this->*(info->real) : static_cast<double>(capacity);
 }
 
 double HingeTiming::translateSeconds(const planning::Bar& bar) const { return barLengthM(bar) / translate_speed_m_s; }
@@ -103,19 +124,17 @@ const std::vector<TimingKey>& timingKeys() {
 }
 
 void validate(const HingeTiming& timing, const std::string& origin) {
-  for (const KeyInfo& info : keyInfos()) {
-    checkValue(info, info.real ? timing.*info.real : static_cast<double>(timing.capacity), origin);
-  }
+  for (const KeyInfo& info : keyInfos()) checkValue(info, timing.value(info.key.name), origin);
 }
 
 void setTimingValue(HingeTiming& timing, const std::string& key, const std::string& value, const std::string& origin) {
   const KeyInfo* info = findKey(key);
-  if (!info) throw DataError(origin + ": unknown timing key '" + key + "' (known: " + knownKeys() + ")");
+  if (!info) throw DataError(origin + ": unknown timing key '" + core::excerpt(key) + "' (known: " + knownKeys() + ")");
   double number = 0;
   const char* end = value.data() + value.size();
   const auto [stop, error] = std::from_chars(value.data(), end, number);
   if (error != std::errc() || stop != end) {
-    throw DataError(origin + ": " + key + " = '" + value + "': not a number");
+    throw DataError(origin + ": " + key + " = '" + core::excerpt(value) + "': not a number");
   }
   checkValue(*info, number, origin);
   if (info->real) {
@@ -135,12 +154,16 @@ HingeTiming timingFromIni(const std::string& text, const std::string& origin, Hi
   try {
     parsed = po::parse_config_file(in, description, false);
   } catch (const po::unknown_option& e) {
-    throw DataError(origin + ": unknown timing key '" + e.get_option_name() + "' (known: " + knownKeys() + ")");
+    throw DataError(origin + ": unknown timing key '" + core::excerpt(e.get_option_name()) + "' (known: " + knownKeys() + ")");
+  } catch (const po::invalid_config_file_syntax& e) {
+    // Not e.what(): Boost substitutes the line for "%invalid_line%" until none is left, which
+    // never ends when the line itself holds that placeholder.
+    throw DataError(origin + ": expected 'key = value', a [section] or a # comment, got '" + core::excerpt(e.tokens()) + "'");
   } catch (const po::error& e) {
-    throw DataError(origin + ": " + e.what());
+    throw DataError(origin + ": " + core::excerpt(e.what(), 4 * core::kExcerptLength));
   }
   for (const po::option& option : parsed.options) {
-    if (option.value.size() != 1) throw DataError(origin + ": " + option.string_key + ": expected one value");
+    if (option.value.size() != 1) throw DataError(origin + ": " + core::excerpt(option.string_key) + ": expected one value");
     setTimingValue(base, option.string_key, option.value.front(), origin);
   }
   return base;
@@ -150,8 +173,8 @@ std::string timingToIni(const HingeTiming& timing) {
   std::ostringstream out;
   out << "# trussmorph hinge-robot timing (Boost.Program_options INI syntax); see docs/timing.md\n";
   for (const KeyInfo& info : keyInfos()) {
-    const double value = info.real ? timing.*info.real : static_cast<double>(timing.capacity);
-    out << "# " << info.key.meaning << "\n" << info.key.name << " = " << core::shortestDouble(value) << "\n";
+    out << "# " << info.key.meaning << "\n" << info.key.name << " = " << core::shortestDouble(timing.value(info.key.name))
+        << "\n";
   }
   return out.str();
 }

@@ -7,12 +7,12 @@
 #include "core/atomic_file.hpp"
 #include "core/csv.hpp"
 #include "core/errors.hpp"
+#include "core/parse_integer.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/mechanics_options.hpp"
-#include "experiments/parse_integer.hpp"
 #include "mechanics/analysis.hpp"
 #include "planning/structural_members.hpp"
-#include "planning/structure_io.hpp"
+#include "planning/structure_ref.hpp"
 
 namespace trussmorph::experiments {
 
@@ -41,7 +41,7 @@ mechanics::PointForce parseLoad(const std::string& item) {
   const auto force = splitCommas(item.substr(colon + 1));
   if (node.size() != 3 || force.size() != 3) throw UsageError(where + ": expected X,Y,Z:FX,FY,FZ");
   mechanics::PointForce out;
-  out.at = {parseInteger<int>(node[0], where), parseInteger<int>(node[1], where), parseInteger<int>(node[2], where)};
+  out.at = {core::parseInteger<int>(node[0], where), core::parseInteger<int>(node[1], where), core::parseInteger<int>(node[2], where)};
   for (int i = 0; i < 3; ++i) {
     const std::string& text = force[static_cast<std::size_t>(i)];
     double value = 0;
@@ -77,7 +77,7 @@ std::string forcesCsv(const planning::Structure& s, const mechanics::Analysis& a
 
 int runAnalyseCommand(const Args& args, std::ostream& out) {
   po::options_description options("analyse options");
-  options.add_options()("structure", po::value<std::string>(), "a structure file or a built-in name (positional)")(
+  options.add_options()("structure", po::value<std::string>(), ("the structure (positional): " + planning::structureRefGrammar()).c_str())(
       "load", po::value<std::vector<std::string>>(), "a point force X,Y,Z:FX,FY,FZ in newtons at a node (repeatable)")(
       "forces", po::value<std::string>(), "write per-bar forces CSV here")(
       "json", "print the result as one JSON object");
@@ -91,7 +91,7 @@ int runAnalyseCommand(const Args& args, std::ostream& out) {
     out << mechanics::mechanicsToIni(choice.params);
     return 0;
   }
-  const planning::Structure structure = planning::loadStructure(requiredArg(*vm, "structure", kSynopsis));
+  const planning::Structure structure = structureArg(requiredArg(*vm, "structure", kSynopsis), "structure");
   mechanics::LoadCase loads;
   if (vm->count("load")) {
     for (const std::string& item : (*vm)["load"].as<std::vector<std::string>>()) loads.forces.push_back(parseLoad(item));

@@ -1,17 +1,17 @@
 #include <chrono>
-#include <cstdlib>
 #include <iomanip>
 #include <map>
+#include <optional>
+#include <string_view>
 
-#include "core/csv.hpp"
 #include "core/errors.hpp"
+#include "core/parse_integer.hpp"
 #include "core/text_io.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/options.hpp"
 #include "experiments/paper_table.hpp"
-#include "experiments/sweep_execute.hpp"
-#include "experiments/sweep_journal.hpp"
-#include "experiments/sweep_row.hpp"
+#include "experiments/sweep/execute.hpp"
+#include "experiments/sweep/journal.hpp"
 
 namespace trussmorph::experiments {
 
@@ -23,38 +23,38 @@ const std::vector<int> kRobots = {1, 2, 4, 8};
 SweepSpec defaultSweep() {
   SweepSpec spec = parseSweepSpec({{"pairs", {"all-builtin"}}}, "demo", {});
   spec.policies.clear();
-  for (const std::string& name : agents::policyNames()) spec.policies.push_back(*agents::policyFromString(name));
+  for (const agents::DispatchPolicyEntry& policy : agents::dispatchPolicies()) spec.policies.push_back(&policy);
   spec.robots = kRobots;
   return spec;
 }
 
-// runs.csv read back: fields by column name.
+// runs.csv read back.
 class RunsTable {
  public:
-  explicit RunsTable(const std::string& path)
-      : rows_(readRunRows(core::readTextFile(path), path, runColumns(), false)) {
-    for (std::size_t i = 0; i < runColumns().size(); ++i) index_[runColumns()[i]] = i;
-  }
-  const std::string& at(const core::CsvRecord& row, const std::string& column) const { return row.at(index_.at(column)); }
+  explicit RunsTable(const std::string& path) : rows_(readRunRecords(core::readTextFile(path), path, false)) {}
   // The first row of `pair` with `policy` and `robots`, or null.
-  const core::CsvRecord* find(const std::string& pair, const std::string& policy, int robots) const {
+  const RunRecord* find(const std::string& pair, const std::string& policy, int robots) const {
     for (const auto& [id, row] : rows_) {
-      if (at(row, "pair") == pair && at(row, "policy") == policy && at(row, "robots") == std::to_string(robots)) return &row;
+      if (row.pair == pair && row.policy == policy && row.robots == robots) return &row;
     }
     return nullptr;
   }
 
  private:
-  std::map<std::size_t, core::CsvRecord> rows_;
-  std::map<std::string, std::size_t> index_;
+  std::map<std::size_t, RunRecord> rows_;
 };
 
+template <typename T>
+std::string shown(const std::optional<T>& value) {
+  return value ? std::to_string(*value) : std::string();
+}
+
 void printTableOne(const SweepSpec& spec, const RunsTable& runs, const std::vector<PaperRow>& paper,
-                   const std::string& paperPath, std::ostream& out) {
+                   const std::string& paperNote, std::ostream& out) {
   out << "Table I: the paper (Yun et al., ICRA 2009) vs this build, reconstructed structures.\n"
       << "The paper's G1..G6 geometry is unpublished; the built-ins are reconstructions of the same classes,\n"
       << "so compare the shape of the results (moving counts of the same order, zero queue), not exact numbers.\n";
-  if (paper.empty()) out << "(paper table not found at " << paperPath << ")\n";
+  if (!paperNote.empty()) out << "(" << paperNote << ")\n";
   out << "\n" << std::left << std::setw(10) << "" << std::right << std::setw(24) << "paper" << "  |" << std::setw(40)
       << "this build, reconstructed structures\n";
   out << std::left << std::setw(10) << "pair" << std::right << std::setw(8) << "moving" << std::setw(8) << "cost"
@@ -68,23 +68,22 @@ void printTableOne(const SweepSpec& spec, const RunsTable& runs, const std::vect
       out << std::setw(8) << "-" << std::setw(8) << "-" << std::setw(8) << "-";
     }
     out << "  |";
-    const core::CsvRecord* row = runs.find(pair.name(), std::string(agents::toString(spec.policies.front())), kRobots.front());
+    const RunRecord* row = runs.find(pair.name(), std::string(spec.policies.front()->name), kRobots.front());
     if (row == nullptr) {
       out << "  (no run)\n";
       continue;
     }
-    const bool planned = !runs.at(*row, "cost_hops").empty();
-    const std::string& wall = runs.at(*row, "plan_wall_s");
-    out << std::setw(8) << runs.at(*row, "moving") << std::setw(8) << runs.at(*row, "cost_hops") << std::setw(9)
-        << runs.at(*row, "matching_cost_hops") << std::setw(8) << runs.at(*row, "queued") << std::setw(12)
-        << (planned ? "ok" : runs.at(*row, "status")) << std::setw(10) << std::fixed << std::setprecision(1)
-        << (wall.empty() ? 0.0 : 1000 * std::strtod(wall.c_str(), nullptr)) << "\n";
+    const bool planned = row->costHops.has_value();
+    out << std::setw(8) << shown(row->moving) << std::setw(8) << shown(row->costHops) << std::setw(9)
+        << shown(row->matchingCostHops) << std::setw(8) << shown(row->queued) << std::setw(12)
+        << (planned ? std::string_view("ok") : toString(row->status)) << std::setw(10) << std::fixed
+        << std::setprecision(1) << 1000 * row->planWallS.value_or(0.0) << "\n";
   }
 }
 
 void printMakespans(const SweepSpec& spec, const RunsTable& runs, std::ostream& out) {
   out << "\nMakespan (s) by robots K";
-  for (agents::DispatchPolicy policy : spec.policies) out << (policy == spec.policies.front() ? ": " : " | ") << agents::toString(policy);
+  for (const agents::DispatchPolicyEntry* policy : spec.policies) out << (policy == spec.policies.front() ? ": " : " | ") << policy->name;
   out << "\n" << std::left << std::setw(10) << "pair" << std::right;
   for (std::size_t p = 0; p < spec.policies.size(); ++p) {
     out << (p == 0 ? "" : "  |");
@@ -96,21 +95,21 @@ void printMakespans(const SweepSpec& spec, const RunsTable& runs, std::ostream& 
     out << std::left << std::setw(10) << pair.name() << std::right;
     for (std::size_t p = 0; p < spec.policies.size(); ++p) {
       out << (p == 0 ? "" : "  |");
-      const std::string policy(agents::toString(spec.policies[p]));
-      const core::CsvRecord* single = runs.find(pair.name(), policy, 1);
-      const std::string& base = single ? runs.at(*single, "makespan_s") : std::string();
+      const std::string policy(spec.policies[p]->name);
+      const RunRecord* single = runs.find(pair.name(), policy, 1);
+      const bool hasBase = single && single->makespanS;
+      const double base = hasBase ? *single->makespanS : 0.0;
       for (int k : kRobots) {
-        const core::CsvRecord* row = runs.find(pair.name(), policy, k);
-        const std::string makespan = row ? runs.at(*row, "makespan_s") : std::string();
-        if (makespan.empty()) {
-          out << std::setw(9) << (row ? runs.at(*row, "status") : "-");
+        const RunRecord* row = runs.find(pair.name(), policy, k);
+        if (!row || !row->makespanS) {
+          out << std::setw(9) << (row ? toString(row->status) : std::string_view("-"));
           continue;
         }
-        const double seconds = std::strtod(makespan.c_str(), nullptr);
+        const double seconds = *row->makespanS;
         out << std::setw(9) << std::fixed << std::setprecision(0) << seconds;
-        if (!base.empty() && seconds > 0) {
+        if (hasBase && seconds > 0) {
           auto& [sum, count] = speedups[{p, k}];
-          sum += std::strtod(base.c_str(), nullptr) / seconds;
+          sum += base / seconds;
           ++count;
         }
       }
@@ -139,23 +138,38 @@ int runDemoCommand(const Args& args, std::ostream& out) {
   po::options_description options("demo options");
   options.add_options()("out", po::value<std::string>()->default_value("results"),
                         "directory for runs.csv and runs.meta.json (replaced)")(
-      "jobs,j", po::value<unsigned>()->default_value(defaultJobs()), "threads")(
-      "paper", po::value<std::string>()->default_value(defaultPaperTablePath()), "the paper's Table I as CSV")(
+      "jobs,j", po::value<std::string>(), "threads (default: all cores)")(
+      "paper", po::value<std::string>(),
+      "the paper's Table I as CSV (default: ../shared/reference/table1.csv from the working directory, or "
+      "shared/reference/table1.csv beside a directory above the executable)")(
       "quiet,q", "no progress on stderr");
   const auto vm = parseCommandLine(args, options, {}, synopsis, out);
   if (!vm) return 0;
-  const std::vector<PaperRow> paper = readPaperTable((*vm)["paper"].as<std::string>());
+  std::vector<PaperRow> paper;
+  std::string paperNote;
+  if (vm->count("paper")) {
+    paper = readPaperTable((*vm)["paper"].as<std::string>());
+  } else {
+    std::vector<std::string> tried;
+    if (const auto found = findPaperTable(tried)) {
+      paper = readPaperTable(*found);
+    } else {
+      paperNote = "the paper's Table I was not found (looked at " + tried.front() + " and " +
+                  std::to_string(tried.size() - 1) + " places above the executable); pass --paper FILE";
+    }
+  }
   const SweepSpec spec = defaultSweep();
   SweepSettings settings;
   settings.csvPath = (*vm)["out"].as<std::string>() + "/runs.csv";
-  settings.jobs = std::max(1u, (*vm)["jobs"].as<unsigned>());
+  settings.jobs = vm->count("jobs") ? core::parseInteger<unsigned>((*vm)["jobs"].as<std::string>(), "--jobs") : defaultJobs();
+  if (settings.jobs < 1) throw UsageError("--jobs must be at least 1");
   settings.overwrite = true;
   settings.progress = progressMode(vm->count("quiet") > 0);
   const auto start = std::chrono::steady_clock::now();
   const SweepReport report = runSweep(spec, settings);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const RunsTable runs(report.csvPath);
-  printTableOne(spec, runs, paper, (*vm)["paper"].as<std::string>(), out);
+  printTableOne(spec, runs, paper, paperNote, out);
   printMakespans(spec, runs, out);
   std::size_t failed = 0;
   out << "\nwrote " << report.csvPath << ": " << report.runs << " runs in " << std::fixed << std::setprecision(1)

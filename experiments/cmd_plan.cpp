@@ -12,9 +12,10 @@
 #include "experiments/plan_report.hpp"
 #include "planning/check_plan.hpp"
 #include "planning/plan_io.hpp"
+#include "planning/matchers.hpp"
 #include "planning/planner.hpp"
 #include "planning/structural_check.hpp"
-#include "planning/structure_io.hpp"
+#include "planning/structure_ref.hpp"
 
 namespace trussmorph::experiments {
 
@@ -75,15 +76,14 @@ int checkStructurally(const planning::Plan& plan, const po::variables_map& vm, c
 }  // namespace
 
 int runPlanCommand(const Args& args, std::ostream& out) {
-  const std::string synopsis =
-      "plan SOURCE TARGET [-o PLAN.json] [--matcher pruned|baseline] [--structural [--model frame|pin] "
-      "[--mechanics FILE] [--set KEY=VALUE]...]";
+  const std::string synopsis = "plan SOURCE TARGET [-o PLAN.json] [--matcher " + core::joinedNames(planning::matchers(), "|") +
+                               "] [--structural [--model frame|pin] [--mechanics FILE] [--set KEY=VALUE]...]";
   po::options_description options("plan options");
-  options.add_options()("source", po::value<std::string>(), "source structure: a file or a built-in name (G1..G6)")(
-      "target", po::value<std::string>(), "target structure: a file or a built-in name")(
+  options.add_options()("source", po::value<std::string>(), ("source structure: " + planning::structureRefGrammar()).c_str())(
+      "target", po::value<std::string>(), "target structure, the same forms")(
       "output,o", po::value<std::string>(), "write the plan file here")(
-      "matcher", po::value<std::string>()->default_value("pruned"),
-      "pruned (default; exact, skips placements by a proven lower bound) or baseline (the paper's method)")(
+      "matcher", po::value<std::string>()->default_value(std::string(planning::defaultMatcher().name)),
+      ("matcher: " + core::described(planning::matchers())).c_str())(
       "structural", "refuse the plan unless every intermediate state is free of mechanisms and within the limits");
   addMechanicsOptions(options);
   po::positional_options_description positional;
@@ -98,11 +98,12 @@ int runPlanCommand(const Args& args, std::ostream& out) {
       vm->count("structural") ? std::optional<MechanicsChoice>(mechanicsFrom(*vm)) : std::nullopt;
   const std::string sourceName = requiredArg(*vm, "source", synopsis);
   const std::string targetName = requiredArg(*vm, "target", synopsis);
-  const auto matcher = planning::matcherFromString((*vm)["matcher"].as<std::string>());
-  if (!matcher) throw UsageError("--matcher: expected pruned or baseline, got '" + (*vm)["matcher"].as<std::string>() + "'");
-  const planning::Structure source = planning::loadStructure(sourceName);
-  const planning::Structure target = planning::loadStructure(targetName);
-  const planning::PlanOutcome outcome = planning::plan(source, target, planning::PlanOptions{*matcher});
+  const std::string matcherName = (*vm)["matcher"].as<std::string>();
+  const planning::MatcherEntry* matcher = planning::findMatcher(matcherName);
+  if (!matcher) throw UsageError("--matcher: expected " + core::alternatives(planning::matchers()) + ", got '" + matcherName + "'");
+  const planning::Structure source = structureArg(sourceName, "source");
+  const planning::Structure target = structureArg(targetName, "target");
+  const planning::PlanOutcome outcome = planning::plan(source, target, planning::PlanOptions{matcher});
   if (outcome.status != planning::PlanStatus::ok) {
     std::cerr << "trussmorph plan: " << source.name << " -> " << target.name << ": " << outcome.reason << "\n";
     return 1;

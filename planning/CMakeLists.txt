@@ -7,13 +7,17 @@ add_library(trussmorph_planning
   builtin.cpp
   json_lattice.cpp
   structure_io.cpp
+  structure_ref.cpp
   generate.cpp
   truss_graph.cpp
   lattice_box.cpp
   grid_graph.cpp
   assignment.cpp
   transport.cpp
-  matcher.cpp
+  placement_search.cpp
+  pruned_matcher.cpp
+  baseline_matcher.cpp
+  matchers.cpp
   live_structure.cpp
   move_order.cpp
   planner.cpp
@@ -22,6 +26,7 @@ add_library(trussmorph_planning
   structural_members.cpp
   structural_check.cpp
 )
+add_library(trussmorph::planning ALIAS trussmorph_planning)
 target_include_directories(trussmorph_planning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(trussmorph_planning
-  PUBLIC trussmorph_core trussmorph_mechanics Eigen3::Eigen nlohmann_json::nlohmann_json spdlog::spdlog Boost::headers)
+  PUBLIC trussmorph::core trussmorph::mechanics nlohmann_json::nlohmann_json spdlog::spdlog Boost::headers)

@@ -1,9 +1,32 @@
 #include "planning/grid_graph.hpp"
 
+#include "planning/bfs_distances.hpp"
+
 namespace trussmorph::planning {
 
 GridGraph::GridGraph(const LatticeBox& box, std::span<const Bar> bars) : GridGraph(box) {
   for (const Bar& b : bars) add(b);
+}
+
+GridGraph GridGraph::filled(const LatticeBox& box) {
+  GridGraph g(box);
+  const Node lo = box.lo();
+  const Node hi = box.hi();
+  auto inside = [&](const Node& n) {
+    return n.x >= lo.x && n.x <= hi.x && n.y >= lo.y && n.y <= hi.y && n.z >= lo.z && n.z <= hi.z;
+  };
+  for (int z = lo.z; z <= hi.z; ++z) {
+    for (int y = lo.y; y <= hi.y; ++y) {
+      for (int x = lo.x; x <= hi.x; ++x) {
+        const Node n{x, y, z};
+        for (std::size_t d = 0; d < kDirections; ++d) {
+          const Node& o = kDirectionOffsets[d];
+          if (inside(Node{x + o.x, y + o.y, z + o.z})) g.add(box.cell(n), d);
+        }
+      }
+    }
+  }
+  return g;
 }
 
 void GridGraph::add(std::size_t cell, std::size_t direction) {
@@ -13,18 +36,7 @@ void GridGraph::add(std::size_t cell, std::size_t direction) {
 }
 
 std::vector<int> GridGraph::distances(std::span<const std::size_t> from) const {
-  std::vector<int> dist(mask_.size(), unreachable);
-  std::vector<std::size_t> queue;
-  for (std::size_t c : from) {
-    if (dist[c] == unreachable) dist[c] = 0, queue.push_back(c);
-  }
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const std::size_t u = queue[head];
-    forEachNeighbour(u, [&](std::size_t v) {
-      if (dist[v] == unreachable) dist[v] = dist[u] + 1, queue.push_back(v);
-    });
-  }
-  return dist;
+  return bfsDistances(*this, mask_.size(), from);
 }
 
 }  // namespace trussmorph::planning

@@ -8,8 +8,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
-#include "core/text_io.hpp"
-#include "planning/builtin.hpp"
+#include "core/excerpt.hpp"
 #include "planning/json_lattice.hpp"
 #include "planning/log.hpp"
 
@@ -22,14 +21,6 @@ using nlohmann::json;
 // Compact one-line JSON; never throws on bad UTF-8 in strings.
 std::string compact(const json& value) { return value.dump(-1, ' ', false, json::error_handler_t::replace); }
 
-// compact(), shortened when long, for messages.
-std::string excerpt(const json& value) {
-  constexpr std::size_t kMaxLength = 60;
-  std::string text = compact(value);
-  if (text.size() > kMaxLength) text = text.substr(0, kMaxLength) + "...";
-  return text;
-}
-
 [[noreturn]] void fail(const std::string& origin, const std::string& item, const std::string& why) {
   throw DataError(origin + ": " + item + ": " + why);
 }
@@ -41,14 +32,14 @@ const json* member(const json& doc, const char* key) {
 
 const json& arrayMember(const json& value, const std::string& origin, const std::string& key,
                         const std::string& itemShape) {
-  if (!value.is_array()) fail(origin, key + " " + excerpt(value), "expected an array of " + itemShape);
+  if (!value.is_array()) fail(origin, key + " " + core::excerpt(value), "expected an array of " + itemShape);
   return value;
 }
 
 std::string readName(const json* value, const std::string& origin) {
   if (value == nullptr) return std::filesystem::path(origin).stem().string();
   if (!value->is_string() || value->get<std::string>().empty()) {
-    fail(origin, "name " + excerpt(*value), "expected a non-empty string");
+    fail(origin, "name " + core::excerpt(*value), "expected a non-empty string");
   }
   return value->get<std::string>();
 }
@@ -58,7 +49,7 @@ std::vector<Node> readCubes(const json& cubes, const std::string& origin) {
   result.reserve(cubes.size());
   for (std::size_t i = 0; i < cubes.size(); ++i) {
     const std::string name = "cubes[" + std::to_string(i) + "]";
-    const Node c = nodeFromJson(cubes[i], origin + ": " + name);
+    const Node c = nodeFromJson(cubes[i], origin + ": " + name, kStructureCoordinateLimit - 1);
     if (c.z < 0) fail(origin, name + " " + toString(c), "negative z: a cube must lie on or above the ground (z >= 0)");
     result.push_back(c);
   }
@@ -66,7 +57,7 @@ std::vector<Node> readCubes(const json& cubes, const std::string& origin) {
 }
 
 Bar readBar(const json& value, const std::string& origin, const std::string& name) {
-  const Bar bar = barFromJson(value, origin + ": " + name);
+  const Bar bar = barFromJson(value, origin + ": " + name, kStructureCoordinateLimit);
   if (bar.a.z < 0 || bar.b.z < 0) {
     fail(origin, name + " " + toString(bar), "negative z: nodes must lie on or above the ground (z >= 0)");
   }
@@ -95,11 +86,11 @@ void appendBars(Structure& structure, const json& bars, const std::string& origi
 
 Structure structureFromJson(const json& doc, const std::string& origin) {
   if (!doc.is_object()) {
-    fail(origin, "top level " + excerpt(doc), "expected an object with \"cubes\" and/or \"bars\"");
+    fail(origin, "top level " + core::excerpt(doc), "expected an object with \"cubes\" and/or \"bars\"");
   }
   for (const auto& [key, value] : doc.items()) {
     if (key != "name" && key != "cubes" && key != "bars") {
-      fail(origin, "top-level key " + excerpt(json(key)), "unknown key (expected \"name\", \"cubes\" or \"bars\")");
+      fail(origin, "top-level key " + core::excerpt(json(key)), "unknown key (expected \"name\", \"cubes\" or \"bars\")");
     }
   }
   const json* cubes = member(doc, "cubes");
@@ -127,11 +118,6 @@ std::string structureText(const Structure& structure) {
   }
   text += structure.bars.empty() ? "]\n}\n" : "\n  ]\n}\n";
   return text;
-}
-
-Structure loadStructure(const std::string& nameOrPath) {
-  if (std::optional<Structure> builtin = builtinStructure(nameOrPath)) return *std::move(builtin);
-  return structureFromJson(core::parseJsonText(core::readTextFile(nameOrPath), nameOrPath), nameOrPath);
 }
 
 void writeStructure(const Structure& structure, const std::string& path) {

@@ -1,13 +1,14 @@
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <set>
 
 #include "core/csv.hpp"
 #include "core/errors.hpp"
-#include "experiments/sweep_grid.hpp"
-#include "experiments/sweep_row.hpp"
-#include "experiments/sweep_shard.hpp"
-#include "experiments/sweep_spec.hpp"
+#include "experiments/sweep/grid.hpp"
+#include "experiments/sweep/run_record.hpp"
+#include "experiments/sweep/shard.hpp"
+#include "experiments/sweep/spec.hpp"
 
 using namespace trussmorph::experiments;
 using nlohmann::json;
@@ -41,7 +42,7 @@ TEST_CASE("a sweep expands into runs in the documented order, seeds mixed from b
   }
   CHECK(runs[1].replicate == 1);
   CHECK(runs[2].robots == 4);
-  CHECK(runs[4].policy == trussmorph::agents::DispatchPolicy::parallel);
+  CHECK(runs[4].policy->name == "parallel");
   CHECK(runs[8].pair == 1);
   std::set<std::uint64_t> seeds;
   for (const SweepRun& r : runs) seeds.insert(r.seed);
@@ -59,11 +60,13 @@ TEST_CASE("sweep pair items: all-builtin, SOURCE->TARGET, objects, random famili
   CHECK(spec.pairs[0].name() == "G1->G2");
   CHECK(spec.pairs[14].name() == "G5->G6");
   CHECK(spec.pairs[15].name() == "box:3x3x2->tower:4");
-  CHECK(spec.pairs[16].source == "a.json");
+  // File references are made absolute and canonical (the same sweep however a path is spelled).
+  const std::filesystem::path cwd = std::filesystem::current_path();
+  CHECK(spec.pairs[16].source == (cwd / "a.json").string());
   CHECK(spec.pairs[17].name() == "random:cubes=40,seed=7->random:cubes=40,seed=8");
   CHECK(spec.pairs[19].source == "random:cubes=40,seed=11");
   const SweepSpec relative = parseSweepSpec({{"pairs", {"sub/a.json->G1"}}}, "d/s.json", "d");
-  CHECK(relative.pairs[0].source == "d/sub/a.json");
+  CHECK(relative.pairs[0].source == (cwd / "d" / "sub" / "a.json").string());
 }
 
 TEST_CASE("the canonical spec parses back to the same spec and id, any change changes the id") {
@@ -124,7 +127,7 @@ TEST_CASE("shards: I/N, Slurm array variables, part file names") {
 }
 
 TEST_CASE("runs.csv columns are unique snake_case, run_id and spec_id first") {
-  const trussmorph::core::CsvRecord& columns = runColumns();
+  const trussmorph::core::CsvRecord& columns = runHeader();
   REQUIRE(columns.size() > 40);
   CHECK(columns[0] == "run_id");
   CHECK(columns[1] == "spec_id");
