@@ -24,7 +24,7 @@ std::vector<double> summaryOf(const planning::StructuralReport& r) {
 }  // namespace
 
 PartResult benchMechanics(const BenchConfig& config) {
-  PartResult result{Table("mechanics: one analysis, and the structural check of a box plan (reuse vs scratch)",
+  PartResult result{Table("mechanics: one analysis, and the structural check of a box plan (update vs refactor vs scratch)",
                           {"case", "model", "solve", "steps", "runs", "wall_s", "cpu_ms_per_step"}),
                     {}};
   const mechanics::MechanicsParams params;
@@ -44,18 +44,23 @@ PartResult benchMechanics(const BenchConfig& config) {
                       Cell::integer(1), Cell::integer(r.runs), Cell::spread(r.wall, 3), Cell::spread(scaled(r.cpu, 1e3), 1)});
   }
 
-  // The whole plan of a small box pair; at 10k only the first steps (the per-step figure is
-  // what the 6,500-step total follows from).
+  // The whole plan of the small box pairs, each way of solving side by side on the same changes;
+  // at 10k the three on the first 10 changes (refactor and scratch take seconds a step there), and
+  // update alone on the first 600 (the per-step figure is what the 6,547-step total follows from).
   struct PlanCase {
     planning::Structure source;
     planning::Structure target;
     std::size_t changes;  // 0: all
+    std::vector<planning::SolveReuse> ways;
   };
+  using planning::SolveReuse;
+  const std::vector<SolveReuse> all3 = {SolveReuse::update, SolveReuse::refactor, SolveReuse::scratch};
   std::vector<PlanCase> cases;
-  cases.push_back({planning::generateBox(4, 2, 1), planning::generateBox(2, 2, 2), 0});
+  cases.push_back({planning::generateBox(4, 2, 1), planning::generateBox(2, 2, 2), 0, all3});
   if (!config.quick) {
-    cases.push_back({planning::generateBox(8, 8, 2), planning::generateBox(8, 4, 4), 0});
-    cases.push_back({planning::generateBox(24, 16, 4), planning::generateBox(16, 16, 6), 40});
+    cases.push_back({planning::generateBox(8, 8, 2), planning::generateBox(8, 4, 4), 0, all3});
+    cases.push_back({planning::generateBox(24, 16, 4), planning::generateBox(16, 16, 6), 10, all3});
+    cases.push_back({planning::generateBox(24, 16, 4), planning::generateBox(16, 16, 6), 600, {SolveReuse::update}});
   }
   for (const PlanCase& c : cases) {
     const planning::PlanOutcome outcome = planning::plan(c.source, c.target);
@@ -72,10 +77,10 @@ PartResult benchMechanics(const BenchConfig& config) {
                                                    : "");
     for (const Model model : {Model::frame, Model::pin}) {
       std::vector<double> first;
-      for (const planning::SolveReuse reuse : {planning::SolveReuse::reuse, planning::SolveReuse::scratch}) {
+      for (const SolveReuse reuse : c.ways) {
         const Repeated r = repeatInChildren(
             [&] { return summaryOf(planning::checkStructural(outcome.plan, changes, params, model, reuse)); }, budget);
-        const char* how = reuse == planning::SolveReuse::reuse ? "reuse" : "scratch";
+        const char* how = reuse == SolveReuse::update ? "update" : reuse == SolveReuse::refactor ? "refactor" : "scratch";
         if (!r.ok()) {
           result.failures.push_back(name + " " + how + ": " + r.why());
           continue;
@@ -84,7 +89,7 @@ PartResult benchMechanics(const BenchConfig& config) {
           first = r.values;
         } else if (first[0] != r.values[0] || first[1] != r.values[1] ||
                    std::abs(first[2] - r.values[2]) > 1e-9 * std::max(1.0, first[2])) {
-          result.failures.push_back(name + ": reuse and scratch disagree");
+          result.failures.push_back(name + ": " + how + " disagrees with update");
         }
         const double steps = r.values[0];
         result.table.add({Cell::of(name), Cell::of(std::string(mechanics::toString(model))), Cell::of(how),

@@ -2,6 +2,7 @@ add_library(trussmorph_mechanics
   model.cpp
   parameters.cpp
   element.cpp
+  updatable_ldlt.cpp
   structure_solver.cpp
   analysis.cpp
 )

@@ -26,7 +26,7 @@ struct Analysis {
   std::vector<Point> modeNodes;  // when mechanism: the nodes that move in one such mode, sorted
   std::vector<MemberResult> members;  // per input member, in input order (empty on a mechanism)
   double maxUtilisation = 0;
-  std::optional<std::size_t> worstMember;  // index of the member with maxUtilisation
+  std::optional<std::size_t> worstMember;  // the first member within 1e-9 (relative) of maxUtilisation
   double maxDeflectionM = 0;
   std::optional<Point> maxDeflectionNode;
   Eigen::Vector3d totalLoadN = Eigen::Vector3d::Zero();  // resultant of every load (self-weight included)

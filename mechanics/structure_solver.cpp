@@ -6,24 +6,37 @@
 #include <stdexcept>
 #include <string>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
-#include "mechanics/element.hpp"
 #include "core/errors.hpp"
+#include "mechanics/element.hpp"
+#include "mechanics/updatable_ldlt.hpp"
 
 namespace trussmorph::mechanics {
 
 namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
-using Factor = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>>;
+// The dofs are numbered in a minimum-degree order of the nodes (AMD on the node graph: the
+// dofs of a node are eliminated together), so the factorisation keeps their order and an updated
+// factor (UpdatableLdlt) needs no permutation.
+using Factor = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>;
 
 // A pivot of the LDL^T factorisation this small against its row's diagonal means a zero-energy
 // mode: docs/mechanics.md ("Mechanisms") says why 1e-10 separates the two cases on the lattice.
 constexpr double kPivotTolerance = 1e-10;
 // Equilibrium the solve must meet, relative to the load; anything worse is a bug, not data.
 constexpr double kEquilibriumTolerance = 1e-6;
+// Values this close (relative) count as equal when the worst member, node or step is named.
+constexpr double kTie = 1e-9;
+// An updated factorisation is used only while its solve stays this close to equilibrium, for at
+// most kRefreshAfter steps and kMaxRankOnes rank-one changes from the factorised state; then the
+// matrix is factorised afresh (docs/mechanics.md, "Speed").
+constexpr double kUpdateResidual = 1e-10;
+constexpr std::size_t kRefreshAfter = 400;
+constexpr std::size_t kMaxRankOnes = 600;
 
 std::string toString(const Point& p) {
   return "(" + std::to_string(p.x) + "," + std::to_string(p.y) + "," + std::to_string(p.z) + ")";
@@ -36,6 +49,7 @@ Eigen::Vector3d delta(const Member& m) { return Eigen::Vector3d(m.b.x - m.a.x, m
 struct StructureSolver::Impl {
   MechanicsParams params;
   Model model;
+  Factorisation factorisation = Factorisation::update;
   int perNode;
   std::vector<Member> members;
   std::vector<Point> nodes;               // sorted
@@ -48,6 +62,22 @@ struct StructureSolver::Impl {
   Factor factor;
   double parkStiffness = 1;
   Eigen::Index dofs = 0;
+
+  // A member's stiffness on its free dofs as a sum of rank-one terms w wᵀ (computed when first
+  // needed): `rows` its free dofs, `terms` the w's one after the other.
+  struct RankOnes {
+    std::vector<int> rows;
+    std::vector<double> terms;
+  };
+  std::vector<std::optional<RankOnes>> rankOnes;
+  // The factorised state: `ldlt` factors `matrix` with exactly the members `based` and the nodes
+  // `basedUse` (valid only when `haveBase`), `sinceRefresh` steps after its factorisation.
+  UpdatableLdlt ldlt;
+  bool haveBase = false;
+  std::vector<char> based;
+  std::vector<int> basedUse;
+  std::size_t sinceRefresh = 0;
+  std::size_t factorisations = 0;
 
   std::size_t nodeIndex(const Point& p) const {
     const auto it = std::lower_bound(nodes.begin(), nodes.end(), p);
@@ -79,12 +109,31 @@ struct StructureSolver::Impl {
     std::sort(nodes.begin(), nodes.end());
     nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
     firstDof.assign(nodes.size(), -1);
-    int next = 0;
+    std::vector<int> freeIndex(nodes.size(), -1);
+    std::vector<std::size_t> free;
     for (std::size_t i = 0; i < nodes.size(); ++i) {
-      if (nodes[i].z != 0) {
-        firstDof[i] = next;
-        next += perNode;
+      if (nodes[i].z == 0) continue;
+      freeIndex[i] = static_cast<int>(free.size());
+      free.push_back(i);
+    }
+    std::vector<Eigen::Triplet<double, int>> adjacency;
+    for (std::size_t i = 0; i < free.size(); ++i) adjacency.emplace_back(static_cast<int>(i), static_cast<int>(i), 1.0);
+    for (const Member& m : members) {
+      const int a = freeIndex[nodeIndex(m.a)];
+      const int b = freeIndex[nodeIndex(m.b)];
+      if (a >= 0 && b >= 0) {
+        adjacency.emplace_back(a, b, 1.0);
+        adjacency.emplace_back(b, a, 1.0);
       }
+    }
+    SparseMatrix graph(static_cast<Eigen::Index>(free.size()), static_cast<Eigen::Index>(free.size()));
+    graph.setFromTriplets(adjacency.begin(), adjacency.end());
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> eliminated;
+    Eigen::AMDOrdering<int>()(graph, eliminated);  // eliminated.indices()(k): the k-th node eliminated
+    int next = 0;
+    for (Eigen::Index k = 0; k < eliminated.size(); ++k) {
+      firstDof[free[static_cast<std::size_t>(eliminated.indices()(k))]] = next;
+      next += perNode;
     }
     dofs = next;
     const int size = 2 * perNode;
@@ -107,6 +156,7 @@ struct StructureSolver::Impl {
     matrix.resize(dofs, dofs);
     matrix.setFromTriplets(pattern.begin(), pattern.end());
     matrix.makeCompressed();
+    rankOnes.resize(members.size());
     slots.resize(members.size());
     for (std::size_t e = 0; e < members.size(); ++e) {
       slots[e].assign(static_cast<std::size_t>(size * size), -1);
@@ -188,12 +238,10 @@ struct StructureSolver::Impl {
 
   bool hasZeroPivot() const {
     if (factor.info() != Eigen::Success) return true;
-    const auto& d = factor.vectorD();
-    const auto& p = factor.permutationP().indices();
+    const Eigen::VectorXd& d = factor.vectorD();
     const double* values = matrix.valuePtr();
     for (Eigen::Index j = 0; j < dofs; ++j) {
-      const double diagonal = values[diagonalSlot[static_cast<std::size_t>(j)]];
-      if (!(d(p(j)) > kPivotTolerance * diagonal)) return true;
+      if (!(d(j) > kPivotTolerance * values[diagonalSlot[static_cast<std::size_t>(j)]])) return true;
     }
     return false;
   }
@@ -221,6 +269,190 @@ struct StructureSolver::Impl {
     return out;
   }
 
+  const RankOnes& rankOnesOf(std::size_t e) {
+    std::optional<RankOnes>& cached = rankOnes[e];
+    if (cached) return *cached;
+    RankOnes r;
+    std::vector<int> local;
+    for (int k = 0; k < 2 * perNode; ++k) {
+      if (elementDof(e, k) < 0) continue;
+      local.push_back(k);
+      r.rows.push_back(elementDof(e, k));
+    }
+    const auto m = static_cast<Eigen::Index>(local.size());
+    if (m == 0) {
+      cached = std::move(r);
+      return *cached;
+    }
+    Eigen::MatrixXd sub(m, m);
+    for (Eigen::Index i = 0; i < m; ++i) {
+      for (Eigen::Index j = 0; j < m; ++j) sub(i, j) = stiffness[e](local[static_cast<std::size_t>(i)], local[static_cast<std::size_t>(j)]);
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(sub);
+    const double largest = eigen.eigenvalues().cwiseAbs().maxCoeff();
+    for (Eigen::Index k = 0; k < m; ++k) {
+      const double lambda = eigen.eigenvalues()(k);
+      if (lambda <= 1e-12 * largest) continue;
+      const Eigen::VectorXd w = std::sqrt(lambda) * eigen.eigenvectors().col(k);
+      r.terms.insert(r.terms.end(), w.data(), w.data() + m);
+    }
+    cached = std::move(r);
+    return *cached;
+  }
+
+  void addToMatrix(std::size_t e, double sign) {
+    double* values = matrix.valuePtr();
+    const int size = 2 * perNode;
+    for (int r = 0; r < size; ++r) {
+      for (int c = 0; c < size; ++c) {
+        const int slot = slots[e][static_cast<std::size_t>(r * size + c)];
+        if (slot >= 0) values[slot] += sign * stiffness[e](r, c);
+      }
+    }
+  }
+
+  void parkInMatrix(std::size_t node, double sign) {
+    for (int l = 0; l < perNode; ++l) {
+      matrix.valuePtr()[diagonalSlot[static_cast<std::size_t>(firstDof[node] + l)]] += sign * parkStiffness;
+    }
+  }
+
+  // The changes from the factorised state to `present` / `use`, additions first (so that no
+  // intermediate matrix is singular unless the final one is).
+  struct Change {
+    bool member = true;   // a member's stiffness, else a node's park stiffness
+    std::size_t id = 0;
+    double sign = 1;
+  };
+  std::vector<Change> changesFromBase(std::span<const std::size_t> present, const std::vector<int>& use) const {
+    std::vector<char> now(members.size(), 0);
+    for (const std::size_t e : present) now[e] = 1;
+    std::vector<Change> out;
+    for (std::size_t e = 0; e < members.size(); ++e) {
+      if (now[e] && !based[e]) out.push_back({true, e, 1});
+    }
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      if (firstDof[n] >= 0 && use[n] == 0 && basedUse[n] != 0) out.push_back({false, n, 1});
+    }
+    for (std::size_t e = 0; e < members.size(); ++e) {
+      if (!now[e] && based[e]) out.push_back({true, e, -1});
+    }
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      if (firstDof[n] >= 0 && use[n] != 0 && basedUse[n] == 0) out.push_back({false, n, -1});
+    }
+    return out;
+  }
+
+  std::size_t rankOneCount(const std::vector<Change>& changes) {
+    std::size_t count = 0;
+    for (const Change& c : changes) {
+      count += c.member ? rankOnesOf(c.id).terms.size() / std::max<std::size_t>(1, rankOnesOf(c.id).rows.size())
+                        : static_cast<std::size_t>(perNode);
+    }
+    return count;
+  }
+
+  std::vector<Point> modeNodesOf(const Eigen::VectorXd& x, const std::vector<int>& use) const {
+    const double largest = x.cwiseAbs().maxCoeff();
+    std::vector<Point> out;
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      if (use[n] == 0 || firstDof[n] < 0) continue;
+      if (x.segment(firstDof[n], perNode).cwiseAbs().maxCoeff() > 1e-3 * largest) out.push_back(nodes[n]);
+    }
+    return out;
+  }
+
+  // Follows the factorised state to `present` by rank-one changes. Returns false when the result
+  // cannot be trusted (its residual), leaving the factorised state as it was; otherwise fills `out`
+  // (with the mode when the new state is a mechanism, after which the factorised state is again
+  // the one before) and `u`.
+  bool updateTo(const std::vector<int>& use, const std::vector<Change>& changes,
+                const Eigen::VectorXd& f, Analysis& out, Eigen::VectorXd& u) {
+    // A pivot is judged against its row's diagonal before or after the change, the larger: an
+    // updated pivot of a dof that lost all its stiffness is round-off of the old diagonal, where a
+    // fresh factorisation finds an exact zero.
+    std::vector<double> diagonal(static_cast<std::size_t>(dofs));
+    for (std::size_t d = 0; d < diagonal.size(); ++d) diagonal[d] = matrix.valuePtr()[diagonalSlot[d]];
+    for (const Change& c : changes) {
+      if (c.member) {
+        addToMatrix(c.id, c.sign);
+      } else {
+        parkInMatrix(c.id, c.sign);
+      }
+    }
+    for (std::size_t d = 0; d < diagonal.size(); ++d) diagonal[d] = std::max(diagonal[d], matrix.valuePtr()[diagonalSlot[d]]);
+    std::optional<Eigen::Index> zeroPivot;
+    for (const Change& c : changes) {
+      if (c.member) {
+        const RankOnes& r = rankOnesOf(c.id);
+        for (std::size_t t = 0; t < r.terms.size() && !zeroPivot; t += r.rows.size()) {
+          zeroPivot = ldlt.rankOne(r.rows, std::span(r.terms).subspan(t, r.rows.size()), c.sign, diagonal, kPivotTolerance);
+        }
+      } else {
+        const double w = std::sqrt(parkStiffness);
+        for (int l = 0; l < perNode && !zeroPivot; ++l) {
+          const int row = firstDof[c.id] + l;
+          zeroPivot = ldlt.rankOne(std::span(&row, 1), std::span(&w, 1), c.sign, diagonal, kPivotTolerance);
+        }
+      }
+      if (zeroPivot) break;
+    }
+    bool trusted = true;
+    if (zeroPivot) {
+      out.mechanism = true;
+      out.modeNodes = modeNodesOf(ldlt.nullVector(*zeroPivot), use);
+    } else {
+      u = ldlt.solve(f);
+      const double load = f.norm();
+      out.residual = load > 0 ? (matrix * u - f).norm() / load : 0.0;
+      trusted = out.residual <= kUpdateResidual;
+    }
+    if (!trusted || zeroPivot) {
+      ldlt.rollback();
+      for (const Change& c : changes) {
+        if (c.member) {
+          addToMatrix(c.id, -c.sign);
+        } else {
+          parkInMatrix(c.id, -c.sign);
+        }
+      }
+      return trusted;
+    }
+    ldlt.commit();
+    for (const Change& c : changes) {
+      if (c.member) based[c.id] = c.sign > 0 ? 1 : 0;
+    }
+    basedUse = use;
+    ++sinceRefresh;
+    return true;
+  }
+
+  // Factorises the matrix of `present` afresh; it becomes the factorised state unless it is a
+  // mechanism.
+  void refresh(std::span<const std::size_t> present, const std::vector<int>& use, const Eigen::VectorXd& f,
+               Analysis& out, Eigen::VectorXd& u) {
+    haveBase = false;
+    assemble(present, use);
+    factor.factorize(matrix);
+    ++factorisations;
+    if (hasZeroPivot()) {
+      out.mechanism = true;
+      out.modeNodes = modeNodes(use);
+      return;
+    }
+    u = factor.solve(f);
+    const double load = f.norm();
+    out.residual = load > 0 ? (matrix * u - f).norm() / load : 0.0;
+    if (factorisation == Factorisation::update) {
+      ldlt = UpdatableLdlt(factor.matrixL().nestedExpression(), factor.vectorD());
+      based.assign(members.size(), 0);
+      for (const std::size_t e : present) based[e] = 1;
+      basedUse = use;
+      sinceRefresh = 0;
+      haveBase = true;
+    }
+  }
+
   Analysis solve(std::span<const std::size_t> present, const LoadCase& loads) {
     std::vector<int> use(nodes.size(), 0);
     for (const std::size_t e : present) {
@@ -237,16 +469,17 @@ struct StructureSolver::Impl {
     out.totalLoadN = l.total;
     Eigen::VectorXd u = Eigen::VectorXd::Zero(dofs);
     if (dofs > 0) {
-      assemble(present, use);
-      factor.factorize(matrix);
-      if (hasZeroPivot()) {
-        out.mechanism = true;
-        out.modeNodes = modeNodes(use);
-        return out;
+      bool done = false;
+      if (haveBase && sinceRefresh < kRefreshAfter) {
+        const std::vector<Change> changes = changesFromBase(present, use);
+        if (rankOneCount(changes) <= kMaxRankOnes) {
+          Analysis tried = out;
+          done = updateTo(use, changes, f, tried, u);
+          if (done) out = std::move(tried);
+        }
       }
-      u = factor.solve(f);
-      const double load = f.norm();
-      out.residual = load > 0 ? (matrix * u - f).norm() / load : 0.0;
+      if (!done) refresh(present, use, f, out, u);
+      if (out.mechanism) return out;
     }
     results(present, u, l.onGround, out);
     return out;
@@ -268,10 +501,7 @@ struct StructureSolver::Impl {
       const MemberEndForces forces = memberEndForces(model, d, params, ue);
       const double length = params.side_length_m * d.norm();
       out.members.push_back({forces.axialN, forces.momentNm, utilisation(model, forces, length, params)});
-      if (out.members.back().utilisation > out.maxUtilisation || !out.worstMember) {
-        out.maxUtilisation = out.members.back().utilisation;
-        out.worstMember = i;
-      }
+      out.maxUtilisation = std::max(out.maxUtilisation, out.members.back().utilisation);
       const ElementVector endForces = stiffness[e] * ue;
       for (int side = 0; side < 2; ++side) {
         if (firstDof[ends[e][static_cast<std::size_t>(side)]] < 0) groundEnds += endForces.segment<3>(side * perNode);
@@ -285,10 +515,15 @@ struct StructureSolver::Impl {
       Eigen::Vector3d t = Eigen::Vector3d::Zero();
       if (firstDof[n] >= 0) t = u.segment<3>(firstDof[n]);
       out.displacements.push_back(t);
-      if (t.norm() > out.maxDeflectionM || !out.maxDeflectionNode) {
-        out.maxDeflectionM = t.norm();
-        out.maxDeflectionNode = p;
-      }
+      out.maxDeflectionM = std::max(out.maxDeflectionM, t.norm());
+    }
+    // The worst member and node: the first within kTie of the largest value, so that round-off
+    // (an updated factorisation against a fresh one) does not pick another of several equals.
+    for (std::size_t i = 0; i < out.members.size() && !out.worstMember; ++i) {
+      if (out.members[i].utilisation >= out.maxUtilisation * (1 - kTie)) out.worstMember = i;
+    }
+    for (std::size_t i = 0; i < out.nodes.size() && !out.maxDeflectionNode; ++i) {
+      if (out.displacements[i].norm() >= out.maxDeflectionM * (1 - kTie)) out.maxDeflectionNode = out.nodes[i];
     }
     out.reactionN = groundEnds - groundLoads;
     const double scale = std::max(out.totalLoadN.norm(), 1e-12);
@@ -299,10 +534,12 @@ struct StructureSolver::Impl {
   }
 };
 
-StructureSolver::StructureSolver(std::span<const Member> universe, const MechanicsParams& params, Model model)
+StructureSolver::StructureSolver(std::span<const Member> universe, const MechanicsParams& params, Model model,
+                                 Factorisation factorisation)
     : impl_(std::make_unique<Impl>()) {
   impl_->params = params;
   impl_->model = model;
+  impl_->factorisation = factorisation;
   impl_->perNode = dofsPerNode(model);
   impl_->build(universe);
 }
@@ -313,6 +550,7 @@ Analysis StructureSolver::solve(std::span<const std::size_t> present, const Load
   return impl_->solve(present, loads);
 }
 
+std::size_t StructureSolver::factorisations() const { return impl_->factorisations; }
 Model StructureSolver::model() const { return impl_->model; }
 const MechanicsParams& StructureSolver::params() const { return impl_->params; }
 

@@ -4,8 +4,8 @@
 #include <map>
 #include <memory>
 
-#include "mechanics/structure_solver.hpp"
 #include "core/errors.hpp"
+#include "mechanics/structure_solver.hpp"
 #include "planning/structural_members.hpp"
 
 namespace trussmorph::planning {
@@ -59,7 +59,11 @@ StructuralReport checkStructural(const Plan& plan, std::span<const StructuralCha
   const std::vector<Bar> universe = barUniverse(plan);
   const std::vector<mechanics::Member> members = toMembers(universe);
   std::unique_ptr<mechanics::StructureSolver> shared;
-  if (reuse == SolveReuse::reuse) shared = std::make_unique<mechanics::StructureSolver>(members, params, model);
+  if (reuse != SolveReuse::scratch) {
+    shared = std::make_unique<mechanics::StructureSolver>(
+        members, params, model,
+        reuse == SolveReuse::update ? mechanics::Factorisation::update : mechanics::Factorisation::refactor);
+  }
 
   std::vector<char> present(universe.size(), 0);
   for (const Bar& b : plan.source.bars) present[indexOf(universe, b)] = 1;
@@ -96,11 +100,6 @@ StructuralReport checkStructural(const Plan& plan, std::span<const StructuralCha
     if (s.mechanism) ++report.mechanisms;
     if (!s.mechanism && s.maxUtilisation > 1) ++report.overLimit;
     if (!s.mechanism) report.maxUtilisation = std::max(report.maxUtilisation, s.maxUtilisation);
-    const bool worse = !report.worstStep ||
-                       (s.mechanism && !report.steps[*report.worstStep].mechanism) ||
-                       (!s.mechanism && !report.steps[*report.worstStep].mechanism &&
-                        s.maxUtilisation > report.steps[*report.worstStep].maxUtilisation);
-    if (worse) report.worstStep = s.step;
     if (!report.firstUnsound && (s.mechanism || s.maxUtilisation > 1)) report.firstUnsound = s.step;
     report.steps.push_back(std::move(s));
   };
@@ -133,6 +132,17 @@ StructuralReport checkStructural(const Plan& plan, std::span<const StructuralCha
         stored.erase(c.element);
         break;
     }
+  }
+  // The worst step: the first mechanism, else the first within 1e-9 (relative) of the largest
+  // utilisation, so that round-off between ways of solving does not pick another of equal steps.
+  for (const StructuralStep& s : report.steps) {
+    if (s.mechanism) {
+      report.worstStep = s.step;
+      break;
+    }
+  }
+  for (std::size_t i = 0; i < report.steps.size() && !report.worstStep; ++i) {
+    if (report.steps[i].maxUtilisation >= report.maxUtilisation * (1 - 1e-9)) report.worstStep = i;
   }
   return report;
 }

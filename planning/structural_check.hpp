@@ -48,21 +48,23 @@ struct StructuralStep {
 
 struct StructuralReport {
   std::vector<StructuralStep> steps;
-  std::optional<std::size_t> worstStep;  // index into steps: the first mechanism, else the largest utilisation
+  std::optional<std::size_t> worstStep;  // index into steps: the first mechanism, else the first of the largest utilisation (to 1e-9)
   std::optional<std::size_t> firstUnsound;  // the first step with a mechanism or a utilisation > 1
   std::size_t mechanisms = 0;            // steps with a mechanism
   std::size_t overLimit = 0;             // steps with max utilisation > 1
   double maxUtilisation = 0;             // over the steps without a mechanism
 };
 
-// How each step is solved: `reuse` keeps one solver over every bar the plan touches (node
-// numbering, element matrices, ordering and symbolic factorisation built once); `scratch`
-// builds everything again per step (the baseline the bench compares against).
-enum class SolveReuse { reuse, scratch };
+// How each step is solved: `update` keeps one solver over every bar the plan occupies (node
+// numbering, element matrices, dof order and symbolic factorisation built once) and changes its
+// factorisation by rank-one updates from step to step; `refactor` keeps the solver but
+// factorises every step afresh; `scratch` builds everything again per step. The bench and the
+// tests compare the three.
+enum class SolveReuse { update, refactor, scratch };
 
 // Throws DataError when a change does not fit the replayed state (use checkPlan first).
 StructuralReport checkStructural(const Plan& plan, std::span<const StructuralChange> changes,
                                  const mechanics::MechanicsParams& params, mechanics::Model model,
-                                 SolveReuse reuse = SolveReuse::reuse);
+                                 SolveReuse reuse = SolveReuse::update);
 
 }  // namespace trussmorph::planning

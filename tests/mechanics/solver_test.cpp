@@ -14,6 +14,8 @@
 #include "mechanics/structure_solver.hpp"
 #include "planning/builtin.hpp"
 #include "planning/generate.hpp"
+#include "planning/planner.hpp"
+#include "planning/structural_check.hpp"
 #include "planning/structural_members.hpp"
 #include "planning/structure.hpp"
 
@@ -163,29 +165,75 @@ TEST_CASE("the six built-ins are free of mechanisms in both models", "[mechanics
   }
 }
 
-TEST_CASE("a solver reused over subsets gives what a fresh analysis of each subset gives", "[mechanics][solver]") {
+// One random walk over subsets of G4 (1 to 3 members come or go per step, a missing one back
+// half the time once more than three are missing; loads at random present nodes): every solve of the updating solver against a fresh analysis of the same subset,
+// and a mechanism's mode against the dense kernel. The walk must use the updates: a solver that
+// refactorised every step would pass the comparisons, so the factorisation count is checked too.
+TEST_CASE("a solver updated from step to step gives what a fresh analysis gives, mechanisms included", "[mechanics][solver]") {
   const MechanicsParams p;
-  const auto box = planning::generateBox(2, 2, 2);
-  const auto members = planning::toMembers(box.bars);
-  StructureSolver reused(members, p, Model::frame);
-  std::mt19937_64 rng(3);
-  for (int trial = 0; trial < 10; ++trial) {
-    std::vector<std::size_t> present;
-    std::vector<Member> subset;
-    std::vector<planning::Bar> bars;
-    for (std::size_t i = 0; i < members.size(); ++i) {
-      if (rng() % 4 == 0 && trial > 0) continue;
-      present.push_back(i);
-      subset.push_back(members[i]);
+  const auto members = planning::toMembers(planning::builtinStructure("G4")->bars);
+  for (const Model model : {Model::frame, Model::pin}) {
+    for (const Factorisation how : {Factorisation::update, Factorisation::refactor}) {
+      StructureSolver solver(members, p, model, how);
+      std::mt19937_64 rng(model == Model::frame ? 3 : 4);
+      std::vector<char> present(members.size(), 1);
+      const int steps = 150;
+      int mechanisms = 0;
+      for (int step = 0; step < steps; ++step) {
+        const std::size_t toggles = step == 0 ? 0 : 1 + rng() % 3;
+        for (std::size_t t = 0; t < toggles; ++t) {
+          std::vector<std::size_t> missing;
+          for (std::size_t i = 0; i < members.size(); ++i) {
+            if (!present[i]) missing.push_back(i);
+          }
+          if (missing.size() > 3 && rng() % 2 == 0) {
+            present[missing[rng() % missing.size()]] = 1;
+          } else {
+            present[rng() % members.size()] ^= 1;
+          }
+        }
+        std::vector<std::size_t> indices;
+        std::vector<Member> subset;
+        for (std::size_t i = 0; i < members.size(); ++i) {
+          if (!present[i]) continue;
+          indices.push_back(i);
+          subset.push_back(members[i]);
+        }
+        if (subset.empty()) continue;
+        const LoadCase loads = randomLoads(rng, subset);
+        const Analysis a = solver.solve(indices, loads);
+        const Analysis b = analyse(subset, loads, p, model);
+        INFO(toString(model) << " step " << step << " bars " << subset.size());
+        REQUIRE(a.mechanism == b.mechanism);
+        if (a.mechanism) {
+          ++mechanisms;
+          const Dense d = denseSystem(subset, loads, p, model);
+          Eigen::FullPivLU<Eigen::MatrixXd> lu(d.k);
+          lu.setThreshold(1e-10);
+          REQUIRE(lu.rank() < d.k.rows());
+          const Eigen::MatrixXd kernel = lu.kernel();
+          const int per = model == Model::frame ? 6 : 3;
+          for (const Point& q : a.modeNodes) CHECK(kernel.middleRows(d.dof.at(q), per).norm() > 1e-6 * kernel.norm());
+          CHECK_FALSE(a.modeNodes.empty());
+          continue;
+        }
+        REQUIRE(a.members.size() == b.members.size());
+        for (std::size_t i = 0; i < a.members.size(); ++i) {
+          CHECK(a.members[i].axialN == Approx(b.members[i].axialN).margin(1e-7 * (1 + std::abs(b.members[i].axialN))));
+          CHECK(a.members[i].momentNm == Approx(b.members[i].momentNm).margin(1e-7 * (1 + b.members[i].momentNm)));
+        }
+        CHECK(a.maxUtilisation == Approx(b.maxUtilisation).epsilon(1e-7));
+        CHECK(a.maxDeflectionM == Approx(b.maxDeflectionM).epsilon(1e-7));
+        CHECK(a.residual <= 1e-9);
+      }
+      if (model == Model::pin) CHECK(mechanisms > steps / 4);  // the mechanism path ran, both ways
+      if (model == Model::pin) CHECK(mechanisms < steps);
+      if (how == Factorisation::update) {
+        CHECK(solver.factorisations() < static_cast<std::size_t>(steps / 4));
+      } else {
+        CHECK(solver.factorisations() >= static_cast<std::size_t>(steps - mechanisms));
+      }
     }
-    const Analysis a = reused.solve(present, {});
-    const Analysis b = analyse(subset, {}, p, Model::frame);
-    REQUIRE(a.mechanism == b.mechanism);
-    REQUIRE(a.members.size() == b.members.size());
-    for (std::size_t i = 0; i < a.members.size(); ++i) {
-      CHECK(a.members[i].axialN == Approx(b.members[i].axialN).margin(1e-9));
-    }
-    CHECK(a.maxUtilisation == Approx(b.maxUtilisation));
   }
 }
 
@@ -193,4 +241,28 @@ TEST_CASE("loads away from the structure's nodes are refused", "[mechanics][inpu
   const std::vector<Member> post{{{0, 0, 0}, {0, 0, 1}}};
   const LoadCase loads{.masses = {}, .forces = {{{0, 0, 2}, Eigen::Vector3d(1, 0, 0)}}};
   CHECK_THROWS_WITH(analyse(post, loads, MechanicsParams{}, Model::frame), Catch::Contains("(0,0,2): not a node"));
+}
+
+TEST_CASE("a plan's structural check gives the same steps updated, refactorised and from scratch", "[mechanics][solver]") {
+  const planning::PlanOutcome outcome =
+      planning::plan(*planning::builtinStructure("G2"), *planning::builtinStructure("G6"));
+  REQUIRE(outcome.status == planning::PlanStatus::ok);
+  const auto changes = planning::planChanges(outcome.plan);
+  for (const Model model : {Model::frame, Model::pin}) {
+    const auto updated = planning::checkStructural(outcome.plan, changes, MechanicsParams{}, model, planning::SolveReuse::update);
+    for (const planning::SolveReuse other : {planning::SolveReuse::refactor, planning::SolveReuse::scratch}) {
+      const auto r = planning::checkStructural(outcome.plan, changes, MechanicsParams{}, model, other);
+      REQUIRE(r.steps.size() == updated.steps.size());
+      CHECK(r.mechanisms == updated.mechanisms);
+      CHECK(r.overLimit == updated.overLimit);
+      CHECK(r.firstUnsound == updated.firstUnsound);
+      CHECK(r.worstStep == updated.worstStep);
+      for (std::size_t i = 0; i < r.steps.size(); ++i) {
+        INFO(toString(model) << " step " << i);
+        REQUIRE(r.steps[i].mechanism == updated.steps[i].mechanism);
+        CHECK(r.steps[i].maxUtilisation == Approx(updated.steps[i].maxUtilisation).epsilon(1e-8));
+        CHECK(r.steps[i].maxDeflectionM == Approx(updated.steps[i].maxDeflectionM).epsilon(1e-8));
+      }
+    }
+  }
 }
