@@ -6,9 +6,11 @@
 #include <exception>
 
 #include "agents/executor.hpp"
+#include "agents/structural_loads.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/text_io.hpp"
+#include "planning/structural_check.hpp"
 #include "planning/structure_io.hpp"
 
 namespace trussmorph::experiments {
@@ -33,6 +35,19 @@ ResolvedTiming resolveTiming(const TimingVariant& variant) {
     if (!variant.file.empty()) timing = agents::timingFromIni(core::readTextFile(variant.file), variant.file);
     for (const auto& [key, value] : variant.set) setTimingValue(timing, key, value, "timing '" + variant.name + "'");
     resolved.timing = timing;
+  } catch (const Error& e) {
+    resolved.reason = oneLine(e.what());
+  }
+  return resolved;
+}
+
+ResolvedStructural resolveStructural(const StructuralSpec& spec) {
+  ResolvedStructural resolved;
+  try {
+    mechanics::MechanicsParams params;
+    if (!spec.file.empty()) params = mechanics::mechanicsFromIni(core::readTextFile(spec.file), spec.file);
+    for (const auto& [key, value] : spec.set) mechanics::setMechanicsValue(params, key, value, "structural");
+    resolved.params = params;
   } catch (const Error& e) {
     resolved.reason = oneLine(e.what());
   }
@@ -100,6 +115,7 @@ std::optional<RunStatus> runStatusFromString(std::string_view name) {
 
 SweepInputs::SweepInputs(const SweepSpec& spec) : spec_(spec), once_(spec.pairs.size()), plans_(spec.pairs.size()) {
   for (const TimingVariant& variant : spec.timings) timings_.push_back(resolveTiming(variant));
+  if (spec.structural) structural_ = resolveStructural(*spec.structural);
 }
 
 const PlannedPair& SweepInputs::plan(std::size_t pair) {
@@ -127,6 +143,11 @@ RunOutcome executeRun(const SweepSpec& spec, const SweepRun& run, SweepInputs& i
     outcome.reason = outcome.timing->reason;
     return outcome;
   }
+  if (inputs.structural() && !inputs.structural()->params) {
+    outcome.status = RunStatus::input_error;
+    outcome.reason = inputs.structural()->reason;
+    return outcome;
+  }
   agents::SimOptions options;
   options.robots = run.robots;
   options.policy = run.policy;
@@ -148,6 +169,17 @@ RunOutcome executeRun(const SweepSpec& spec, const SweepRun& run, SweepInputs& i
   outcome.sim = agents::summarize(*result, options, plan.moves.size());
   outcome.status = fromSim(result->status);
   outcome.reason = oneLine(result->reason);
+  if (spec.structural && outcome.status == RunStatus::ok) {
+    try {
+      const mechanics::MechanicsParams& params = *inputs.structural()->params;
+      const planning::StructuralReport r = planning::checkStructural(
+          plan, agents::traceChanges(plan, result->trace, params), params, spec.structural->model);
+      outcome.structural = StructuralOutcome{r.steps.size(), r.mechanisms, r.overLimit, r.maxUtilisation};
+    } catch (const std::exception& e) {
+      outcome.status = RunStatus::error;
+      outcome.reason = oneLine(std::string("structural check: ") + e.what());
+    }
+  }
   if (!tracesDir.empty()) core::writeFileAtomically(tracePath(tracesDir, run.id), agents::traceCsv(result->trace));
   return outcome;
 }

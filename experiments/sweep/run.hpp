@@ -1,5 +1,6 @@
 // One run of a sweep: its pair planned once and shared by every run and thread, then simulated
-// with the run's robots, policy, timing and seed. Every failure is a status, never an exception.
+// with the run's robots, policy, timing and seed, and, when the spec asks, its trace checked
+// structurally. Every failure is a status, never an exception.
 //   SweepInputs inputs(spec);                       // plans lazily, resolves timing variants now
 //   RunOutcome o = executeRun(spec, run, inputs, tracesDir);   // o.status, o.sim, ...
 #pragma once
@@ -15,6 +16,7 @@
 #include "agents/summary.hpp"
 #include "experiments/sweep/grid.hpp"
 #include "experiments/sweep/spec.hpp"
+#include "mechanics/parameters.hpp"
 #include "planning/planner.hpp"
 
 namespace trussmorph::experiments {
@@ -40,18 +42,34 @@ struct ResolvedTiming {
   std::string reason;
 };
 
+struct ResolvedStructural {
+  std::optional<mechanics::MechanicsParams> params;  // absent when the file or values are bad
+  std::string reason;
+};
+
 // What every run shares: each pair's plan (made on first use, thread-safe) and each timing variant.
 class SweepInputs {
  public:
   explicit SweepInputs(const SweepSpec& spec);
   const PlannedPair& plan(std::size_t pair);
   const ResolvedTiming& timing(std::size_t variant) const { return timings_.at(variant); }
+  // Resolved when the spec has a structural check.
+  const std::optional<ResolvedStructural>& structural() const { return structural_; }
 
  private:
   const SweepSpec& spec_;
   std::vector<std::once_flag> once_;
   std::vector<PlannedPair> plans_;
   std::vector<ResolvedTiming> timings_;
+  std::optional<ResolvedStructural> structural_;
+};
+
+// The structural check of a completed run's trace, robots' weights included.
+struct StructuralOutcome {
+  std::size_t steps = 0;       // the source and each detach and attach
+  std::size_t mechanisms = 0;  // steps with a mechanism
+  std::size_t overLimit = 0;   // steps with a utilisation above 1
+  double maxUtilisation = 0;   // over the steps without a mechanism
 };
 
 struct RunOutcome {
@@ -60,6 +78,7 @@ struct RunOutcome {
   const PlannedPair* plan = nullptr;  // always set by executeRun
   const ResolvedTiming* timing = nullptr;
   std::optional<agents::SimSummary> sim;  // set when the simulator ran
+  std::optional<StructuralOutcome> structural;  // set when the spec asks for it and the run completed
   double simWallSeconds = 0;
 };
 

@@ -121,6 +121,11 @@ std::vector<RunColumn> buildColumns() {
                 column("wait_s", "s", [](auto& r) -> auto& { return r.waitS; }),
                 column("mean_utilisation", "1", [](auto& r) -> auto& { return r.meanUtilisation; }),
                 column("events", "events", [](auto& r) -> auto& { return r.events; }),
+                column("structural_model", "", [](auto& r) -> auto& { return r.structuralModel; }),
+                column("structural_steps", "steps", [](auto& r) -> auto& { return r.structuralSteps; }),
+                column("structural_mechanism_steps", "steps", [](auto& r) -> auto& { return r.structuralMechanismSteps; }),
+                column("structural_over_limit_steps", "steps", [](auto& r) -> auto& { return r.structuralOverLimitSteps; }),
+                column("structural_max_utilisation", "1", [](auto& r) -> auto& { return r.structuralMaxUtilisation; }),
                 column("plan_wall_s", "s", [](auto& r) -> auto& { return r.planWallS; }, true),
                 column("sim_wall_s", "s", [](auto& r) -> auto& { return r.simWallS; }, true),
                 column("trussmorph_version", "", [](auto& r) -> auto& { return r.version; }),
@@ -239,6 +244,13 @@ RunRecord runRecord(const SweepSpec& spec, const std::string& specId, const Swee
   r.matcher = spec.matcher->name;
   if (outcome.plan) setPlan(r, *outcome.plan);
   if (outcome.sim) setSim(r, *outcome.sim, outcome.status == RunStatus::ok, outcome.simWallSeconds);
+  if (spec.structural) r.structuralModel = mechanics::toString(spec.structural->model);
+  if (outcome.structural) {
+    r.structuralSteps = outcome.structural->steps;
+    r.structuralMechanismSteps = outcome.structural->mechanisms;
+    r.structuralOverLimitSteps = outcome.structural->overLimit;
+    r.structuralMaxUtilisation = outcome.structural->maxUtilisation;
+  }
   r.version = core::versionString();
   return r;
 }

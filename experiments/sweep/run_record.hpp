@@ -65,6 +65,11 @@ struct RunRecord {
   std::optional<double> waitS;
   std::optional<double> meanUtilisation;
   std::optional<std::uint64_t> events;
+  std::string structuralModel;
+  std::optional<std::size_t> structuralSteps;
+  std::optional<std::size_t> structuralMechanismSteps;
+  std::optional<std::size_t> structuralOverLimitSteps;
+  std::optional<double> structuralMaxUtilisation;
   std::optional<double> planWallS;
   std::optional<double> simWallS;
   std::string version;

@@ -8,6 +8,7 @@
 #include "agents/start_positions.hpp"
 #include "core/errors.hpp"
 #include "core/excerpt.hpp"
+#include "mechanics/parameters.hpp"
 #include "planning/builtin.hpp"
 #include "planning/structure_ref.hpp"
 
@@ -20,8 +21,8 @@ using nlohmann::json;
 constexpr std::string_view kFormat = "trussmorph.sweep";
 constexpr int kVersion = 1;
 
-const std::set<std::string> kKeys = {"format",   "version",    "pairs",   "timings", "policies", "robots",
-                                     "replicates", "base_seed", "matcher", "check",   "max_events"};
+const std::set<std::string> kKeys = {"format",     "version",   "pairs",   "timings", "policies",   "robots",
+                                     "replicates", "base_seed", "matcher", "check",   "max_events", "structural"};
 
 [[noreturn]] void fail(const std::string& where, const std::string& why) { throw DataError(where + ": " + why); }
 
@@ -95,6 +96,19 @@ std::string numberText(const json& value, const std::string& where) {
   return value.dump();
 }
 
+// A "set" object, KEY: number (or its text), each value checked by `check(key, text)`.
+template <typename Check>
+std::vector<std::pair<std::string, std::string>> settingsAt(const json& value, const std::string& at, const char* what,
+                                                            Check check) {
+  if (!value.is_object()) fail(at, std::string("expected an object of ") + what + " parameters, got " + core::excerpt(value));
+  std::vector<std::pair<std::string, std::string>> set;
+  for (const auto& [name, number] : value.items()) {
+    set.emplace_back(name, numberText(number, at + "." + name));
+    check(name, set.back().second);
+  }
+  return set;
+}
+
 TimingVariant timingVariant(const json& item, const std::string& where, const std::filesystem::path& baseDir) {
   if (!item.is_object()) fail(where, "expected an object {\"name\", \"file\", \"set\"}, got " + core::excerpt(item));
   TimingVariant variant;
@@ -105,18 +119,40 @@ TimingVariant timingVariant(const json& item, const std::string& where, const st
     } else if (key == "file") {
       variant.file = canonicalPath(stringAt(value, at), at, baseDir);
     } else if (key == "set") {
-      if (!value.is_object()) fail(at, "expected an object of timing parameters, got " + core::excerpt(value));
       agents::HingeTiming probe;
-      for (const auto& [name, number] : value.items()) {
-        variant.set.emplace_back(name, numberText(number, at + "." + name));
-        agents::setTimingValue(probe, name, variant.set.back().second, at);
-      }
+      variant.set = settingsAt(value, at, "timing", [&](const std::string& name, const std::string& text) {
+        agents::setTimingValue(probe, name, text, at);
+      });
     } else {
       fail(where, "unknown key '" + core::excerpt(key) + "' (expected name, file, set)");
     }
   }
   if (variant.name.empty()) fail(where, "a timing variant needs a non-empty name");
   return variant;
+}
+
+StructuralSpec structuralSpec(const json& item, const std::string& where, const std::filesystem::path& baseDir) {
+  if (!item.is_object()) fail(where, "expected an object {\"model\", \"file\", \"set\"}, got " + core::excerpt(item));
+  StructuralSpec spec;
+  for (const auto& [key, value] : item.items()) {
+    const std::string at = where + "." + key;
+    if (key == "model") {
+      const auto model = mechanics::modelFromString(stringAt(value, at));
+      if (!model) fail(at, "expected frame or pin, got " + core::excerpt(value));
+      spec.model = *model;
+    } else if (key == "file") {
+      spec.file = canonicalPath(stringAt(value, at), at, baseDir);
+    } else if (key == "set") {
+      mechanics::MechanicsParams probe;
+      spec.set = settingsAt(value, at, "mechanics", [&](const std::string& name, const std::string& text) {
+        mechanics::setMechanicsValue(probe, name, text, at);
+      });
+      std::sort(spec.set.begin(), spec.set.end());
+    } else {
+      fail(where, "unknown key '" + core::excerpt(key) + "' (expected model, file, set)");
+    }
+  }
+  return spec;
 }
 
 template <typename T>
@@ -192,6 +228,7 @@ SweepSpec parseSweepSpec(const json& doc, const std::string& origin, const std::
     spec.check = doc["check"].get<bool>();
   }
   if (doc.contains("max_events")) spec.maxEvents = unsignedAt(doc["max_events"], origin + ": max_events");
+  if (doc.contains("structural")) spec.structural = structuralSpec(doc["structural"], origin + ": structural", baseDir);
   const double runs = static_cast<double>(spec.pairs.size()) * static_cast<double>(spec.timings.size()) *
                       static_cast<double>(spec.policies.size()) * static_cast<double>(spec.robots.size()) *
                       spec.replicates;
@@ -215,12 +252,20 @@ json toJson(const SweepSpec& spec) {
   }
   json policies = json::array();
   for (const agents::DispatchPolicyEntry* p : spec.policies) policies.push_back(std::string(p->name));
-  return {{"format", kFormat},         {"version", kVersion},
-          {"pairs", pairs},            {"timings", timings},
-          {"policies", policies},      {"robots", spec.robots},
-          {"replicates", spec.replicates}, {"base_seed", spec.baseSeed},
-          {"matcher", std::string(spec.matcher->name)}, {"check", spec.check},
-          {"max_events", spec.maxEvents}};
+  json doc = {{"format", kFormat},         {"version", kVersion},
+              {"pairs", pairs},            {"timings", timings},
+              {"policies", policies},      {"robots", spec.robots},
+              {"replicates", spec.replicates}, {"base_seed", spec.baseSeed},
+              {"matcher", std::string(spec.matcher->name)}, {"check", spec.check},
+              {"max_events", spec.maxEvents}};
+  if (spec.structural) {
+    json set = json::object();
+    for (const auto& [key, value] : spec.structural->set) set[key] = value;
+    json structural = {{"model", std::string(mechanics::toString(spec.structural->model))}, {"set", set}};
+    if (!spec.structural->file.empty()) structural["file"] = spec.structural->file;
+    doc["structural"] = structural;
+  }
+  return doc;
 }
 
 std::string specId(const SweepSpec& spec) {

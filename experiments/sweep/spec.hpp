@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "agents/dispatch_policies.hpp"
+#include "mechanics/model.hpp"
 #include "planning/matchers.hpp"
 
 namespace trussmorph::experiments {
@@ -34,6 +36,15 @@ struct TimingVariant {
   bool operator==(const TimingVariant&) const = default;
 };
 
+// The structural check of every completed run (docs/mechanics.md): the model and the mechanics
+// parameters, a file (INI, as `check --mechanics`) then KEY=VALUE overrides in key order.
+struct StructuralSpec {
+  mechanics::Model model = mechanics::Model::frame;
+  std::string file;                                        // empty: the built-in defaults
+  std::vector<std::pair<std::string, std::string>> set;    // sorted by key
+  bool operator==(const StructuralSpec&) const = default;
+};
+
 struct SweepSpec {
   std::vector<SweepPair> pairs;
   std::vector<TimingVariant> timings{{"default", "", {}}};
@@ -44,6 +55,7 @@ struct SweepSpec {
   const planning::MatcherEntry* matcher = &planning::defaultMatcher();
   bool check = true;             // the simulator's self-check (SimOptions::check)
   std::uint64_t maxEvents = 0;   // SimOptions::maxEvents
+  std::optional<StructuralSpec> structural;  // none: no structural check, its columns stay empty
   bool operator==(const SweepSpec&) const = default;
 };
 
@@ -51,14 +63,15 @@ struct SweepSpec {
 inline constexpr std::uint64_t kMaxSweepRuns = 10'000'000;
 
 // The keys (all but "pairs" optional): pairs, timings, policies, robots, replicates, base_seed,
-// matcher, check, max_events, and format/version as written by toJson. Throws DataError naming
+// matcher, check, max_events, structural, and format/version as written by toJson. Throws DataError naming
 // `origin`, the item and the reason for an unknown key, a wrong type, a bad value or more than
 // kMaxSweepRuns runs. Relative file paths are resolved against `baseDir` (empty: the working
 // directory) and made canonical, so a spec's identity does not depend on how a path is spelled.
 SweepSpec parseSweepSpec(const nlohmann::json& doc, const std::string& origin, const std::filesystem::path& baseDir);
 
-// Canonical form: every list expanded (families into pairs), every default written out; parsing it
-// again gives the same spec.
+// Canonical form: every list expanded (families into pairs), every default written out (but
+// "structural" only when given, so specs without it keep their ids); parsing it again gives the
+// same spec.
 nlohmann::json toJson(const SweepSpec& spec);
 
 // 16 hex digits: FNV-1a (64 bit) of toJson(spec).dump(). Same spec, same id.

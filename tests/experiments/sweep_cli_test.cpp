@@ -120,3 +120,50 @@ TEST_CASE("progress: a log line on a non-terminal stderr, nothing with --quiet, 
     CHECK_THAT(trace, Catch::StartsWith("robot,action,t_start_s,t_end_s"));
   }
 }
+
+TEST_CASE("a sweep with structural fills its columns with the totals of check --structural over the run's trace") {
+  ScratchDir dir;
+  const std::string spec = writeSpec(dir, "s.json", {{"pairs", {"G1->G6"}}, {"robots", {2}},
+                                                     {"structural", {{"model", "frame"}, {"set", {{"robot_mass_kg", 3}}}}}});
+  const CliRun sweep = runTrussmorph({"sweep", spec, "-o", dir.file("runs.csv"), "--traces", dir.file("traces"), "-q"});
+  INFO(sweep.err);
+  REQUIRE(sweep.status == 0);
+  const auto rows = csvRows(dir.file("runs.csv"));
+  REQUIRE(rows.size() == 2);
+  CHECK(columnValues(rows, "structural_model") == std::vector<std::string>{"frame"});
+  // The same run's trace through check --structural; the totals summed here from its steps.csv.
+  REQUIRE(runTrussmorph({"plan", "G1", "G6", "-o", dir.file("plan.json")}).status == 0);
+  const CliRun check = runTrussmorph({"check", dir.file("plan.json"), "--structural", "--set", "robot_mass_kg=3", "--trace",
+                                      dir.file("traces/run-000000.csv"), "--steps", dir.file("steps.csv")});
+  INFO(check.err);
+  REQUIRE(check.status <= 1);
+  const auto steps = csvRows(dir.file("steps.csv"));
+  std::size_t mechanisms = 0;
+  std::size_t over = 0;
+  double largest = 0;
+  for (std::size_t i = 1; i < steps.size(); ++i) {
+    if (steps[i][4] == "1") {
+      ++mechanisms;
+      continue;
+    }
+    const double u = std::stod(steps[i][5]);
+    over += u > 1;
+    largest = std::max(largest, u);
+  }
+  CHECK(columnValues(rows, "structural_steps") == std::vector<std::string>{std::to_string(steps.size() - 1)});
+  CHECK(columnValues(rows, "structural_mechanism_steps") == std::vector<std::string>{std::to_string(mechanisms)});
+  CHECK(columnValues(rows, "structural_over_limit_steps") == std::vector<std::string>{std::to_string(over)});
+  CHECK(std::stod(columnValues(rows, "structural_max_utilisation").front()) == Approx(largest).epsilon(1e-12));
+  CHECK(largest > 0);
+  // Without "structural" the columns stay empty; a bad structural item is a spec error.
+  const std::string plain = writeSpec(dir, "p.json", {{"pairs", {"G1->G6"}}, {"robots", {2}}});
+  REQUIRE(runTrussmorph({"sweep", plain, "-o", dir.file("plain.csv"), "-q"}).status == 0);
+  const auto plainRows = csvRows(dir.file("plain.csv"));
+  CHECK(columnValues(plainRows, "structural_model") == std::vector<std::string>{""});
+  CHECK(columnValues(plainRows, "structural_max_utilisation") == std::vector<std::string>{""});
+  const std::string bad = writeSpec(dir, "b.json", {{"pairs", {"G1->G6"}}, {"structural", {{"model", "beam"}}}});
+  const CliRun refused = runTrussmorph({"sweep", bad, "-o", dir.file("bad.csv")});
+  CHECK(refused.status == 65);
+  CHECK_THAT(refused.err, Catch::Contains("b.json: structural.model") && Catch::Contains("frame or pin"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("bad.csv")));
+}
