@@ -61,6 +61,7 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(engine)
+add_subdirectory(mechanics)
 add_subdirectory(planning)
 add_subdirectory(agents)
 add_subdirectory(experiments)

@@ -15,6 +15,7 @@ add_library(trussmorph_agents
   executor.cpp
   summary.cpp
   check_trace.cpp
+  structural_loads.cpp
 )
 add_library(trussmorph::agents ALIAS trussmorph_agents)
 target_include_directories(trussmorph_agents PUBLIC ${PROJECT_SOURCE_DIR})

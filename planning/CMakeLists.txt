@@ -23,8 +23,10 @@ add_library(trussmorph_planning
   planner.cpp
   check_plan.cpp
   plan_io.cpp
+  structural_members.cpp
+  structural_check.cpp
 )
 add_library(trussmorph::planning ALIAS trussmorph_planning)
 target_include_directories(trussmorph_planning PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(trussmorph_planning
-  PUBLIC trussmorph::core nlohmann_json::nlohmann_json spdlog::spdlog Boost::headers)
+  PUBLIC trussmorph::core trussmorph::mechanics nlohmann_json::nlohmann_json spdlog::spdlog Boost::headers)
