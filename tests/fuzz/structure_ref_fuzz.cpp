@@ -1,7 +1,11 @@
 // Structure references as given on the command line: the input as one reference (plan SRC TGT,
 // simulate, generate) and as a pair (--pair SRC->TGT, all-builtin, random families). A reference
-// keeps its text (a random polycube's is canonical: "cubes=0401" reads as "cubes=401"), a pair the spec accepts round-trips through the canonical spec, and a built-in or
-// small generator reference the grammar accepts also loads, the same structure every time.
+// keeps its text (a random polycube's is canonical: "cubes=0401" reads as "cubes=401"), a pair
+// the spec accepts round-trips through the canonical spec, and a built-in or small generator
+// reference the grammar accepts also loads, the same structure every time.
+#include <algorithm>
+#include <cstddef>
+
 #include <nlohmann/json.hpp>
 
 #include "experiments/sweep/spec.hpp"
@@ -53,8 +57,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const experiments::SweepSpec spec = experiments::parseSweepSpec(doc, "command line", "/fuzz");
     const experiments::SweepSpec back = experiments::parseSweepSpec(experiments::toJson(spec), "back", "/elsewhere");
     fuzz::requireProperty(back == spec, "pairs written and read again differ");
-    for (const experiments::SweepPair& pair : spec.pairs) {
-      for (const std::string& side : {pair.source, pair.target}) loadsTheSame(planning::parseStructureRef(side, "ref"));
+    // The first few pairs only: a random family expands to up to 10^6 of them, and loading each
+    // twice would take the harness past the time limit where the sweep itself only lists them.
+    const std::size_t loaded = std::min<std::size_t>(spec.pairs.size(), 4);
+    for (std::size_t i = 0; i < loaded; ++i) {
+      for (const std::string& side : {spec.pairs[i].source, spec.pairs[i].target}) {
+        loadsTheSame(planning::parseStructureRef(side, "ref"));
+      }
     }
   });
 }
