@@ -5,6 +5,7 @@
 // reference the grammar accepts also loads, the same structure every time.
 #include <algorithm>
 #include <cstddef>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -35,6 +36,19 @@ void loadsTheSame(const trussmorph::planning::StructureRef& ref) {
   fuzz::requireProperty(planning::loadStructure(ref) == planning::loadStructure(ref), "a generator gave two structures");
 }
 
+// A random family of more than 1,000 pairs. The sweep expands one of up to 10^6 pairs in linear
+// time (2.4 s for `sweep --list` at 10^6 in Release), but under the sanitizers the round trip
+// below takes over 10 s from about 90,000 pairs, so the target leaves those to the CLI tests.
+bool largeFamily(const std::string& text) {
+  const std::size_t at = text.find("count=");
+  if (!text.starts_with("random:") || at == std::string::npos) return false;
+  std::size_t digits = at + 6;
+  while (digits < text.size() && text[digits] == '0') ++digits;
+  std::size_t end = digits;
+  while (end < text.size() && text[end] >= '0' && text[end] <= '9') ++end;
+  return end - digits > 4 || (end > digits && std::stoul(text.substr(digits, end - digits)) > 1000);
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -53,6 +67,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     loadsTheSame(ref);
   });
   return fuzz::fuzzOne(data, size, [](const std::string& text) {
+    if (largeFamily(text)) return;
     const nlohmann::json doc = {{"pairs", {text}}};
     const experiments::SweepSpec spec = experiments::parseSweepSpec(doc, "command line", "/fuzz");
     const experiments::SweepSpec back = experiments::parseSweepSpec(experiments::toJson(spec), "back", "/elsewhere");
