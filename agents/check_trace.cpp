@@ -343,7 +343,7 @@ class Replay {
         putDown(s, r, *r.a);
         stored_[*r.a].insert(*r.element);
         if (const auto node = live_.findNode(*r.a); node && live_.touched(*node)) {
-          live_.store(*node);
+          live_.store(*node, planning::typeOf(plan_.source.bars[*r.element]));
           structureHolds("after storing element " + std::to_string(*r.element));
         } else {
           broken("stores at " + planning::toString(*r.a) + ", which no present bar touches");
@@ -357,7 +357,7 @@ class Replay {
         pickUp(s, r, *r.a);
         it->second.erase(*r.element);
         if (it->second.empty()) stored_.erase(it);
-        live_.unstore(*live_.findNode(*r.a));
+        live_.unstore(*live_.findNode(*r.a), planning::typeOf(plan_.source.bars[*r.element]));
         structureHolds("after retrieving element " + std::to_string(*r.element));
         return;
       }

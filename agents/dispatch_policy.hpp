@@ -40,8 +40,4 @@ class DispatchPolicy {
 // the `offered` moves (each is asked about with the ones before it pending).
 std::vector<std::size_t> pendingDetaches(std::span<const Pending> pending, std::span<const Task* const> offered);
 
-// A breach of the structure in the executor's words ("the structure would fall apart (bar … cut
-// off)", "node … would not be on the structure", …).
-std::string describe(const planning::LiveStructure& structure, const planning::Breach& breach);
-
 }  // namespace trussmorph::agents

@@ -591,7 +591,7 @@ class Executor {
         structureChanged("robot " + std::to_string(r.id) + " detached element " + std::to_string(*op.element));
         break;
       case Action::retrieve:
-        structure_.unstore(index_.nodeId(op.node));
+        structure_.unstore(index_.nodeId(op.node), planning::typeOf(plan_.source.bars[*op.element]));
         r.carrying = op.element;
         markDetached(r);
         break;
@@ -601,7 +601,7 @@ class Executor {
         structureChanged("robot " + std::to_string(r.id) + " attached element " + std::to_string(*op.element));
         break;
       case Action::store:
-        structure_.store(index_.nodeId(op.node));
+        structure_.store(index_.nodeId(op.node), planning::typeOf(plan_.source.bars[*op.element]));
         finishMove(r);
         break;
       default:

@@ -74,7 +74,7 @@ Figures matchPairs(const std::vector<BenchPair>& pairs, const MatcherEntry& matc
 // plan() (matching, move order and its replay check) on every pair: how many came out ok.
 std::vector<double> planPairs(const std::vector<BenchPair>& pairs, const MatcherEntry& matcher) {
   double ok = 0;
-  for (const BenchPair& p : pairs) ok += planning::plan(p.source, p.target, planning::PlanOptions{&matcher}).status == planning::PlanStatus::ok;
+  for (const BenchPair& p : pairs) ok += planning::plan(p.source, p.target, planning::PlanOptions{&matcher, std::nullopt}).status == planning::PlanStatus::ok;
   return {ok};
 }
 

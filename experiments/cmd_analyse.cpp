@@ -86,7 +86,7 @@ int runAnalyseCommand(const Args& args, std::ostream& out) {
   positional.add("structure", 1);
   const auto vm = parseCommandLine(args, options, positional, kSynopsis, out);
   if (!vm) return 0;
-  const MechanicsChoice choice = mechanicsFrom(*vm);
+  const mechanics::MechanicsChoice choice = mechanicsFrom(*vm);
   if (vm->count("print-mechanics")) {
     out << mechanics::mechanicsToIni(choice.params);
     return 0;

@@ -52,7 +52,7 @@ std::string describeStep(const planning::StructuralStep& s) {
 
 // check --structural: the analysis after every detach and attach, steps.csv, the worst step.
 int checkStructurally(const planning::Plan& plan, const po::variables_map& vm, const std::string& path, std::ostream& out) {
-  const MechanicsChoice choice = mechanicsFrom(vm);
+  const mechanics::MechanicsChoice choice = mechanicsFrom(vm);
   std::vector<planning::StructuralChange> changes;
   if (vm.count("trace")) {
     const std::string tracePath = vm["trace"].as<std::string>();
@@ -84,7 +84,8 @@ int runPlanCommand(const Args& args, std::ostream& out) {
       "output,o", po::value<std::string>(), "write the plan file here")(
       "matcher", po::value<std::string>()->default_value(std::string(planning::defaultMatcher().name)),
       ("matcher: " + core::described(planning::matchers())).c_str())(
-      "structural", "refuse the plan unless every intermediate state is free of mechanisms and within the limits");
+      "structural", "order the moves so that every intermediate state is free of mechanisms and within the limits, "
+                    "or refuse naming the first element that cannot move (docs/mechanics.md)");
   addMechanicsOptions(options);
   po::positional_options_description positional;
   positional.add("source", 1).add("target", 1);
@@ -94,8 +95,8 @@ int runPlanCommand(const Args& args, std::ostream& out) {
     out << mechanics::mechanicsToIni(mechanicsFrom(*vm).params);
     return 0;
   }
-  const std::optional<MechanicsChoice> structural =
-      vm->count("structural") ? std::optional<MechanicsChoice>(mechanicsFrom(*vm)) : std::nullopt;
+  const std::optional<mechanics::MechanicsChoice> structural =
+      vm->count("structural") ? std::optional<mechanics::MechanicsChoice>(mechanicsFrom(*vm)) : std::nullopt;
   const std::string sourceName = requiredArg(*vm, "source", synopsis);
   const std::string targetName = requiredArg(*vm, "target", synopsis);
   const std::string matcherName = (*vm)["matcher"].as<std::string>();
@@ -103,7 +104,7 @@ int runPlanCommand(const Args& args, std::ostream& out) {
   if (!matcher) throw UsageError("--matcher: expected " + core::alternatives(planning::matchers()) + ", got '" + matcherName + "'");
   const planning::Structure source = structureArg(sourceName, "source");
   const planning::Structure target = structureArg(targetName, "target");
-  const planning::PlanOutcome outcome = planning::plan(source, target, planning::PlanOptions{matcher});
+  const planning::PlanOutcome outcome = planning::plan(source, target, planning::PlanOptions{matcher, structural});
   if (outcome.status != planning::PlanStatus::ok) {
     std::cerr << "trussmorph plan: " << source.name << " -> " << target.name << ": " << outcome.reason << "\n";
     return 1;
@@ -113,10 +114,8 @@ int runPlanCommand(const Args& args, std::ostream& out) {
     const planning::StructuralReport r =
         planning::checkStructural(outcome.plan, changes, structural->params, structural->model);
     if (r.firstUnsound) {
-      std::cerr << "trussmorph plan: " << source.name << " -> " << target.name << ": no structurally sound order found ("
-                << mechanics::toString(structural->model) << " model): the move order's " << describeStep(r.steps[*r.firstUnsound])
-                << "\n";
-      return 1;
+      throw std::logic_error("the structural order left an unsound state, which check --structural finds at " +
+                             describeStep(r.steps[*r.firstUnsound]));
     }
   }
   printPlanSummary(out, outcome.plan, &outcome.stats);

@@ -13,8 +13,8 @@ void addMechanicsOptions(po::options_description& options) {
       "print-mechanics", "print the effective structural parameters (derived ones too) in INI syntax and exit");
 }
 
-MechanicsChoice mechanicsFrom(const po::variables_map& vm) {
-  MechanicsChoice choice;
+mechanics::MechanicsChoice mechanicsFrom(const po::variables_map& vm) {
+  mechanics::MechanicsChoice choice;
   const std::string modelName = vm["model"].as<std::string>();
   const auto model = mechanics::modelFromString(modelName);
   if (!model) throw UsageError("--model: expected frame or pin, got '" + modelName + "'");

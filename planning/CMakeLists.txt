@@ -18,6 +18,7 @@ add_library(trussmorph_planning
   pruned_matcher.cpp
   baseline_matcher.cpp
   matchers.cpp
+  structural_rule.cpp
   live_structure.cpp
   move_order.cpp
   planner.cpp

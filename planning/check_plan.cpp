@@ -53,7 +53,7 @@ class World {
     } else {
       const Node& node = std::get<Node>(m.from);
       if (m.path.front() != node) return "the path does not start at the storage node " + toString(node);
-      live_.unstore(*live_.findNode(node));
+      live_.unstore(*live_.findNode(node), type);
       if (const Breach b = live_.check()) return structureBroken(b, "after retrieving element " + std::to_string(m.element));
     }
     if (auto bad = checkPath(m.path); !bad.empty()) return bad;
@@ -73,7 +73,7 @@ class World {
       if (m.path.back() != node) return "the path does not end at the storage node " + toString(node);
       const auto id = live_.findNode(node);
       if (!id) return "storage node " + toString(node) + " is not on the structure";
-      live_.store(*id);
+      live_.store(*id, type);
       if (const Breach b = live_.check()) {
         if (b.kind == Breach::Kind::storedOff && b.at == *id) return "storage node " + toString(node) + " is not on the structure";
         return structureBroken(b, "after storing element " + std::to_string(m.element));

@@ -8,6 +8,8 @@
 #include <boost/graph/filtered_graph.hpp>
 #include <boost/pending/disjoint_sets.hpp>
 
+#include "core/number_format.hpp"
+
 namespace trussmorph::planning {
 
 namespace {
@@ -79,6 +81,7 @@ LiveStructure::LiveStructure(std::span<const Bar> bars, std::span<const Node> no
   present_.assign(bars_.size(), 0);
   degree_.assign(nodes_.size(), 0);
   stored_.assign(nodes_.size(), 0);
+  storedByType_.assign(nodes_.size(), {0, 0, 0});
   colour_.assign(nodes_.size(), boost::white_color);
   side_.assign(nodes_.size(), 0);
   rank_.assign(nodes_.size(), 0);
@@ -144,7 +147,8 @@ std::vector<Bar> LiveStructure::bars() const {
   return out;
 }
 
-void LiveStructure::store(std::size_t node) {
+void LiveStructure::store(std::size_t node, BarType type) {
+  ++storedByType_[node][static_cast<std::size_t>(type) - 1];
   if (stored_[node]++ == 0) {
     const auto at = std::lower_bound(storedNodes_.begin(), storedNodes_.end(), node,
                                      [&](std::size_t x, std::size_t y) { return nodes_[x] < nodes_[y]; });
@@ -153,9 +157,35 @@ void LiveStructure::store(std::size_t node) {
   changed(Change::stored, node);
 }
 
-void LiveStructure::unstore(std::size_t node) {
+void LiveStructure::unstore(std::size_t node, BarType type) {
+  --storedByType_[node][static_cast<std::size_t>(type) - 1];
   if (--stored_[node] == 0) storedNodes_.erase(std::find(storedNodes_.begin(), storedNodes_.end(), node));
   changed(Change::unstored, node);
+}
+
+std::string describe(const LiveStructure& structure, const Breach& breach) {
+  using Kind = Breach::Kind;
+  switch (breach.kind) {
+    case Kind::none:
+      return {};
+    case Kind::empty:
+      return "no bar would remain";
+    case Kind::apart:
+      return "the structure would fall apart (bar " + toString(structure.bar(breach.at)) + " cut off)";
+    case Kind::ungrounded:
+      return "the structure would leave the ground";
+    case Kind::barOff:
+      return "bar " + toString(structure.bar(breach.at)) + " would not touch the remaining structure";
+    case Kind::storedOff:
+    case Kind::nodeOff:
+      return "node " + toString(structure.node(breach.at)) + " would not be on the structure";
+    case Kind::mechanism:
+      return "the structure would be a mechanism (node " + toString(structure.node(breach.at)) + " moves freely)";
+    case Kind::overloaded:
+      return "bar " + toString(structure.bar(breach.at)) + " would be over its limits (utilisation " +
+             core::shortestDouble(breach.utilisation) + ")";
+  }
+  return {};
 }
 
 void LiveStructure::changed(Change kind, std::size_t id) {
@@ -187,11 +217,12 @@ Breach LiveStructure::ruleBreach(std::size_t remaining, std::size_t grounded, st
 }
 
 Breach LiveStructure::check() {
-  if (soundAt_ && (*soundAt_ == changes_ || (*soundAt_ + 1 == changes_ && changeAloneSound()))) {
-    soundAt_ = changes_;
-    return {};
+  if (soundAt_ && *soundAt_ == changes_) return {};
+  Breach b;
+  if (!soundAt_ || *soundAt_ + 1 != changes_ || !changeAloneSound()) {
+    b = fullPass([](std::size_t) { return false; }, {}, {}, [&](std::size_t n) { return degree_[n]; });
   }
-  const Breach b = breach();
+  if (!b) b = standing([](std::size_t) { return false; });
   if (!b) soundAt_ = changes_;
   return b;
 }
@@ -253,7 +284,9 @@ bool LiveStructure::joined(std::size_t from, std::size_t to) const {
 }
 
 Breach LiveStructure::breach() const {
-  return fullPass([](std::size_t) { return false; }, {}, {}, [&](std::size_t n) { return degree_[n]; });
+  const auto none = [](std::size_t) { return false; };
+  if (const Breach b = fullPass(none, {}, {}, [&](std::size_t n) { return degree_[n]; })) return b;
+  return standing(none);
 }
 
 // Joins the nodes of the present bars not `excluded` (boost::disjoint_sets over the nodes) and
@@ -297,8 +330,9 @@ Breach LiveStructure::without(std::span<const std::size_t> without, std::span<co
     --degreeLeft_[ends_[bar].first];
     --degreeLeft_[ends_[bar].second];
   }
-  const Breach b = fullPass([&](std::size_t bar) { return removed_[bar] != 0; }, touching, nodes,
-                            [&](std::size_t n) { return degreeLeft_[n]; });
+  const auto excluded = [&](std::size_t bar) { return removed_[bar] != 0; };
+  Breach b = fullPass(excluded, touching, nodes, [&](std::size_t n) { return degreeLeft_[n]; });
+  if (!b) b = standing(excluded);
   for (std::size_t bar : without) removed_[bar] = 0;
   return b;
 }
@@ -307,8 +341,70 @@ Breach LiveStructure::withoutBar(std::size_t bar, std::span<const char> bridges)
   const auto [a, b] = ends_[bar];
   if (count_ > 1 && bridges[bar] && degree_[a] > 1 && degree_[b] > 1) return {Breach::Kind::apart, bar};
   const std::size_t ends[] = {a, b};
-  return ruleBreach(count_ - 1, grounded_ - static_cast<std::size_t>(groundBar_[bar]), {}, ends, {},
-                    [&](std::size_t n) { return degreeWithout(n, bar); });
+  const Breach rules = ruleBreach(count_ - 1, grounded_ - static_cast<std::size_t>(groundBar_[bar]), {}, ends, {},
+                                  [&](std::size_t n) { return degreeWithout(n, bar); });
+  if (rules) return rules;
+  return standing([bar](std::size_t id) { return id == bar; });
+}
+
+Breach LiveStructure::withBar(std::size_t bar, const Leaving& leaving) const {
+  const auto [a, b] = ends_[bar];
+  const auto left = [&](std::size_t n) { return leaving.bar ? degreeWithout(n, *leaving.bar) : degree_[n]; };
+  if (left(a) == 0 && left(b) == 0) return {Breach::Kind::barOff, bar};
+  const std::optional<std::size_t> gone = leaving.bar;
+  std::optional<std::pair<std::size_t, BarType>> unstored;
+  if (leaving.storedAt) unstored = std::pair{*leaving.storedAt, leaving.type};
+  return standing([gone](std::size_t id) { return gone && id == *gone; }, bar, unstored);
+}
+
+Breach LiveStructure::withStored(std::size_t node, BarType type, const Leaving& leaving) const {
+  if ((leaving.bar ? degreeWithout(node, *leaving.bar) : degree_[node]) == 0) return {Breach::Kind::nodeOff, node};
+  const std::optional<std::size_t> gone = leaving.bar;
+  std::optional<std::pair<std::size_t, BarType>> unstored;
+  if (leaving.storedAt) unstored = std::pair{*leaving.storedAt, leaving.type};
+  return standing([gone](std::size_t id) { return gone && id == *gone; }, std::nullopt, unstored, std::pair{node, type});
+}
+
+void LiveStructure::setStructuralRule(StructuralRule* rule) {
+  rule_ = rule;
+  soundAt_.reset();
+}
+
+template <class Excluded>
+Breach LiveStructure::standing(Excluded excluded, std::optional<std::size_t> extraBar,
+                               std::optional<std::pair<std::size_t, BarType>> unstored,
+                               std::optional<std::pair<std::size_t, BarType>> extraStored) const {
+  if (!rule_) return {};
+  std::vector<std::size_t> bars;
+  bars.reserve(count_ + 1);
+  for (std::size_t id = 0; id < bars_.size(); ++id) {
+    if ((present_[id] && !excluded(id)) || (extraBar && id == *extraBar)) bars.push_back(id);
+  }
+  std::vector<StructuralRule::Stored> stored;
+  for (std::size_t node : storedNodes_) {
+    for (const BarType type : {BarType::side, BarType::diagonal, BarType::body}) {
+      std::size_t count = storedByType_[node][static_cast<std::size_t>(type) - 1];
+      if (unstored && unstored->first == node && unstored->second == type) --count;
+      for (std::size_t k = 0; k < count; ++k) stored.push_back({nodes_[node], type});
+    }
+  }
+  if (extraStored) stored.push_back({nodes_[extraStored->first], extraStored->second});
+  const StructuralRule::Verdict v = rule_->judge(bars, stored);
+  switch (v.kind) {
+    case StructuralRule::Verdict::Kind::stands:
+      return {};
+    case StructuralRule::Verdict::Kind::mechanism: {
+      Breach b{Breach::Kind::mechanism};
+      if (v.node) b.at = *findNode(*v.node);
+      return b;
+    }
+    case StructuralRule::Verdict::Kind::overloaded: {
+      Breach b{Breach::Kind::overloaded, v.bar};
+      b.utilisation = v.utilisation;
+      return b;
+    }
+  }
+  return {};
 }
 
 RemovalSeries::RemovalSeries(const LiveStructure& structure, std::vector<std::size_t> order)
@@ -385,7 +481,7 @@ Breach RemovalSeries::without(std::span<const std::size_t> without, std::span<co
     return structure_.without(without, touching, nodes);
   }
   if (!prepared_) prepare();
-  if (!connected_[count]) return structure_.without(without, touching, nodes);
+  if (!connected_[count] || structure_.hasStructuralRule()) return structure_.without(without, touching, nodes);
   moveCursor(count);
   return structure_.ruleBreach(remaining_[count], grounded_[count], touching, structure_.storedNodes_, nodes,
                                [&](std::size_t node) { return structure_.degree_[node] - cut_[node]; });

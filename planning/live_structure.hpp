@@ -5,6 +5,7 @@
 //   if (Breach b = live.check()) ...;   Breach w = live.without(bars, touching, nodes);  // what breaks
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -18,12 +19,15 @@
 
 #include "planning/lattice.hpp"
 #include "planning/plan.hpp"
+#include "planning/structural_rule.hpp"
 
 namespace trussmorph::planning {
 
 // What is wrong with a structure; kind none when nothing is. `at` names the place: for apart the
 // first bar (in id order) outside the component of the first present bar, for barOff the bar,
-// for storedOff and nodeOff the node (withoutBar() names the bar itself for apart). An apart from
+// for storedOff and nodeOff the node (withoutBar() names the bar itself for apart), for mechanism
+// the first node (in coordinate order) that moves in the zero-energy mode, for overloaded the bar
+// with the largest utilisation. An apart from
 // a full pass (breach(), without(), check() when it cannot look at the change alone) also gives
 // how many components there are and how many bars the largest has.
 struct Breach {
@@ -35,11 +39,14 @@ struct Breach {
     barOff,      // a bar asked about (without()'s `touching`) shares no node with the bars left
     storedOff,   // a node holding stored elements is touched by no bar left
     nodeOff,     // a node asked about (without()'s `nodes`) is touched by no bar left
+    mechanism,   // with a structural rule: the bars left have a zero-energy mode
+    overloaded,  // with a structural rule: a bar left is over its limits (utilisation > 1)
   };
   Kind kind = Kind::none;
   std::size_t at = 0;
   std::size_t components = 0;
   std::size_t largest = 0;
+  double utilisation = 0;  // overloaded: the utilisation of bar `at`
   explicit operator bool() const { return kind != Kind::none; }
 };
 
@@ -53,11 +60,14 @@ struct Breach {
 //   without()     the present bars minus some: a full pass;
 //   RemovalSeries without() for the prefixes of one removal order;
 //   withoutBar()  minus one bar, given the bridges of the present bars.
-// Adding a rule (say, #14's "it stands under gravity"): give it a Breach kind in the list above
-// and a test in the rule functions of live_structure.cpp (`ruleBreach`, which each question
-// reaches with the bars it is about); each question passes it the change or the bars taken away,
-// so a rule that can judge a change locally may do so. The move order, the executor, checkPlan
-// and checkTrace then all obey it, since they ask this type and nothing else.
+// Adding a rule: give it a Breach kind in the list above and a test in the rule functions of
+// live_structure.cpp (`ruleBreach`, which each question reaches with the bars it is about); each
+// question passes it the change or the bars taken away, so a rule that can judge a change locally
+// may do so. The move order, the executor, checkPlan and checkTrace then all obey it, since they
+// ask this type and nothing else. The one global rule, "it stands" (#14: no mechanism, every bar
+// within its limits under self-weight and the stored elements), applies when a StructuralRule is
+// attached (setStructuralRule); each question then ends, when the topological rules hold, with one
+// analysis of the bars it is about (planning/structural_rule.hpp).
 class LiveStructure {
  public:
   // Property map from a bar id to whether the bar is present (char, non-zero = present).
@@ -94,9 +104,10 @@ class LiveStructure {
   std::size_t degreeWithout(std::size_t node, std::size_t bar) const;
   std::vector<Bar> bars() const;  // the present bars, in id order
 
-  // Stored elements: how many rest at each node; nodes holding some, sorted by coordinates.
-  void store(std::size_t node);
-  void unstore(std::size_t node);  // one element must be stored there
+  // Stored elements: how many rest at each node, of which type; nodes holding some, sorted by
+  // coordinates.
+  void store(std::size_t node, BarType type);
+  void unstore(std::size_t node, BarType type);  // one element of that type must be stored there
   std::size_t storedAt(std::size_t node) const { return stored_[node]; }
   std::span<const std::size_t> storedNodes() const { return storedNodes_; }
 
@@ -118,6 +129,23 @@ class LiveStructure {
   // entry for each present bar whose removal splits the present bars (TrussGraph::bridges).
   Breach withoutBar(std::size_t bar, std::span<const char> bridges) const;
 
+  // Where an element leaves from: a present bar, or a node it was stored at (with its type).
+  struct Leaving {
+    std::optional<std::size_t> bar;
+    std::optional<std::size_t> storedAt;
+    BarType type = BarType::side;
+  };
+  // The breach once an element has left (the structure without it must be sound: ask withoutBar
+  // first) and arrived at bar `bar` (absent) / been stored at `node`: barOff when `bar` meets no
+  // bar left, nodeOff when no bar left touches `node`, then the structural rule if attached.
+  Breach withBar(std::size_t bar, const Leaving& leaving) const;
+  Breach withStored(std::size_t node, BarType type, const Leaving& leaving) const;
+
+  // The structural rule every question ends with; caller-owned, nullptr (the default) for none.
+  // It must have been made over this structure's bars (same ids).
+  void setStructuralRule(StructuralRule* rule);
+  bool hasStructuralRule() const { return rule_ != nullptr; }
+
  private:
   friend class RemovalSeries;
   enum class Change { added, removed, stored, unstored };
@@ -137,6 +165,13 @@ class LiveStructure {
                     std::span<const std::size_t> storedNodes, std::span<const std::size_t> nodes,
                     DegreeLeft degreeLeft) const;
 
+  // The rule "it stands" on the present bars other than those `excluded` says, plus `extraBar`,
+  // carrying the stored elements minus `unstored` plus `extraStored`; none without a rule.
+  template <class Excluded>
+  Breach standing(Excluded excluded, std::optional<std::size_t> extraBar = std::nullopt,
+                  std::optional<std::pair<std::size_t, BarType>> unstored = std::nullopt,
+                  std::optional<std::pair<std::size_t, BarType>> extraStored = std::nullopt) const;
+
   std::vector<Bar> bars_;
   std::vector<Node> nodes_;
   std::vector<std::pair<std::size_t, std::size_t>> ends_;
@@ -150,7 +185,9 @@ class LiveStructure {
   std::size_t count_ = 0;
   std::size_t grounded_ = 0;
   std::vector<std::size_t> stored_;
+  std::vector<std::array<std::size_t, 3>> storedByType_;  // per node, by BarType - 1
   std::vector<std::size_t> storedNodes_;
+  StructuralRule* rule_ = nullptr;
 
   std::size_t changes_ = 0;
   Change lastKind_ = Change::added;
@@ -168,6 +205,11 @@ class LiveStructure {
   mutable std::vector<char> removed_;
   mutable std::vector<std::size_t> degreeLeft_;
 };
+
+// What a breach found by a question about a change would be, worded: "the structure would fall
+// apart (bar … cut off)", "node … would not be on the structure", "bar … would be over its limits
+// (utilisation 1.3)", …; empty for none.
+std::string describe(const LiveStructure& structure, const Breach& breach);
 
 // LiveStructure::without for `without` lists that are prefixes of one removal order, as one
 // dispatch attempt of the executor asks it move after move. The first question joins the bars

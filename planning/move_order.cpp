@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <tuple>
 #include <unordered_map>
@@ -44,9 +45,11 @@ std::vector<std::size_t> firstBy(const std::vector<std::size_t>& items, std::siz
 // (ids 0..m-1, element i starts at bar i) and the open target bars (ids m..).
 class Orderer {
  public:
-  Orderer(const Structure& source, const Matching& matching) : Orderer(source, matching, unionBars(source, matching)) {}
+  Orderer(const Structure& source, const Matching& matching, const std::optional<mechanics::MechanicsChoice>& structural)
+      : Orderer(source, matching, unionBars(source, matching), structural) {}
 
-  Orderer(const Structure& source, const Matching& matching, const std::vector<Bar>& bars)
+  Orderer(const Structure& source, const Matching& matching, const std::vector<Bar>& bars,
+          const std::optional<mechanics::MechanicsChoice>& structural)
       : source_(source), graph_(bars), live_(bars) {
     const std::size_t m = source.bars.size();
     occupant_.assign(bars.size(), kNone);
@@ -75,6 +78,10 @@ class Orderer {
     for (const auto& [element, placed] : matching.pairs) {
       target_[element] = placedToUnion[placed];
       owner_[placedToUnion[placed]] = element;
+    }
+    if (structural) {
+      rule_ = std::make_unique<StructuralRule>(bars, *structural);
+      live_.setStructuralRule(rule_.get());
     }
   }
 
@@ -156,9 +163,25 @@ class Orderer {
       case Breach::Kind::storedOff:
         return "stored elements rest on its node " + toString(graph_.node(b.at));
       default:
-        return "it would break the structure";
+        return describe(live_, b);
     }
   }
+
+  LiveStructure::Leaving leavingOf(std::size_t e) const {
+    const Place& p = location_[e];
+    LiveStructure::Leaving l;
+    if (p.stored) {
+      l.storedAt = p.id;
+    } else {
+      l.bar = p.id;
+    }
+    l.type = typeOfElement(e);
+    return l;
+  }
+
+  // Whether the structure stands once e has left its place and arrived at bar `to` (under the
+  // structural rule when there is one; otherwise whether `to` meets the bars left).
+  bool standsWith(std::size_t e, std::size_t to) const { return !live_.withBar(to, leavingOf(e)); }
 
   bool canLeave(std::size_t e, const std::vector<char>& bridge) const {
     return location_[e].stored || !detachBlocker(location_[e].id, bridge);
@@ -276,7 +299,7 @@ class Orderer {
   void leave(std::size_t e) {
     Place& p = location_[e];
     if (p.stored) {
-      live_.unstore(p.id);
+      live_.unstore(p.id, typeOfElement(e));
     } else {
       occupant_[p.id] = kNone;
       live_.remove(p.id);
@@ -296,7 +319,7 @@ class Orderer {
     recordMove(e, path, graph_.node(node));
     leave(e);
     location_[e] = Place{node, true};
-    live_.store(node);
+    live_.store(node, typeOfElement(e));
   }
 
   // Moves an element to its own target when both ends allow it and its path through present bars
@@ -306,7 +329,7 @@ class Orderer {
     for (std::size_t e = 0; e < target_.size(); ++e) {
       const std::size_t t = target_[e];
       if (t == kNone || (!location_[e].stored && location_[e].id == t)) continue;
-      if (!canLeave(e, bridge) || !attachable(t, leavingBar(e))) continue;
+      if (!canLeave(e, bridge) || !standsWith(e, t)) continue;
       ready.push_back(e);
     }
     for (std::size_t e : firstBy(ready, kDirectWidth[narrow()], [&](std::size_t e) { return preference(e, target_[e]); })) {
@@ -370,7 +393,7 @@ class Orderer {
           if (target_[e] != kNone) rise += unionDistance(other, target_[e]);
         }
         const auto candidate = std::make_tuple(rise, preference(e, u), e, u);
-        if (!best || candidate < *best) best = candidate;
+        if ((!best || candidate < *best) && standsWith(e, u)) best = candidate;
       }
     }
     if (!best) return false;
@@ -400,27 +423,26 @@ class Orderer {
     if (candidates.empty()) return false;
     candidates = firstBy(candidates, candidates.size(),
                          [&](std::size_t e) { return std::make_tuple(target_[e] == kNone, fromPreference(e)); });
-    std::size_t chosen = candidates.front();
-    for (std::size_t e : candidates) {
-      if (unblocks(e)) {
-        chosen = e;
-        break;
+    const auto unblocking = std::find_if(candidates.begin(), candidates.end(), [&](std::size_t e) { return unblocks(e); });
+    if (unblocking != candidates.end()) std::rotate(candidates.begin(), unblocking, unblocking + 1);
+    for (std::size_t chosen : candidates) {
+      const std::size_t leaving = location_[chosen].id;
+      searchFrom(chosen);
+      std::optional<std::tuple<int, int, int, std::size_t>> bestNode;
+      for (std::size_t n = 0; n < graph_.nodeCount(); ++n) {
+        const int hops = search_.distance(n);
+        if (hops == TrussGraph::unreachable || degreeWithout(n, leaving) == 0) continue;
+        const int toGoal = target_[chosen] == kNone ? 0 : targetDistances(target_[chosen])[n];
+        const auto key = std::make_tuple(permanent_[n] ? 0 : 1, toGoal, hops, n);
+        if ((!bestNode || key < *bestNode) && !live_.withStored(n, typeOfElement(chosen), leavingOf(chosen))) bestNode = key;
       }
+      if (!bestNode) continue;
+      const std::size_t node = std::get<3>(*bestNode);
+      planningLog().debug("buffer: element {} stored at {}", chosen, toString(graph_.node(node)));
+      store(chosen, node, search_.pathTo(node));
+      return true;
     }
-    const std::size_t leaving = location_[chosen].id;
-    searchFrom(chosen);
-    std::optional<std::tuple<int, int, int, std::size_t>> bestNode;
-    for (std::size_t n = 0; n < graph_.nodeCount(); ++n) {
-      const int hops = search_.distance(n);
-      if (hops == TrussGraph::unreachable || degreeWithout(n, leaving) == 0) continue;
-      const int toGoal = target_[chosen] == kNone ? 0 : targetDistances(target_[chosen])[n];
-      const auto key = std::make_tuple(permanent_[n] ? 0 : 1, toGoal, hops, n);
-      if (!bestNode || key < *bestNode) bestNode = key;
-    }
-    const std::size_t node = std::get<3>(*bestNode);
-    planningLog().debug("buffer: element {} stored at {}", chosen, toString(graph_.node(node)));
-    store(chosen, node, search_.pathTo(node));
-    return true;
+    return false;
   }
 
   // Whether detaching e would let some element of a needed type reach a reachable open target.
@@ -447,12 +469,28 @@ class Orderer {
     std::size_t remaining = 0;
     for (std::size_t e = 0; e < target_.size(); ++e) remaining += target_[e] != kNone && !atTarget(e);
     std::string reason = "no valid order: " + std::to_string(remaining) + " element(s) cannot reach their targets";
+    if (live_.hasStructuralRule()) {
+      std::size_t steps = 0;  // detaches and attaches so far, as check --structural numbers its steps
+      for (const Move& m : moves_) steps += std::holds_alternative<Bar>(m.from) + std::holds_alternative<Bar>(m.to);
+      reason += " standing after " + std::to_string(moves_.size()) + " move(s) (step " + std::to_string(steps) +
+                " of check --structural is the last)";
+    }
     for (std::size_t e = 0; e < location_.size(); ++e) {
       if (target_[e] == kNone || atTarget(e) || location_[e].stored) continue;
       const auto blocker = detachBlocker(location_[e].id, bridge);
       if (blocker) {
         return reason + "; first blocking element " + std::to_string(e) + " at " + toString(graph_.bar(location_[e].id)) +
                " (" + std::string(toString(typeOfElement(e))) + "): " + *blocker;
+      }
+    }
+    if (live_.hasStructuralRule()) {
+      for (std::size_t e = 0; e < location_.size(); ++e) {
+        if (target_[e] == kNone || atTarget(e)) continue;
+        const Breach b = live_.withBar(target_[e], leavingOf(e));
+        if (b.kind == Breach::Kind::mechanism || b.kind == Breach::Kind::overloaded) {
+          return reason + "; first blocking element " + std::to_string(e) + " (" + std::string(toString(typeOfElement(e))) +
+                 "): attached at " + toString(graph_.bar(target_[e])) + ", " + describe(live_, b);
+        }
       }
     }
     return reason + "; no open target touches the structure";
@@ -472,6 +510,7 @@ class Orderer {
   std::vector<OwnDistance> ownDistance_;       // per element, see unionDistance
   std::vector<std::vector<int>> targetDistances_;  // per bar, empty until asked for
   std::vector<Move> moves_;
+  std::unique_ptr<StructuralRule> rule_;  // plan --structural: the rule live_ obeys
 };
 
 // Leftovers stay in place, so they should rest on the final structure: per type, as many leftovers
@@ -512,8 +551,8 @@ Matching withStableLeftovers(const Structure& source, const Matching& matching) 
 
 }  // namespace
 
-OrderOutcome orderMoves(const Structure& source, const Matching& matching) {
-  return Orderer(source, withStableLeftovers(source, matching)).run();
+OrderOutcome orderMoves(const Structure& source, const Matching& matching, const std::optional<mechanics::MechanicsChoice>& structural) {
+  return Orderer(source, withStableLeftovers(source, matching), structural).run();
 }
 
 }  // namespace trussmorph::planning

@@ -30,7 +30,7 @@ PlanOutcome plan(const Structure& source, const Structure& target, const PlanOpt
   out.stats = matching->stats;
   out.plan.target = matching->placed;
   out.plan.placement = matching->placement;
-  OrderOutcome order = orderMoves(source, *matching);
+  OrderOutcome order = orderMoves(source, *matching, options.structural);
   if (!order.ok) {
     out.status = PlanStatus::infeasible;
     out.reason = order.reason;

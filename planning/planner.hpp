@@ -3,16 +3,20 @@
 //   if (out.status == PlanStatus::ok) writePlan(out.plan, "plan.json");
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "planning/matchers.hpp"
 #include "planning/plan.hpp"
+#include "planning/structural_rule.hpp"
 #include "planning/structure.hpp"
 
 namespace trussmorph::planning {
 
 struct PlanOptions {
   const MatcherEntry* matcher = &defaultMatcher();  // never null: an entry of matchers()
+  // plan --structural: the order keeps every state standing under this mechanics (move_order.hpp)
+  std::optional<mechanics::MechanicsChoice> structural;
 };
 
 enum class PlanStatus { ok, infeasible };

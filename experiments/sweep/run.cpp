@@ -66,7 +66,7 @@ PlannedPair planPair(const SweepPair& pair, const planning::MatcherEntry* matche
   }
   try {
     const auto start = Clock::now();
-    planned.outcome = planning::plan(*planned.source, *planned.target, planning::PlanOptions{matcher});
+    planned.outcome = planning::plan(*planned.source, *planned.target, planning::PlanOptions{matcher, std::nullopt});
     planned.wallSeconds = secondsSince(start);
     if (planned.outcome->status != planning::PlanStatus::ok) {
       planned.status = RunStatus::infeasible;

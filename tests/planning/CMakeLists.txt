@@ -13,4 +13,5 @@ trussmorph_add_test(planning_tests
     generate_test.cpp
     truss_graph_test.cpp
     live_structure_test.cpp
+    structural_order_test.cpp
   LIBS trussmorph::planning)

@@ -130,12 +130,12 @@ TEST_CASE("check() answers as a full recompute does after random changes, also f
       const std::size_t node = anyOf(rng, live.nodeCount());
       const auto roll = rng() % 10;
       if (roll < 2 && (live.touched(node) || rng() % 4 == 0)) {
-        live.store(node);
+        live.store(node, BarType::side);
         ++stored[node];
         kind = 2;
       } else if (roll == 2 && !live.storedNodes().empty()) {
         const std::size_t at = live.storedNodes()[anyOf(rng, live.storedNodes().size())];
-        live.unstore(at);
+        live.unstore(at, BarType::side);
         --stored[at];
         kind = 3;
       } else if (live.present(bar) && rng() % 3 != 0) {
@@ -193,7 +193,7 @@ TEST_CASE("without() and a removal series answer as a full recompute does", "[li
     for (int k = 0; k < 3; ++k) {
       const std::size_t node = anyOf(rng, live.nodeCount());
       if (!live.touched(node)) continue;
-      live.store(node);
+      live.store(node, BarType::side);
       ++stored[node];
     }
     std::vector<std::size_t> order;
@@ -237,7 +237,7 @@ TEST_CASE("withoutBar() answers as a full recompute does on a sound structure", 
     std::map<std::size_t, int> stored;
     for (int k = 0; k < 2; ++k) {
       const std::size_t node = anyOf(rng, live.nodeCount());
-      live.store(node);
+      live.store(node, BarType::side);
       ++stored[node];
     }
     const TrussGraph graph(universe);
@@ -265,8 +265,8 @@ TEST_CASE("presence is a property map and stored nodes come in coordinate order"
   live.add(2);
   CHECK(get(live.presence(), 0) == 1);
   CHECK(get(live.presence(), 1) == 0);
-  live.store(*live.findNode({2, 0, 1}));
-  live.store(*live.findNode({1, 0, 0}));
+  live.store(*live.findNode({2, 0, 1}), BarType::side);
+  live.store(*live.findNode({1, 0, 0}), BarType::side);
   REQUIRE(live.storedNodes().size() == 2);
   CHECK(live.node(live.storedNodes()[0]) == Node{1, 0, 0});
   CHECK(live.node(live.storedNodes()[1]) == Node{2, 0, 1});

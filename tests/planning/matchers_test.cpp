@@ -25,7 +25,7 @@ TEST_CASE("every registered matcher's factory gives a matcher that plans a built
   for (const MatcherEntry& entry : matchers()) {
     INFO(entry.name);
     REQUIRE(entry.make() != nullptr);
-    const PlanOutcome out = plan(source, target, PlanOptions{&entry});
+    const PlanOutcome out = plan(source, target, PlanOptions{&entry, std::nullopt});
     REQUIRE(out.status == PlanStatus::ok);
     CHECK(checkPlan(out.plan).ok);
     CHECK(out.stats.placements > 0);
