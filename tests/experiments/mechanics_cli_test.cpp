@@ -107,3 +107,24 @@ TEST_CASE("check --structural writes one steps.csv row per detach and attach and
   CHECK(pin.status == 1);
   CHECK_THAT(pin.out, Catch::Contains(": mechanism, a zero-energy mode moves"));
 }
+
+TEST_CASE("plan --structural writes an order that check --structural accepts, or refuses naming the blocking element",
+          "[mechanics]") {
+  ScratchDir dir;
+  // G4 -> G6: the plain order has steps over the hub limit (check exits 1); the structural one none.
+  REQUIRE(runTrussmorph({"plan", "G4", "G6", "-o", dir.file("plain.json")}).status == 0);
+  CHECK(runTrussmorph({"check", dir.file("plain.json"), "--structural", "--steps", dir.file("plain.csv")}).status == 1);
+  const CliRun planned = runTrussmorph({"plan", "G4", "G6", "--structural", "-o", dir.file("sound.json")});
+  INFO(planned.err);
+  REQUIRE(planned.status == 0);
+  CHECK_THAT(planned.out, Catch::Contains("every intermediate state sound (frame model)"));
+  const CliRun checked = runTrussmorph({"check", dir.file("sound.json"), "--structural", "--steps", dir.file("sound.csv")});
+  CHECK(checked.status == 0);
+  CHECK_THAT(checked.out, Catch::Contains("over limit  0 steps"));
+  // Under pin no order stands: exit 1, the reason on stderr, no plan file.
+  const CliRun pin = runTrussmorph({"plan", "G1", "G6", "--structural", "--model", "pin", "-o", dir.file("pin.json")});
+  CHECK(pin.status == 1);
+  CHECK_THAT(pin.err, Catch::Contains("standing after") && Catch::Contains("first blocking element") &&
+                          Catch::Contains("would be a mechanism"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("pin.json")));
+}
