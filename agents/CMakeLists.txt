@@ -7,6 +7,8 @@ add_library(trussmorph_agents
   route_planner.cpp
   start_positions.cpp
   task.cpp
+  move_dependencies.cpp
+  lower_bound.cpp
   reservations.cpp
   dispatch_policy.cpp
   dispatch_policies.cpp

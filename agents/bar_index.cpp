@@ -61,4 +61,14 @@ std::size_t BarIndex::nodeId(const planning::Node& node) const {
   return *found;
 }
 
+planning::LiveStructure liveStructure(const BarIndex& index, const planning::Plan& plan) {
+  std::vector<planning::Bar> bars;
+  std::vector<planning::Node> nodes;
+  for (std::size_t id = 0; id < index.size(); ++id) bars.push_back(index.bar(id));
+  for (std::size_t id = 0; id < index.nodeCount(); ++id) nodes.push_back(index.node(id));
+  planning::LiveStructure live(bars, nodes);
+  for (const planning::Bar& b : plan.source.bars) live.add(index.id(b));
+  return live;
+}
+
 }  // namespace trussmorph::agents

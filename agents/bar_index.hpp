@@ -1,6 +1,8 @@
 // Dense ids for every bar location a plan can touch and for their nodes, with node incidence,
-// so the executor and the route planner work on vectors instead of hash maps.
+// so the executor and the route planner work on vectors instead of hash maps; and the plan's
+// starting structure over those ids.
 //   BarIndex index(plan);   std::size_t id = index.id(bar);   for (auto b : index.barsAt(index.nodeId(n))) ...
+//   planning::LiveStructure live = liveStructure(index, plan);   // the source bars present
 #pragma once
 
 #include <cstddef>
@@ -8,6 +10,7 @@
 #include <vector>
 
 #include "planning/lattice.hpp"
+#include "planning/live_structure.hpp"
 #include "planning/plan.hpp"
 
 namespace trussmorph::agents {
@@ -37,5 +40,8 @@ class BarIndex {
   std::vector<std::size_t> ends_;
   std::vector<std::vector<std::size_t>> incident_;
 };
+
+// The index's bars and nodes as a LiveStructure (same ids), the plan's source bars present.
+planning::LiveStructure liveStructure(const BarIndex& index, const planning::Plan& plan);
 
 }  // namespace trussmorph::agents

@@ -65,17 +65,6 @@ struct InFlight {
 
 bool contains(const std::vector<std::size_t>& v, std::size_t x) { return std::find(v.begin(), v.end(), x) != v.end(); }
 
-// The plan's bars as a LiveStructure with the index's bar and node ids, the source bars present.
-planning::LiveStructure sourceStructure(const BarIndex& index, const planning::Plan& plan) {
-  std::vector<planning::Bar> bars;
-  std::vector<planning::Node> nodes;
-  for (std::size_t id = 0; id < index.size(); ++id) bars.push_back(index.bar(id));
-  for (std::size_t id = 0; id < index.nodeCount(); ++id) nodes.push_back(index.node(id));
-  planning::LiveStructure live(bars, nodes);
-  for (const planning::Bar& b : plan.source.bars) live.add(index.id(b));
-  return live;
-}
-
 class Executor {
  public:
   Executor(const planning::Plan& plan, const SimOptions& options, const StartPositions& starts)
@@ -84,7 +73,7 @@ class Executor {
         policy_(options.policy->make()),
         timing_(options.timing),
         index_(plan),
-        structure_(sourceStructure(index_, plan)),
+        structure_(liveStructure(index_, plan)),
         routes_(index_, timing_),
         tasks_(tasksFromPlan(plan, index_)),
         reservations_(index_.size()),
@@ -143,6 +132,7 @@ class Executor {
     result.events = sim_.eventsFired();
     result.movesDone = done_;
     result.finalBars = structure_.bars();
+    result.bound = lowerBound(tasks_, index_, timing_, static_cast<int>(robots_.size()));
     std::stable_sort(trace_.begin(), trace_.end(), [](const TraceRow& x, const TraceRow& y) {
       return x.start != y.start ? x.start < y.start : x.robot < y.robot;
     });

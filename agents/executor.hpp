@@ -13,6 +13,7 @@
 
 #include "agents/dispatch_policies.hpp"
 #include "agents/hinge_timing.hpp"
+#include "agents/lower_bound.hpp"
 #include "agents/start_positions.hpp"
 #include "agents/trace.hpp"
 #include "planning/plan.hpp"
@@ -43,6 +44,7 @@ struct SimResult {
   std::size_t movesDone = 0;
   Trace trace;                  // sorted by (t_start, robot), each robot's rows in order
   std::vector<planning::Bar> finalBars;  // sorted
+  LowerBound bound;             // of the makespan of any run of the plan with these robots and timing
 };
 
 // Throws UsageError for robots < 1, DataError for a plan that fails planning::checkPlan, bad

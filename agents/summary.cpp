@@ -13,6 +13,8 @@ SimSummary summarize(const SimResult& result, const SimOptions& options, std::si
   s.seed = options.seed;
   s.makespan = result.makespan;
   s.endTime = result.endTime;
+  s.bound = result.bound;
+  if (result.status == SimStatus::completed) s.efficiency = efficiency(result.bound.seconds, result.makespan);
   s.moves = moves;
   s.movesDone = result.movesDone;
   s.events = result.events;
@@ -42,7 +44,9 @@ nlohmann::json toJson(const SimSummary& s) {
   }
   return {{"status", s.status},       {"reason", s.reason},           {"policy", s.policy},
           {"robots", s.robots},       {"seed", s.seed},               {"makespan_s", s.makespan},
-          {"end_s", s.endTime},       {"moves", s.moves},             {"moves_done", s.movesDone},
+          {"end_s", s.endTime},       {"lower_bound_s", s.bound.seconds},
+          {"critical_path_s", s.bound.criticalPath}, {"work_s", s.bound.work},
+          {"efficiency", s.efficiency ? nlohmann::json(*s.efficiency) : nlohmann::json()}, {"moves", s.moves},             {"moves_done", s.movesDone},
           {"actions", actions},       {"loaded_steps", s.loadedSteps}, {"empty_steps", s.emptySteps},
           {"loaded_hops", s.loadedHops}, {"wait_s", s.waitSeconds},   {"utilisation", s.utilisation},
           {"events", s.events}};
@@ -56,6 +60,10 @@ void printSummary(const SimSummary& s, std::ostream& out) {
       << "robots      " << s.robots << ", policy " << s.policy << ", seed " << s.seed << "\n"
       << "moves       " << s.movesDone << " of " << s.moves << " done\n"
       << "makespan    " << s.makespan << " s (last element in place; robots clear at " << s.endTime << " s)\n"
+      << "bound       " << s.bound.seconds << " s = max(critical path " << s.bound.criticalPath << " s, work "
+      << s.bound.work << " s / " << s.robots << ")";
+  if (s.efficiency) out << "; efficiency " << std::setprecision(3) << *s.efficiency << std::setprecision(1);
+  out << "\n"
       << "steps       " << s.loadedSteps << " loaded, " << s.emptySteps << " empty; " << s.loadedHops
       << " loaded element hops\n"
       << "wait        " << s.waitSeconds << " s in total\n"

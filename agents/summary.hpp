@@ -1,5 +1,6 @@
 // The numbers a simulation run is judged by, computed from its result: makespan, per-action
-// counts and seconds, loaded and empty steps, waiting, per-robot utilisation; as text or JSON.
+// counts and seconds, loaded and empty steps, waiting, per-robot utilisation, the lower bound and
+// the efficiency against it; as text or JSON.
 //   SimSummary s = summarize(result, options);
 //   printSummary(s, std::cout);   std::cout << toJson(s).dump();
 #pragma once
@@ -7,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -30,6 +32,8 @@ struct SimSummary {
   std::uint64_t seed = 0;
   double makespan = 0;
   double endTime = 0;
+  LowerBound bound;        // of the makespan (lower_bound.hpp)
+  std::optional<double> efficiency;  // bound.seconds / makespan (1 without moves); completed runs only
   std::size_t moves = 0;
   std::size_t movesDone = 0;
   std::array<ActionStats, 11> actions{};  // indexed by Action

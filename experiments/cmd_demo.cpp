@@ -81,8 +81,9 @@ void printTableOne(const SweepSpec& spec, const RunsTable& runs, const std::vect
   }
 }
 
-void printMakespans(const SweepSpec& spec, const RunsTable& runs, std::ostream& out) {
-  out << "\nMakespan (s) by robots K";
+// "<title> by robots K: policy | policy" and the column heads of a table by policy and K.
+void printByRobotsHead(const SweepSpec& spec, std::string_view title, std::ostream& out) {
+  out << "\n" << title << " by robots K";
   for (const agents::DispatchPolicyEntry* policy : spec.policies) out << (policy == spec.policies.front() ? ": " : " | ") << policy->name;
   out << "\n" << std::left << std::setw(10) << "pair" << std::right;
   for (std::size_t p = 0; p < spec.policies.size(); ++p) {
@@ -90,6 +91,10 @@ void printMakespans(const SweepSpec& spec, const RunsTable& runs, std::ostream& 
     for (int k : kRobots) out << std::setw(9) << ("K=" + std::to_string(k));
   }
   out << "\n";
+}
+
+void printMakespans(const SweepSpec& spec, const RunsTable& runs, std::ostream& out) {
+  printByRobotsHead(spec, "Makespan (s)", out);
   std::map<std::pair<std::size_t, int>, std::pair<double, int>> speedups;  // (policy, K) -> sum, count
   for (const SweepPair& pair : spec.pairs) {
     out << std::left << std::setw(10) << pair.name() << std::right;
@@ -129,6 +134,44 @@ void printMakespans(const SweepSpec& spec, const RunsTable& runs, std::ostream& 
     }
   }
   out << "   (mean T(1)/T(K) over the pairs)\n";
+}
+
+// Lower bound / makespan of each run (docs/simulator.md, "Lower bound"), and the mean per column.
+void printEfficiencies(const SweepSpec& spec, const RunsTable& runs, std::ostream& out) {
+  printByRobotsHead(spec, "Efficiency (lower bound / makespan)", out);
+  std::map<std::pair<std::size_t, int>, std::pair<double, int>> means;  // (policy, K) -> sum, count
+  out << std::fixed << std::setprecision(2);
+  for (const SweepPair& pair : spec.pairs) {
+    out << std::left << std::setw(10) << pair.name() << std::right;
+    for (std::size_t p = 0; p < spec.policies.size(); ++p) {
+      out << (p == 0 ? "" : "  |");
+      for (int k : kRobots) {
+        const RunRecord* row = runs.find(pair.name(), std::string(spec.policies[p]->name), k);
+        if (!row || !row->efficiency) {
+          out << std::setw(9) << (row ? toString(row->status) : std::string_view("-"));
+          continue;
+        }
+        out << std::setw(9) << *row->efficiency;
+        auto& [sum, count] = means[{p, k}];
+        sum += *row->efficiency;
+        ++count;
+      }
+    }
+    out << "\n";
+  }
+  out << std::left << std::setw(10) << "mean" << std::right;
+  for (std::size_t p = 0; p < spec.policies.size(); ++p) {
+    out << (p == 0 ? "" : "  |");
+    for (int k : kRobots) {
+      const auto it = means.find({p, k});
+      if (it == means.end()) {
+        out << std::setw(9) << "-";
+      } else {
+        out << std::setw(9) << it->second.first / it->second.second;
+      }
+    }
+  }
+  out << "\n";
 }
 
 }  // namespace
@@ -171,6 +214,7 @@ int runDemoCommand(const Args& args, std::ostream& out) {
   const RunsTable runs(report.csvPath);
   printTableOne(spec, runs, paper, paperNote, out);
   printMakespans(spec, runs, out);
+  printEfficiencies(spec, runs, out);
   std::size_t failed = 0;
   out << "\nwrote " << report.csvPath << ": " << report.runs << " runs in " << std::fixed << std::setprecision(1)
       << seconds << " s on " << settings.jobs << " threads";

@@ -109,6 +109,9 @@ std::vector<RunColumn> buildColumns() {
                 column("makespan_s", "s", [](auto& r) -> auto& { return r.makespanS; }),
                 column("end_s", "s", [](auto& r) -> auto& { return r.endS; }),
                 column("moves_done", "moves", [](auto& r) -> auto& { return r.movesDone; }),
+                column("lower_bound_s", "s", [](auto& r) -> auto& { return r.lowerBoundS; }),
+                column("critical_path_s", "s", [](auto& r) -> auto& { return r.criticalPathS; }),
+                column("efficiency", "1", [](auto& r) -> auto& { return r.efficiency; }),
             });
   for (std::size_t a = 0; a < kActionCount; ++a) {
     c.push_back(column("action_" + actionName(a) + "_count", "actions", [a](auto& r) -> auto& { return r.actionCount[a]; }));
@@ -165,6 +168,9 @@ void setSim(RunRecord& r, const agents::SimSummary& s, bool completed, double wa
   if (completed) r.makespanS = s.makespan;
   r.endS = s.endTime;
   r.movesDone = s.movesDone;
+  r.lowerBoundS = s.bound.seconds;
+  r.criticalPathS = s.bound.criticalPath;
+  r.efficiency = s.efficiency;
   for (std::size_t i = 0; i < kActionCount; ++i) {
     r.actionCount[i] = s.actions[i].count;
     r.actionSeconds[i] = s.actions[i].seconds;

@@ -57,6 +57,9 @@ struct RunRecord {
   std::optional<double> makespanS;
   std::optional<double> endS;
   std::optional<std::size_t> movesDone;
+  std::optional<double> lowerBoundS;
+  std::optional<double> criticalPathS;
+  std::optional<double> efficiency;
   std::array<std::optional<std::size_t>, kActionCount> actionCount{};  // indexed by agents::Action
   std::array<std::optional<double>, kActionCount> actionSeconds{};
   std::optional<std::size_t> loadedSteps;

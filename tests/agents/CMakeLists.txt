@@ -9,4 +9,5 @@ trussmorph_add_test(agents_tests
     check_trace_test.cpp
     cli_test.cpp
     dispatch_policies_test.cpp
+    move_dependencies_test.cpp
   LIBS trussmorph::agents)

@@ -1,7 +1,10 @@
 #include <catch2/catch.hpp>
 
+#include <deque>
+#include <map>
 #include <random>
 
+#include "agents/move_dependencies.hpp"
 #include "agents/summary.hpp"
 #include "core/errors.hpp"
 #include "planning/generate.hpp"
@@ -27,6 +30,33 @@ std::vector<std::size_t> pickUpOrder(const Trace& trace) {
     if (r.action == Action::detach || r.action == Action::retrieve) order.push_back(*r.element);
   }
   return order;
+}
+
+// Checks run.result.bound against the trace: every move took at least its minimum duration
+// (from the grip before its detach, or its retrieve, to the end of its attach or store), and the
+// makespan is not below the bound.
+void requireWithinBound(const CheckedRun& run, const planning::Plan& plan, const HingeTiming& timing) {
+  const BarIndex index(plan);
+  const std::vector<double> minimum = minimumSeconds(tasksFromPlan(plan, index), index, timing);
+  std::map<std::size_t, std::deque<double>> byElement;  // each element's moves in plan order
+  for (std::size_t m = 0; m < plan.moves.size(); ++m) byElement[plan.moves[m].element].push_back(minimum[m]);
+  std::map<std::size_t, double> since;       // robot -> start of the move it carries out
+  std::map<std::size_t, double> lastStart;   // robot -> start of its previous row
+  for (const TraceRow& r : run.result.trace) {
+    if (r.action == Action::detach) since[r.robot] = lastStart[r.robot];
+    if (r.action == Action::retrieve) since[r.robot] = r.start;
+    if (r.action == Action::attach || r.action == Action::store) {
+      std::deque<double>& left = byElement[*r.element];
+      REQUIRE(!left.empty());
+      CHECK(r.end - since[r.robot] >= left.front() - 1e-9);
+      left.pop_front();
+    }
+    lastStart[r.robot] = r.start;
+  }
+  const LowerBound& b = run.result.bound;
+  CHECK(b.seconds >= b.criticalPath);
+  CHECK(b.criticalPath > 0);
+  CHECK(run.result.makespan >= b.seconds - 1e-9);
 }
 
 }  // namespace
@@ -72,7 +102,7 @@ TEST_CASE("an element stored at a node and retrieved later", "[executor]") {
   }
 }
 
-TEST_CASE("every built-in pair, K in {1,2,4,8,16}, every policy: completes and checks", "[executor][builtin]") {
+TEST_CASE("every built-in pair, K in {1,2,4,8,16}, every policy: completes, checks and stays above the lower bound", "[executor][builtin]") {
   const std::vector<std::string> names = planning::builtinNames();
   for (std::size_t i = 0; i < names.size(); ++i) {
     for (std::size_t j = i + 1; j < names.size(); ++j) {
@@ -80,7 +110,9 @@ TEST_CASE("every built-in pair, K in {1,2,4,8,16}, every policy: completes and c
       for (const DispatchPolicyEntry& policy : dispatchPolicies()) {
         for (int k : {1, 2, 4, 8, 16}) {
           INFO(names[i] << "->" << names[j] << " K=" << k << " " << policy.name);
-          requireGoodRun(simulateChecked(plan, k, policy.name), plan);
+          const CheckedRun run = simulateChecked(plan, k, policy.name);
+          requireGoodRun(run, plan);
+          requireWithinBound(run, plan, HingeTiming{});
         }
       }
     }
@@ -130,13 +162,7 @@ TEST_CASE("property: random pairs x K in {1,3,8}, every policy", "[executor][pro
   std::mt19937_64 rng(2024);
   int pairs = 0;
   for (int attempt = 0; pairs < 60 && attempt < 400; ++attempt) {
-    const bool cubes = attempt % 2 == 0;
-    const planning::Structure source =
-        cubes ? planning::generateRandomPolycube(2 + attempt % 5, rng())
-              : planning::testing::randomBarStructure(rng, 6 + attempt % 10, 2, attempt % 4 == 1);
-    const planning::Structure target =
-        cubes ? planning::generateRandomPolycube(2 + (attempt / 2) % 5, rng())
-              : planning::testing::randomBarStructure(rng, 6 + attempt % 10, 2, attempt % 4 == 1);
+    const auto [source, target] = randomPair(rng, attempt);
     const planning::PlanOutcome out = planning::plan(source, target);
     if (out.status != planning::PlanStatus::ok || out.plan.moves.empty()) continue;
     ++pairs;
@@ -145,6 +171,8 @@ TEST_CASE("property: random pairs x K in {1,3,8}, every policy", "[executor][pro
         INFO("attempt " << attempt << " K=" << k << " " << policy.name << " moves " << out.plan.moves.size());
         const CheckedRun run = simulateChecked(out.plan, k, policy.name, static_cast<std::uint64_t>(attempt));
         requireGoodRun(run, out.plan);
+        requireWithinBound(run, out.plan, HingeTiming{});
+        CHECK(run.result.bound.seconds == Approx(std::max(run.result.bound.criticalPath, run.result.bound.work / k)));
         if (k == 1) CHECK(static_cast<long>(loadedHops(run.result.trace)) == out.plan.summary.cost);
       }
     }

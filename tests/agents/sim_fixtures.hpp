@@ -5,6 +5,7 @@
 #pragma once
 
 #include <map>
+#include <random>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -16,7 +17,9 @@
 #include "agents/executor.hpp"
 #include "planning/builtin.hpp"
 #include "planning/check_plan.hpp"
+#include "planning/generate.hpp"
 #include "planning/planner.hpp"
+#include "tests/planning/random_structures.hpp"
 
 namespace trussmorph::agents::testing {
 
@@ -68,6 +71,17 @@ inline const planning::Plan& builtinPlan(const std::string& source, const std::s
     it = cache.emplace(key, std::move(out.plan)).first;
   }
   return it->second;
+}
+
+// The source and target of a property test's attempt: random polycubes on even attempts, random
+// bar structures on odd ones, of sizes that vary with the attempt.
+inline std::pair<planning::Structure, planning::Structure> randomPair(std::mt19937_64& rng, int attempt) {
+  const bool cubes = attempt % 2 == 0;
+  planning::Structure source = cubes ? planning::generateRandomPolycube(2 + attempt % 5, rng())
+                                     : planning::testing::randomBarStructure(rng, 6 + attempt % 10, 2, attempt % 4 == 1);
+  planning::Structure target = cubes ? planning::generateRandomPolycube(2 + (attempt / 2) % 5, rng())
+                                     : planning::testing::randomBarStructure(rng, 6 + attempt % 10, 2, attempt % 4 == 1);
+  return {std::move(source), std::move(target)};
 }
 
 struct CheckedRun {
