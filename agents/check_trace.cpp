@@ -1,12 +1,15 @@
 #include "agents/check_trace.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
 #include <map>
 #include <set>
 #include <tuple>
 
 #include "agents/hinge_timing.hpp"
+#include "agents/robot.hpp"
+#include "core/number_format.hpp"
 #include "planning/live_structure.hpp"
 #include "planning/structure.hpp"
 
@@ -49,10 +52,19 @@ struct RobotState {
   std::vector<Node> travelled;          // nodes the carried element passed
 };
 
+// A robot's pose as its rows leave it, for timing them: the robot model of robot.hpp applied to
+// the actions of the rows (docs/timing.md).
+struct PoseState {
+  std::optional<Pose> pose;              // nullopt: in the depot
+  std::optional<Bar> aimed;              // the bar its free half swung onto
+  bool gripsAimed = false;               // and grips it (the next release is of the old bar)
+  std::optional<std::size_t> rotateRow;  // a rotate row, timed at the step it prepares
+};
+
 class Replay {
  public:
-  Replay(const Trace& trace, const planning::Plan& plan)
-      : trace_(trace), plan_(plan), live_(planning::LiveStructure::ofPlan(plan)) {
+  Replay(const Trace& trace, const planning::Plan& plan, const std::optional<HingeTiming>& timing)
+      : trace_(trace), plan_(plan), timing_(timing), live_(planning::LiveStructure::ofPlan(plan)) {
     for (std::size_t e = 0; e < plan.source.bars.size(); ++e) occupant_[plan.source.bars[e]] = e;
     movesOf_.resize(plan.source.bars.size());
     for (std::size_t m = 0; m < plan.moves.size(); ++m) {
@@ -72,6 +84,7 @@ class Replay {
       }
       current_.reset();
       finish();
+      if (timing_) durations(*timing_);
     } catch (const Broken& b) {
       result.ok = false;
       result.row = current_;
@@ -254,6 +267,98 @@ class Replay {
     }
   }
 
+  // Every row's duration from the timing model and the robot's pose, each robot's rows in order
+  // (the replay above has checked what they grip and where).
+  void durations(const HingeTiming& timing) {
+    std::vector<PoseState> poses(robots_.size());
+    for (std::size_t i = 0; i < trace_.size(); ++i) {
+      current_ = i;
+      const TraceRow& r = trace_[i];
+      PoseState& p = poses[r.robot];
+      const auto bar = rowBar(r);
+      switch (r.action) {
+        case Action::start:
+          if (bar) p.pose = Pose{*bar, *r.a};
+          break;
+        case Action::wait:
+          break;
+        case Action::rotate:
+          if (p.rotateRow) broken("a second rotation before a step");
+          p.rotateRow = i;
+          break;
+        case Action::step: {
+          if (!p.pose) broken("the robot is in the depot");
+          const StepMotion m = stepMotion(*p.pose, *bar);
+          const double rotation = timing.rotateSeconds(m.rotateDeg);
+          if (p.rotateRow) {
+            current_ = p.rotateRow;
+            lasts(trace_[*p.rotateRow], rotation, "a rotation of " + core::shortestDouble(m.rotateDeg) + " degrees");
+            current_ = i;
+          } else if (rotation > tolerance(r)) {
+            broken("steps without the rotation of " + core::shortestDouble(m.rotateDeg) + " degrees it needs first");
+          }
+          lasts(r, timing.swingSeconds(m.swingDeg), "a swing of " + core::shortestDouble(m.swingDeg) + " degrees");
+          p.pose = afterSwing(*p.pose, *bar);
+          p.aimed = *bar;
+          p.rotateRow.reset();
+          break;
+        }
+        case Action::grip:
+          lasts(r, timing.grip_s, "grip_s");
+          if (!p.pose) {
+            p.pose = Pose{*bar, *r.a};
+          } else {
+            p.gripsAimed = true;
+          }
+          break;
+        case Action::release:
+          lasts(r, timing.release_s, "release_s");
+          if (!p.gripsAimed) {
+            p.pose.reset();  // its last bar: it leaves
+          } else if (p.pose && *bar == p.pose->bar) {
+            p.pose = afterStep(*p.pose, *p.aimed);
+          }
+          p.aimed.reset();
+          p.gripsAimed = false;
+          break;
+        case Action::translate:
+          lasts(r, timing.translateSeconds(*bar), "a translate along the bar");
+          if (!p.pose) broken("the robot is in the depot");
+          p.pose = afterTranslate(*p.pose);
+          break;
+        case Action::detach:
+          lasts(r, timing.detach_s, "detach_s");
+          p.aimed.reset();
+          p.gripsAimed = false;
+          break;
+        case Action::attach:
+          lasts(r, timing.attach_s, "attach_s");
+          p.aimed.reset();
+          break;
+        case Action::store:
+          lasts(r, timing.store_s, "store_s");
+          break;
+        case Action::retrieve:
+          lasts(r, timing.retrieve_s, "retrieve_s");
+          break;
+      }
+      if (p.rotateRow && r.action != Action::rotate) {
+        current_ = p.rotateRow;
+        broken("a rotation not followed by a step");
+      }
+    }
+    current_.reset();
+  }
+
+  static double tolerance(const TraceRow& r) { return 1e-6 + 1e-9 * std::abs(r.end); }
+
+  void lasts(const TraceRow& r, double seconds, const std::string& what) const {
+    if (std::abs((r.end - r.start) - seconds) > tolerance(r)) {
+      broken("lasts " + core::shortestDouble(r.end - r.start) + " s, the timing model gives " +
+             core::shortestDouble(seconds) + " s for " + what);
+    }
+  }
+
   const planning::Move& nextMove(std::size_t element, const Location& from) {
     if (element >= movesOf_.size()) broken("element " + std::to_string(element) + " does not exist");
     if (movesOf_[element].empty()) broken("element " + std::to_string(element) + " has no move left in the plan");
@@ -401,6 +506,7 @@ class Replay {
 
   const Trace& trace_;
   const planning::Plan& plan_;
+  const std::optional<HingeTiming>& timing_;
   std::vector<RobotState> robots_;
   planning::LiveStructure live_;         // the plan's bars; present ones, stored elements
   std::map<Bar, std::size_t> occupant_;
@@ -414,6 +520,8 @@ class Replay {
 
 }  // namespace
 
-TraceCheck checkTrace(const Trace& trace, const planning::Plan& plan) { return Replay(trace, plan).run(); }
+TraceCheck checkTrace(const Trace& trace, const planning::Plan& plan, const std::optional<HingeTiming>& timing) {
+  return Replay(trace, plan, timing).run();
+}
 
 }  // namespace trussmorph::agents

@@ -1,6 +1,6 @@
 // The trace checker: replays a simulation trace against its plan, re-deriving the structure,
-// every robot's grips, position and pod, and reports the first broken rule (docs/simulator.md).
-//   TraceCheck c = checkTrace(readTraceFile("trace.csv"), readPlan("plan.json"));
+// every robot's grips, position, pose and pod, and reports the first broken rule (docs/simulator.md).
+//   TraceCheck c = checkTrace(readTraceFile("trace.csv"), readPlan("plan.json"), HingeTiming{});
 //   if (!c.ok) std::cerr << c.violation;   // names the CSV line and the rule
 #pragma once
 
@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "agents/hinge_timing.hpp"
 #include "agents/trace.hpp"
 #include "planning/plan.hpp"
 
@@ -22,6 +23,8 @@ struct TraceCheck {
   double makespan = 0;              // end of the last attach or store
 };
 
-TraceCheck checkTrace(const Trace& trace, const planning::Plan& plan);
+// `timing`: the model the trace was simulated with; every row's duration is checked against it
+// and the robot's pose. Without it (nullopt) durations are not checked.
+TraceCheck checkTrace(const Trace& trace, const planning::Plan& plan, const std::optional<HingeTiming>& timing);
 
 }  // namespace trussmorph::agents

@@ -31,22 +31,6 @@ T integerOption(const po::variables_map& vm, const std::string& name) {
   return core::parseInteger<T>(vm[name].as<std::string>(), "--" + name);
 }
 
-agents::HingeTiming timingFrom(const po::variables_map& vm) {
-  agents::HingeTiming timing;
-  if (vm.count("timing")) {
-    const std::string path = vm["timing"].as<std::string>();
-    timing = agents::timingFromIni(core::readTextFile(path, agents::kMaxTimingFileBytes), path);
-  }
-  if (vm.count("set")) {
-    for (const std::string& item : vm["set"].as<std::vector<std::string>>()) {
-      const auto equals = item.find('=');
-      if (equals == std::string::npos) throw UsageError("--set: expected KEY=VALUE, got '" + item + "'");
-      agents::setTimingValue(timing, item.substr(0, equals), item.substr(equals + 1), "--set");
-    }
-  }
-  return timing;
-}
-
 planning::Plan planFrom(const std::vector<std::string>& inputs) {
   if (inputs.size() == 1) return planning::readCheckedPlan(inputs.front());
   if (inputs.size() != 2) throw UsageError("expected a plan file or SOURCE TARGET (usage: trussmorph " + synopsis() + ")");
@@ -67,8 +51,6 @@ int runSimulateCommand(const Args& args, std::ostream& out) {
       "robots,k", po::value<std::string>()->default_value("1"), "number of hinge robots K (>= 1)")(
       "policy", po::value<std::string>()->default_value(std::string(agents::defaultDispatchPolicy().name)),
       ("dispatch policy: " + core::described(agents::dispatchPolicies())).c_str())(
-      "timing", po::value<std::string>(), "timing parameters, INI syntax (see --print-timing)")(
-      "set", po::value<std::vector<std::string>>(), "override one timing parameter: KEY=VALUE (repeatable)")(
       "print-timing", "print the effective timing parameters in INI syntax and exit")(
       "starts", po::value<std::string>(), "start positions: one line per robot, 'depot' or a ground bar (x,y,z)-(x,y,z)")(
       "seed", po::value<std::string>()->default_value("0"), "seed for the start spread and ties between robots")(
@@ -76,13 +58,14 @@ int runSimulateCommand(const Args& args, std::ostream& out) {
       "json", "print the summary as one JSON object")(
       "check", "re-check the rules at every structural change")(
       "max-events", po::value<std::string>()->default_value("0"), "hard cap on simulated events (0: from the plan size)");
+  addTimingOptions(options);
   po::positional_options_description positional;
   positional.add("input", 2);
   const auto vm = parseCommandLine(args, options, positional, synopsis(), out);
   if (!vm) return 0;
 
   agents::SimOptions sim;
-  sim.timing = timingFrom(*vm);
+  sim.timing = timingArgs(*vm);
   if (vm->count("print-timing")) {
     out << agents::timingToIni(sim.timing);
     return 0;

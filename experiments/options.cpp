@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/errors.hpp"
+#include "core/text_io.hpp"
 #include "planning/structure_ref.hpp"
 
 namespace trussmorph::experiments {
@@ -47,6 +48,27 @@ std::optional<po::variables_map> parseCommandLine(const Args& args, po::options_
 std::string requiredArg(const po::variables_map& vm, const std::string& name, const std::string& synopsis) {
   if (!vm.count(name)) throw UsageError("missing " + name + " (usage: trussmorph " + synopsis + ")");
   return vm[name].as<std::string>();
+}
+
+void addTimingOptions(po::options_description& options) {
+  options.add_options()("timing", po::value<std::string>(), "timing parameters, INI syntax (see simulate --print-timing)")(
+      "set", po::value<std::vector<std::string>>(), "override one timing parameter: KEY=VALUE (repeatable)");
+}
+
+agents::HingeTiming timingArgs(const po::variables_map& vm) {
+  agents::HingeTiming timing;
+  if (vm.count("timing")) {
+    const std::string path = vm["timing"].as<std::string>();
+    timing = agents::timingFromIni(core::readTextFile(path, agents::kMaxTimingFileBytes), path);
+  }
+  if (vm.count("set")) {
+    for (const std::string& item : vm["set"].as<std::vector<std::string>>()) {
+      const auto equals = item.find('=');
+      if (equals == std::string::npos) throw UsageError("--set: expected KEY=VALUE, got '" + item + "'");
+      agents::setTimingValue(timing, item.substr(0, equals), item.substr(equals + 1), "--set");
+    }
+  }
+  return timing;
 }
 
 }  // namespace trussmorph::experiments

@@ -9,6 +9,7 @@
 
 #include <boost/program_options.hpp>
 
+#include "agents/hinge_timing.hpp"
 #include "experiments/commands.hpp"
 #include "planning/structure.hpp"
 
@@ -28,5 +29,10 @@ planning::Structure structureArg(const std::string& ref, const std::string& what
 
 // The value of a required positional argument, or UsageError naming it.
 std::string requiredArg(const po::variables_map& vm, const std::string& name, const std::string& synopsis);
+
+// --timing FILE and --set KEY=VALUE (repeatable), and the timing they give over the defaults:
+// DataError on a bad file or value, UsageError on a --set without '='.
+void addTimingOptions(po::options_description& options);
+agents::HingeTiming timingArgs(const po::variables_map& vm);
 
 }  // namespace trussmorph::experiments

@@ -158,7 +158,7 @@ void checkReplayInputs(const planning::Plan& plan, const agents::Trace* trace, c
                       ": the viewer shows robots 0 to " + count(kMaxRobots - 1) + " (docs/viewer.md)");
     }
   }
-  const agents::TraceCheck traceCheck = agents::checkTrace(*trace, plan);
+  const agents::TraceCheck traceCheck = agents::checkTrace(*trace, plan, std::nullopt);
   if (!traceCheck.ok) {
     throw DataError(traceOrigin + ": does not execute the plan " + planOrigin + ": " + traceCheck.violation);
   }

@@ -28,7 +28,7 @@ std::size_t firstRow(const Trace& t, Action action, std::size_t from = 0) {
   return 0;
 }
 
-TraceCheck check(const Trace& t) { return checkTrace(t, builtinPlan("G1", "G3")); }
+TraceCheck check(const Trace& t) { return checkTrace(t, builtinPlan("G1", "G3"), HingeTiming{}); }
 
 }  // namespace
 
@@ -112,7 +112,7 @@ TEST_CASE("the checker rejects corrupted traces", "[check_trace]") {
   SECTION("a structure in two parts: the plan's source has a bar out of reach") {
     planning::Plan plan = builtinPlan("G1", "G3");
     plan.source.bars.push_back(bar({50, 50, 0}, {51, 50, 0}));
-    const TraceCheck c = checkTrace(goodTrace(), plan);
+    const TraceCheck c = checkTrace(goodTrace(), plan, HingeTiming{});
     CHECK_FALSE(c.ok);
     CHECK_THAT(c.violation, Catch::Contains("the structure is disconnected after detaching element"));
     CHECK_THAT(c.violation, Catch::Contains("(2 components)"));
@@ -126,6 +126,58 @@ TEST_CASE("the checker rejects corrupted traces", "[check_trace]") {
     row.a = planning::Node{0, 0, 0};
     t[d] = row;
     CHECK_FALSE(check(t).ok);
+  }
+}
+
+TEST_CASE("the checker rejects rows faster or slower than the timing model and the pose allow", "[check_trace]") {
+  SECTION("a detach of 1 s instead of detach_s") {
+    Trace t = goodTrace();
+    const std::size_t d = firstRow(t, Action::detach);
+    t[d].end = t[d].start + 1;
+    const TraceCheck c = check(t);
+    CHECK_FALSE(c.ok);
+    CHECK_THAT(c.violation, Catch::Contains("lasts 1 s, the timing model gives 10 s for detach_s"));
+    REQUIRE(c.row);
+    CHECK(*c.row == d);
+  }
+  SECTION("a translate faster than the bar's length allows") {
+    Trace t = goodTrace();
+    const std::size_t i = firstRow(t, Action::translate);
+    t[i].end = t[i].start + 0.5 * (t[i].end - t[i].start);
+    CHECK_THAT(check(t).violation, Catch::Contains("for a translate along the bar"));
+  }
+  SECTION("a robot's last release made 1 s longer") {
+    Trace t = goodTrace();
+    std::size_t last = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) last = t[i].robot == 0 ? i : last;
+    REQUIRE(t[last].action == Action::release);
+    t[last].end += 1;
+    CHECK_THAT(check(t).violation, Catch::Contains("the timing model gives 1.5 s for release_s"));
+  }
+  SECTION("a swing shortened") {
+    Trace t = goodTrace();
+    std::size_t i = firstRow(t, Action::step);
+    while (t[i].end - t[i].start < 1) i = firstRow(t, Action::step, i + 1);
+    t[i].end -= 0.5;
+    CHECK_THAT(check(t).violation, Catch::Contains("for a swing of"));
+  }
+  SECTION("a step without the rotation it needs") {
+    Trace t = goodTrace();
+    const std::size_t i = firstRow(t, Action::rotate);
+    t.erase(t.begin() + static_cast<long>(i));
+    CHECK_THAT(check(t).violation, Catch::Contains("steps without the rotation of"));
+  }
+  SECTION("a trace checked against another timing model") {
+    HingeTiming slower;
+    slower.detach_s = 7;
+    const TraceCheck c = checkTrace(goodTrace(), builtinPlan("G1", "G3"), slower);
+    CHECK_THAT(c.violation, Catch::Contains("the timing model gives 7 s for detach_s"));
+  }
+  SECTION("without a timing model durations are not checked") {
+    Trace t = goodTrace();
+    const std::size_t d = firstRow(t, Action::detach);
+    t[d].end = t[d].start + 1;
+    CHECK(checkTrace(t, builtinPlan("G1", "G3"), std::nullopt).ok);
   }
 }
 
@@ -144,7 +196,7 @@ TEST_CASE("the checker rejects a detach that cuts off part of a structure that w
   // structural change, so the check that looks at the change alone must see it.
   planning::Plan longer = plan;
   longer.source.bars.push_back(bar({2, 1, 1}, {3, 1, 1}));
-  const TraceCheck c = checkTrace(run.result.trace, longer);
+  const TraceCheck c = checkTrace(run.result.trace, longer, HingeTiming{});
   CHECK_FALSE(c.ok);
   CHECK_THAT(c.violation, Catch::Contains("the structure is disconnected after detaching element " +
                                           std::to_string(elementAt(source, bar({1, 1, 1}, {2, 1, 1})))));

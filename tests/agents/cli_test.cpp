@@ -46,6 +46,21 @@ TEST_CASE("simulate writes a trace that check-trace accepts and the same inputs 
   CHECK_THAT(check.out, Catch::Contains(": ok ("));
 }
 
+TEST_CASE("check-trace checks durations against the timing the trace was simulated with", "[cli][agents]") {
+  ScratchDir dir;
+  REQUIRE(runTrussmorph({"plan", "G2", "G3", "-o", dir.file("plan.json")}).status == 0);
+  REQUIRE(runTrussmorph({"simulate", dir.file("plan.json"), "--robots", "3", "--set", "detach_s=7", "--trace",
+                         dir.file("t.csv")})
+              .status == 0);
+  const CliRun plain = runTrussmorph({"check-trace", dir.file("t.csv"), dir.file("plan.json")});
+  CHECK(plain.status == 1);
+  CHECK_THAT(plain.out, Catch::Contains("lasts 7 s, the timing model gives 10 s for detach_s"));
+  const CliRun same = runTrussmorph({"check-trace", dir.file("t.csv"), dir.file("plan.json"), "--set", "detach_s=7"});
+  INFO(same.out << same.err);
+  CHECK(same.status == 0);
+  expectFailure({"check-trace", dir.file("t.csv"), dir.file("plan.json"), "--set", "detach_s=-1"}, 65, "detach_s");
+}
+
 TEST_CASE("simulate SOURCE TARGET --json prints one JSON object", "[cli][agents]") {
   const CliRun run = runTrussmorph({"simulate", "G2", "G3", "--robots", "2", "--policy", "parallel", "--json"});
   INFO(run.err);

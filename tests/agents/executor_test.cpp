@@ -180,6 +180,19 @@ TEST_CASE("property: random pairs x K in {1,3,8}, every policy", "[executor][pro
   CHECK(pairs >= 50);
 }
 
+TEST_CASE("a random 1k-bar pair with K = 64, every policy: completes, its trace checks with durations", "[executor][large]") {
+  const planning::PlanOutcome out =
+      planning::plan(planning::generateRandomPolycube(100, 1), planning::generateRandomPolycube(100, 2));
+  REQUIRE(out.status == planning::PlanStatus::ok);
+  REQUIRE(out.plan.source.bars.size() > 1000);
+  for (const DispatchPolicyEntry& policy : dispatchPolicies()) {
+    INFO(policy.name);
+    const CheckedRun run = simulateChecked(out.plan, 64, policy.name);
+    requireGoodRun(run, out.plan);
+    requireWithinBound(run, out.plan, HingeTiming{});
+  }
+}
+
 TEST_CASE("misuse and bad input are exceptions", "[executor][errors]") {
   const planning::Plan& plan = builtinPlan("G2", "G3");
   SimOptions options;
@@ -210,5 +223,5 @@ TEST_CASE("a robot starting on the bar to detach is sent out of the way", "[exec
   const SimResult result = simulate(plan, options);
   INFO(result.reason);
   REQUIRE(result.status == SimStatus::completed);
-  CHECK(checkTrace(result.trace, plan).ok);
+  CHECK(checkTrace(result.trace, plan, options.timing).ok);
 }

@@ -97,7 +97,7 @@ inline CheckedRun simulateChecked(const planning::Plan& plan, int robots, std::s
   options.seed = seed;
   options.check = true;
   CheckedRun run{simulate(plan, options), {}};
-  run.check = checkTrace(run.result.trace, plan);
+  run.check = checkTrace(run.result.trace, plan, options.timing);
   return run;
 }
 

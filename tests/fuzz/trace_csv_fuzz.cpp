@@ -15,9 +15,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const agents::Trace trace = agents::readTraceCsv(text, "in.csv");
     const agents::Trace back = agents::readTraceCsv(agents::traceCsv(trace), "back.csv");
     fuzz::requireProperty(back == trace, "a trace written and read again differs");
-    const agents::TraceCheck check = agents::checkTrace(trace, plan);
+    const agents::TraceCheck check = agents::checkTrace(trace, plan, agents::HingeTiming{});
     fuzz::requireProperty(check.ok == check.violation.empty(), "a trace verdict and its violation disagree");
-    fuzz::requireProperty(agents::checkTrace(back, plan).violation == check.violation,
+    fuzz::requireProperty(agents::checkTrace(back, plan, agents::HingeTiming{}).violation == check.violation,
                           "a trace written and read again checks differently");
   });
 }
