@@ -22,5 +22,4 @@ add_library(trussmorph_agents
 add_library(trussmorph::agents ALIAS trussmorph_agents)
 target_include_directories(trussmorph_agents PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(trussmorph_agents
-  PUBLIC trussmorph::planning trussmorph::engine trussmorph::core Eigen3::Eigen spdlog::spdlog
-  PRIVATE Boost::program_options)
+  PUBLIC trussmorph::planning trussmorph::engine trussmorph::core Eigen3::Eigen spdlog::spdlog)

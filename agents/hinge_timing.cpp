@@ -1,23 +1,19 @@
 #include "agents/hinge_timing.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <iomanip>
 #include <numbers>
 #include <sstream>
 
-#include <boost/program_options.hpp>
-
 #include "core/errors.hpp"
 #include "core/excerpt.hpp"
+#include "core/ini_values.hpp"
 #include "core/number_format.hpp"
 
 namespace trussmorph::agents {
 
 namespace {
-
-namespace po = boost::program_options;
 
 enum class Kind { positive, duration, capacity };
 
@@ -130,12 +126,7 @@ void validate(const HingeTiming& timing, const std::string& origin) {
 void setTimingValue(HingeTiming& timing, const std::string& key, const std::string& value, const std::string& origin) {
   const KeyInfo* info = findKey(key);
   if (!info) throw DataError(origin + ": unknown timing key '" + core::excerpt(key) + "' (known: " + knownKeys() + ")");
-  double number = 0;
-  const char* end = value.data() + value.size();
-  const auto [stop, error] = std::from_chars(value.data(), end, number);
-  if (error != std::errc() || stop != end) {
-    throw DataError(origin + ": " + key + " = '" + core::excerpt(value) + "': not a number");
-  }
+  const double number = core::parseFiniteNumber(key, value, origin);
   checkValue(*info, number, origin);
   if (info->real) {
     timing.*(info->real) = number;
@@ -145,26 +136,10 @@ void setTimingValue(HingeTiming& timing, const std::string& key, const std::stri
 }
 
 HingeTiming timingFromIni(const std::string& text, const std::string& origin, HingeTiming base) {
-  po::options_description description;
-  for (const KeyInfo& info : keyInfos()) {
-    description.add_options()(std::string(info.key.name).c_str(), po::value<std::string>());
-  }
-  std::istringstream in(text);
-  po::parsed_options parsed(&description);
-  try {
-    parsed = po::parse_config_file(in, description, false);
-  } catch (const po::unknown_option& e) {
-    throw DataError(origin + ": unknown timing key '" + core::excerpt(e.get_option_name()) + "' (known: " + knownKeys() + ")");
-  } catch (const po::invalid_config_file_syntax& e) {
-    // Not e.what(): Boost substitutes the line for "%invalid_line%" until none is left, which
-    // never ends when the line itself holds that placeholder.
-    throw DataError(origin + ": expected 'key = value', a [section] or a # comment, got '" + core::excerpt(e.tokens()) + "'");
-  } catch (const po::error& e) {
-    throw DataError(origin + ": " + core::excerpt(e.what(), 4 * core::kExcerptLength));
-  }
-  for (const po::option& option : parsed.options) {
-    if (option.value.size() != 1) throw DataError(origin + ": " + core::excerpt(option.string_key) + ": expected one value");
-    setTimingValue(base, option.string_key, option.value.front(), origin);
+  std::vector<std::string> names;
+  for (const KeyInfo& info : keyInfos()) names.emplace_back(info.key.name);
+  for (const core::IniValue& v : core::readIniValues(text, origin, names, "timing", knownKeys())) {
+    setTimingValue(base, v.key, v.value, origin);
   }
   return base;
 }

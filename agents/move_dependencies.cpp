@@ -92,9 +92,9 @@ std::vector<std::size_t> epochs(std::span<const Task> tasks, planning::LiveStruc
     for (std::size_t m = s; m < e; ++m) {
       const Task& t = tasks[m];
       if (t.fromBar) live.remove(*t.fromBar);
-      if (t.fromNode) live.unstore(*t.fromNode);
+      if (t.fromNode) live.unstore(*t.fromNode, t.type);
       if (t.toBar) live.add(*t.toBar);
-      if (t.toNode) live.store(*t.toNode);
+      if (t.toNode) live.store(*t.toNode, t.type);
     }
     starts.push_back(s);
     s = e;

@@ -27,6 +27,7 @@ std::vector<Task> tasksFromPlan(const planning::Plan& plan, const BarIndex& inde
     Task t;
     t.move = i;
     t.element = m.element;
+    t.type = m.type;
     if (const auto* bar = std::get_if<planning::Bar>(&m.from)) {
       t.fromBar = index.id(*bar);
     } else {

@@ -16,6 +16,7 @@ namespace trussmorph::agents {
 struct Task {
   std::size_t move = 0;
   std::size_t element = 0;
+  planning::BarType type = planning::BarType::side;  // the element's
   std::optional<std::size_t> fromBar;   // detach here, or
   std::optional<std::size_t> fromNode;  // retrieve here (node id)
   std::optional<std::size_t> toBar;     // attach here, or

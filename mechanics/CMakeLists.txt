@@ -8,4 +8,4 @@ add_library(trussmorph_mechanics
 )
 add_library(trussmorph::mechanics ALIAS trussmorph_mechanics)
 target_include_directories(trussmorph_mechanics PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(trussmorph_mechanics PUBLIC trussmorph::core Eigen3::Eigen PRIVATE Boost::program_options)
+target_link_libraries(trussmorph_mechanics PUBLIC trussmorph::core Eigen3::Eigen)

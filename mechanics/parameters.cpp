@@ -1,21 +1,20 @@
 #include "mechanics/parameters.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <optional>
 #include <sstream>
-
-#include <boost/program_options.hpp>
+#include <string>
+#include <vector>
 
 #include "core/errors.hpp"
+#include "core/excerpt.hpp"
+#include "core/ini_values.hpp"
 #include "core/number_format.hpp"
 
 namespace trussmorph::mechanics {
 
 namespace {
-
-namespace po = boost::program_options;
 
 struct KeyInfo {
   MechanicsKey key;
@@ -66,17 +65,6 @@ std::string knownKeys() {
   std::string names;
   for (const KeyInfo& info : keyInfos()) names += std::string(info.key.name) + ", ";
   return names + "area_m2, second_moment_m4 (derived)";
-}
-
-double parseNumber(const std::string& key, const std::string& value, const std::string& origin) {
-  double number = 0;
-  const char* end = value.data() + value.size();
-  const auto [stop, error] = std::from_chars(value.data(), end, number);
-  if (error != std::errc() || stop != end) {
-    throw DataError(origin + ": " + key + " = '" + value.substr(0, 40) + "': not a number");
-  }
-  if (!std::isfinite(number)) throw DataError(origin + ": " + key + ": not a finite number");
-  return number;
 }
 
 void checkDerived(const MechanicsParams& params, Derived which, const std::string& key, double given,
@@ -136,12 +124,12 @@ void validate(const MechanicsParams& params, const std::string& origin) {
 void setMechanicsValue(MechanicsParams& params, const std::string& key, const std::string& value,
                        const std::string& origin) {
   if (const auto derived = derivedKey(key)) {
-    checkDerived(params, *derived, key, parseNumber(key, value, origin), origin);
+    checkDerived(params, *derived, key, core::parseFiniteNumber(key, value, origin), origin);
     return;
   }
   const KeyInfo* info = findKey(key);
-  if (!info) throw DataError(origin + ": unknown mechanics key '" + key.substr(0, 40) + "' (known: " + knownKeys() + ")");
-  const double number = parseNumber(key, value, origin);
+  if (!info) throw DataError(origin + ": unknown mechanics key '" + core::excerpt(key) + "' (known: " + knownKeys() + ")");
+  const double number = core::parseFiniteNumber(key, value, origin);
   if (number <= 0) throw DataError(origin + ": " + key + " = " + core::shortestDouble(number) + ": must be greater than 0");
   MechanicsParams changed = params;
   changed.*(info->value) = number;
@@ -150,36 +138,19 @@ void setMechanicsValue(MechanicsParams& params, const std::string& key, const st
 }
 
 MechanicsParams mechanicsFromIni(const std::string& text, const std::string& origin, MechanicsParams base) {
-  po::options_description description;
-  for (const KeyInfo& info : keyInfos()) {
-    description.add_options()(std::string(info.key.name).c_str(), po::value<std::string>());
-  }
-  description.add_options()("area_m2", po::value<std::string>())("second_moment_m4", po::value<std::string>());
-  std::istringstream in(text);
-  po::parsed_options parsed(&description);
-  try {
-    parsed = po::parse_config_file(in, description, false);
-  } catch (const po::unknown_option& e) {
-    throw DataError(origin + ": unknown mechanics key '" + e.get_option_name().substr(0, 40) + "' (known: " +
-                    knownKeys() + ")");
-  } catch (const po::error& e) {
-    throw DataError(origin + ": " + e.what());
-  }
+  std::vector<std::string> names;
+  for (const KeyInfo& info : keyInfos()) names.emplace_back(info.key.name);
+  names.emplace_back("area_m2");
+  names.emplace_back("second_moment_m4");
+  const std::vector<core::IniValue> values = core::readIniValues(text, origin, names, "mechanics", knownKeys());
   // Settable keys first, whatever the order in the file; the wall is checked against the
   // diameter once both are read; derived values last, against the final section.
-  for (const po::option& option : parsed.options) {
-    if (option.value.size() != 1) throw DataError(origin + ": " + option.string_key + ": expected one value");
-    if (derivedKey(option.string_key)) continue;
-    const KeyInfo* info = findKey(option.string_key);
-    const double number = parseNumber(option.string_key, option.value.front(), origin);
-    base.*(info->value) = number;
+  for (const core::IniValue& v : values) {
+    if (!derivedKey(v.key)) base.*(findKey(v.key)->value) = core::parseFiniteNumber(v.key, v.value, origin);
   }
   validate(base, origin);
-  for (const po::option& option : parsed.options) {
-    if (const auto derived = derivedKey(option.string_key)) {
-      checkDerived(base, *derived, option.string_key, parseNumber(option.string_key, option.value.front(), origin),
-                   origin);
-    }
+  for (const core::IniValue& v : values) {
+    if (const auto derived = derivedKey(v.key)) checkDerived(base, *derived, v.key, core::parseFiniteNumber(v.key, v.value, origin), origin);
   }
   return base;
 }

@@ -33,6 +33,7 @@ struct MechanicsParams {
   double polarMomentM4() const;    // J = 2 I
   double barLengthM(int squaredLatticeLength) const;
   double barMassKg(int squaredLatticeLength) const;
+  bool operator==(const MechanicsParams&) const = default;
 };
 
 struct MechanicsKey {

@@ -265,6 +265,13 @@ TEST_CASE("a timing file line that holds Boost's placeholder %invalid_line% is r
                           Catch::Contains("got '%invalid_line%'"));
 }
 
+TEST_CASE("a mechanics file line that holds Boost's placeholder %invalid_line% is refused with 65 at once, not a hang") {
+  const CliRun run = runTrussmorph({"analyse", "G1", "--mechanics", data + "mechanics-placeholder-line.ini"});
+  CHECK(run.status == 65);
+  CHECK_THAT(run.err, Catch::Contains("mechanics-placeholder-line.ini: expected 'key = value'") &&
+                          Catch::Contains("got '%invalid_line%'"));
+}
+
 TEST_CASE("a sweep pair whose file path holds a NUL byte is refused with 65, not resolved to another file (found by structure_ref_fuzz)") {
   ScratchDir dir;
   const CliRun run = runTrussmorph({"sweep", "--spec", data + "sweep-pair-path-with-nul.json", "-o", dir.file("runs.csv"), "-q"});

@@ -4,7 +4,7 @@
 # build tree, so the committed corpus never changes under a run.
 set(TRUSSMORPH_FUZZ_SECONDS 5 CACHE STRING "How long `ctest --preset sanitize` runs each fuzz target")
 set(TRUSSMORPH_FUZZ_TARGETS
-  structure_json_fuzz plan_json_fuzz trace_csv_fuzz timing_ini_fuzz start_file_fuzz
+  structure_json_fuzz plan_json_fuzz trace_csv_fuzz timing_ini_fuzz mechanics_ini_fuzz start_file_fuzz
   sweep_spec_fuzz sweep_meta_fuzz structure_ref_fuzz)
 foreach(target IN LISTS TRUSSMORPH_FUZZ_TARGETS)
   add_executable(${target} ${target}.cpp)

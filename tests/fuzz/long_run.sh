@@ -11,7 +11,7 @@ out=${2:-build/fuzz-long}
 runs=${3:-1000000}
 shift $(($# < 3 ? $# : 3))
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(structure_json plan_json trace_csv timing_ini start_file sweep_spec sweep_meta structure_ref)
+[ ${#targets[@]} -gt 0 ] || targets=(structure_json plan_json trace_csv timing_ini mechanics_ini start_file sweep_spec sweep_meta structure_ref)
 status=0
 for t in "${targets[@]}"; do
   mkdir -p "$out/$t"

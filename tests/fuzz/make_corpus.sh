@@ -12,7 +12,7 @@ scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 
 rm -rf "$out"
-for t in structure_json plan_json trace_csv timing_ini start_file sweep_spec sweep_meta structure_ref; do
+for t in structure_json plan_json trace_csv timing_ini mechanics_ini start_file sweep_spec sweep_meta structure_ref; do
   mkdir -p "$out/${t}_fuzz"
 done
 
@@ -38,6 +38,10 @@ cp "$data"/agents/trace_*.csv "$out/trace_csv_fuzz/"
 # Timing files: the fixtures and the full default set as printed.
 cp "$data"/agents/*.ini "$data"/hostile/timing-*.ini "$out/timing_ini_fuzz/"
 "$cli" simulate G1 G2 --print-timing >"$out/timing_ini_fuzz/defaults.ini"
+
+# Mechanics files: the full default set as printed, the hostile fixtures.
+cp "$data"/hostile/mechanics-*.ini "$out/mechanics_ini_fuzz/"
+"$cli" analyse G1 --print-mechanics >"$out/mechanics_ini_fuzz/defaults.ini"
 
 # Start files: the first byte is the robot count less one (the target fuzzes a 3x3x1 box).
 for f in "$data"/agents/starts_*.txt; do
