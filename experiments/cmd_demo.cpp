@@ -59,7 +59,8 @@ void printTableOne(const SweepSpec& spec, const RunsTable& runs, const std::vect
       << "this build, reconstructed structures\n";
   out << std::left << std::setw(10) << "pair" << std::right << std::setw(8) << "moving" << std::setw(8) << "cost"
       << std::setw(8) << "queue" << "  |" << std::setw(8) << "moving" << std::setw(8) << "cost" << std::setw(9)
-      << "optimum" << std::setw(8) << "queue" << std::setw(12) << "plan" << std::setw(10) << "plan ms" << "\n";
+      << "optimum" << std::setw(8) << "queue" << std::setw(8) << "parked" << std::setw(12) << "plan" << std::setw(10)
+      << "plan ms" << "\n";
   for (const SweepPair& pair : spec.pairs) {
     out << std::left << std::setw(10) << pair.name() << std::right;
     if (const PaperRow* row = findPaperRow(paper, pair.source, pair.target)) {
@@ -75,7 +76,7 @@ void printTableOne(const SweepSpec& spec, const RunsTable& runs, const std::vect
     }
     const bool planned = row->costHops.has_value();
     out << std::setw(8) << shown(row->moving) << std::setw(8) << shown(row->costHops) << std::setw(9)
-        << shown(row->matchingCostHops) << std::setw(8) << shown(row->queued) << std::setw(12)
+        << shown(row->matchingCostHops) << std::setw(8) << shown(row->queued) << std::setw(8) << shown(row->parked) << std::setw(12)
         << (planned ? std::string_view("ok") : toString(row->status)) << std::setw(10) << std::fixed
         << std::setprecision(1) << 1000 * row->planWallS.value_or(0.0) << "\n";
   }

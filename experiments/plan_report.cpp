@@ -15,7 +15,7 @@ void printPlanSummary(std::ostream& out, const planning::Plan& plan, const plann
   out << "elements    kept " << s.kept << ", moving " << s.moving << ", leftover " << s.leftover << ", unbuilt "
       << s.unbuilt << "\n";
   out << "cost        " << s.cost << " hops in " << plan.moves.size() << " moves (matching optimum "
-      << s.matchingCost << "), queued " << s.queued << "\n";
+      << s.matchingCost << "), queued " << s.queued << " (stored, later retrieved), parked " << s.parked << " (left at a node)\n";
 }
 
 }  // namespace trussmorph::experiments

@@ -96,6 +96,7 @@ class World {
       const bool onTarget = at && targets_.count(*at);
       if (onTarget) continue;
       ++observed.leftover;
+      observed.parked += std::holds_alternative<Node>(where_[e]) ? 1 : 0;
       const BarType type = typeOf(plan_.source.bars[e]);
       if (emptyTargets[type] > 0) {
         return "element " + std::to_string(e) + " (" + std::string(toString(type)) + ") ends at " + describe(where_[e]) +
@@ -193,7 +194,7 @@ PlanCheck replayPlan(const Plan& plan) {
     if (auto bad = world.apply(m); !bad.empty()) return fail(bad, i);
     moved.insert(m.element);
     result.observed.cost += static_cast<long>(m.hops());
-    result.observed.queued += std::holds_alternative<Node>(m.to) ? 1 : 0;
+    result.observed.queued += std::holds_alternative<Node>(m.from) ? 1 : 0;  // each retrieve ends one temporary store
   }
   result.observed.moving = moved.size();
   if (auto bad = world.finish(result.observed); !bad.empty()) return fail(bad);
@@ -214,6 +215,7 @@ PlanCheck checkPlan(const Plan& plan) {
   if (s.queued != o.queued) return mismatch("queued", static_cast<long>(s.queued), static_cast<long>(o.queued));
   if (s.leftover != o.leftover) return mismatch("leftover", static_cast<long>(s.leftover), static_cast<long>(o.leftover));
   if (s.unbuilt != o.unbuilt) return mismatch("unbuilt", static_cast<long>(s.unbuilt), static_cast<long>(o.unbuilt));
+  if (s.parked != o.parked) return mismatch("parked", static_cast<long>(s.parked), static_cast<long>(o.parked));
   if (s.matchingCost < 0 || s.cost < s.matchingCost) {
     return fail("summary.cost " + std::to_string(s.cost) + " is below matching_cost " + std::to_string(s.matchingCost));
   }

@@ -33,9 +33,10 @@ struct PlanSummary {
   std::size_t moving = 0;        // distinct elements moved
   long matchingCost = 0;         // optimum of the assignment (Algorithm 1)
   long cost = 0;                 // hops actually travelled by the moves
-  std::size_t queued = 0;        // moves that end at a node
+  std::size_t queued = 0;        // temporary stores: moves to a node whose element a later move retrieves
   std::size_t leftover = 0;      // elements not at a target bar at the end (in place or parked)
   std::size_t unbuilt = 0;       // target bars left empty
+  std::size_t parked = 0;        // leftovers that end stored at a node (stored, never retrieved)
   bool operator==(const PlanSummary&) const = default;
 };
 

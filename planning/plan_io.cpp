@@ -88,7 +88,7 @@ nlohmann::json toJson(const Plan& plan) {
   }
   const PlanSummary& s = plan.summary;
   return json{{"format", "trussmorph.plan"},
-              {"version", 1},
+              {"version", 2},
               {"source", structure(plan.source)},
               {"target", structure(plan.target)},
               {"placement",
@@ -99,6 +99,7 @@ nlohmann::json toJson(const Plan& plan) {
                 {"matching_cost", s.matchingCost},
                 {"cost", s.cost},
                 {"queued", s.queued},
+                {"parked", s.parked},
                 {"leftover", s.leftover},
                 {"unbuilt", s.unbuilt}}},
               {"moves", moves}};
@@ -109,7 +110,10 @@ Plan planFromJson(const nlohmann::json& doc, const std::string& origin) {
   const json& format = member(doc, "format", origin);
   if (format != "trussmorph.plan") throw DataError(origin + ": format is " + core::excerpt(format) + ", expected \"trussmorph.plan\"");
   const json& version = member(doc, "version", origin);
-  if (version != 1) throw DataError(origin + ": unsupported plan version " + core::excerpt(version) + " (this build reads 1)");
+  if (version == 1) {
+    throw DataError(origin + ": plan version 1 counts parked elements as queued; this build reads version 2: plan again");
+  }
+  if (version != 2) throw DataError(origin + ": unsupported plan version " + core::excerpt(version) + " (this build reads 2)");
   Plan plan;
   plan.source = structurePart(member(doc, "source", origin), origin + ": source");
   plan.target = structurePart(member(doc, "target", origin), origin + ": target");
@@ -127,11 +131,11 @@ Plan planFromJson(const nlohmann::json& doc, const std::string& origin) {
   plan.placement.dy = t.y;
   const std::string sw = origin + ": summary";
   const json& summary = member(doc, "summary", origin);
-  onlyKeys(summary, {"kept", "moving", "matching_cost", "cost", "queued", "leftover", "unbuilt"}, sw);
+  onlyKeys(summary, {"kept", "moving", "matching_cost", "cost", "queued", "parked", "leftover", "unbuilt"}, sw);
   plan.summary = PlanSummary{count(summary, "kept", sw),     count(summary, "moving", sw),
                              hops(summary, "matching_cost", sw), hops(summary, "cost", sw),
                              count(summary, "queued", sw),   count(summary, "leftover", sw),
-                             count(summary, "unbuilt", sw)};
+                             count(summary, "unbuilt", sw),  count(summary, "parked", sw)};
   const json& moves = member(doc, "moves", origin);
   if (!moves.is_array()) throw DataError(origin + ": moves: expected an array");
   for (std::size_t i = 0; i < moves.size(); ++i) {

@@ -100,6 +100,7 @@ std::vector<RunColumn> buildColumns() {
                 column("matching_cost_hops", "hops", [](auto& r) -> auto& { return r.matchingCostHops; }),
                 column("cost_hops", "hops", [](auto& r) -> auto& { return r.costHops; }),
                 column("queued", "moves", [](auto& r) -> auto& { return r.queued; }),
+                column("parked", "elements", [](auto& r) -> auto& { return r.parked; }),
                 column("leftover", "elements", [](auto& r) -> auto& { return r.leftover; }),
                 column("unbuilt", "bars", [](auto& r) -> auto& { return r.unbuilt; }),
                 column("placement_rotation_deg", "degrees", [](auto& r) -> auto& { return r.placementRotationDeg; }),
@@ -155,6 +156,7 @@ void setPlan(RunRecord& r, const PlannedPair& planned) {
   r.matchingCostHops = s.matchingCost;
   r.costHops = s.cost;
   r.queued = s.queued;
+  r.parked = s.parked;
   r.leftover = s.leftover;
   r.unbuilt = s.unbuilt;
   r.planMoves = plan.moves.size();

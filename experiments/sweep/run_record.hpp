@@ -48,6 +48,7 @@ struct RunRecord {
   std::optional<long> matchingCostHops;
   std::optional<long> costHops;
   std::optional<std::size_t> queued;
+  std::optional<std::size_t> parked;
   std::optional<std::size_t> leftover;
   std::optional<std::size_t> unbuilt;
   std::optional<int> placementRotationDeg;

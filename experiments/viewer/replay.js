@@ -788,7 +788,7 @@
   document.getElementById('title').textContent = raw.title;
   document.getElementById('summary').textContent = (traceMode ? 'trace: ' + robotCount + ' robot(s), ' + rows.count +
     ' rows, makespan ' + duration.toFixed(1) + ' s; ' : 'plan: ') + moves.count + ' moves, ' + summary.moving + ' elements moved, ' +
-    summary.cost + ' hops, ' + summary.queued + ' stored, ' + summary.leftover + ' leftover, ' + summary.unbuilt + ' unbuilt';
+    summary.cost + ' hops, ' + summary.queued + ' queued, ' + summary.parked + ' parked, ' + summary.leftover + ' leftover, ' + summary.unbuilt + ' unbuilt';
   const swatch = (c) => '<span class="swatch" style="background:#' + c.toString(16).padStart(6, '0') + '"></span>';
   legend.innerHTML = '<b>Keys</b><table>' +
     [['Space', 'play / pause'], ['Left / Right', 'previous / next move'], ['- / +', 'slower / faster'],

@@ -98,7 +98,7 @@ nlohmann::json planJson(const planning::Plan& plan, Ids& ids) {
           {"targetBars", target.base64()},
           {"summary",
            {{"kept", s.kept}, {"moving", s.moving}, {"matching_cost", s.matchingCost}, {"cost", s.cost},
-            {"queued", s.queued}, {"leftover", s.leftover}, {"unbuilt", s.unbuilt}}},
+            {"queued", s.queued}, {"parked", s.parked}, {"leftover", s.leftover}, {"unbuilt", s.unbuilt}}},
           {"moves",
            {{"count", plan.moves.size()}, {"element", element.base64()}, {"from", from.base64()}, {"to", to.base64()},
             {"pathStart", pathStart.base64()}, {"path", path.base64()}}}};

@@ -50,7 +50,7 @@ TEST_CASE("check reports the first violated invariant of a tampered plan with st
 
 TEST_CASE("check names the file and item of a malformed plan, with status 65") {
   ScratchDir dir;
-  std::ofstream(dir.file("broken.json")) << R"({"format": "trussmorph.plan", "version": 1, "source": 3})";
+  std::ofstream(dir.file("broken.json")) << R"({"format": "trussmorph.plan", "version": 2, "source": 3})";
   const CliRun check = runTrussmorph({"check", dir.file("broken.json")});
   REQUIRE(check.status == 65);
   REQUIRE_THAT(check.err, Catch::Contains("broken.json") && Catch::Contains("source"));

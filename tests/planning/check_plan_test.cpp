@@ -49,6 +49,31 @@ TEST_CASE("the checker accepts a correct hand-made plan") {
   REQUIRE(c.ok);
 }
 
+TEST_CASE("the checker counts a store that is later retrieved as queued and one never retrieved as parked") {
+  // handPlan's post goes to the new corner post by way of a stop at the node (0,0,0).
+  Plan p = handPlan();
+  const Move direct = p.moves[0];
+  p.moves = {Move{2, BarType::side, direct.from, Node{0, 0, 0}, {Node{1, 0, 0}, Node{0, 0, 0}}},
+             Move{2, BarType::side, Node{0, 0, 0}, direct.to, {Node{0, 0, 0}}}};
+  p.summary = PlanSummary{2, 1, 1, 1, 1, 0, 0, 0};
+  const PlanCheck retrieved = checkPlan(p);
+  INFO(retrieved.violation);
+  REQUIRE(retrieved.ok);
+  p.summary.queued = 0;
+  REQUIRE_THAT(checkPlan(p).violation, Catch::Contains("summary.queued is 0 but the moves give 1"));
+  // An L of three ground bars whose end bar is not wanted: it is stored at (1,0,0) and stays there.
+  Plan parked;
+  parked.source = Structure{"L", {bar({0, 0, 0}, {1, 0, 0}), bar({1, 0, 0}, {1, 1, 0}), bar({1, 1, 0}, {2, 1, 0})}};
+  parked.target = Structure{"two", {bar({0, 0, 0}, {1, 0, 0}), bar({1, 0, 0}, {1, 1, 0})}};
+  parked.moves = {Move{2, BarType::side, bar({1, 1, 0}, {2, 1, 0}), Node{1, 0, 0}, {Node{1, 1, 0}, Node{1, 0, 0}}}};
+  parked.summary = PlanSummary{2, 1, 0, 1, 0, 1, 0, 1};
+  const PlanCheck kept = checkPlan(parked);
+  INFO(kept.violation);
+  REQUIRE(kept.ok);
+  parked.summary.parked = 0;
+  REQUIRE_THAT(checkPlan(parked).violation, Catch::Contains("summary.parked is 0 but the moves give 1"));
+}
+
 TEST_CASE("the checker rejects a path through a bar that is not present") {
   Plan p = goodPlan();
   Move& m = p.moves[2];
@@ -164,12 +189,12 @@ TEST_CASE("the checker rejects an element stored on a node that later leaves the
   p.target = Structure{"two", {bar({0, 0, 0}, {1, 0, 0}), bar({1, 0, 0}, {2, 0, 0})}};
   p.moves = {Move{1, BarType::side, bar({1, 0, 0}, {2, 0, 0}), Node{1, 0, 0}, {Node{1, 0, 0}}}};
   // Storing is fine only if the rest stays connected: it does not, the checker must say so first.
-  p.summary = PlanSummary{2, 1, 0, 0, 1, 1, 0};
+  p.summary = PlanSummary{2, 1, 0, 0, 0, 1, 0, 1};
   REQUIRE_FALSE(checkPlan(p).ok);
   p.moves = {Move{2, BarType::side, bar({2, 0, 0}, {3, 0, 0}), Node{2, 0, 0}, {Node{2, 0, 0}}},
              Move{1, BarType::side, bar({1, 0, 0}, {2, 0, 0}), Node{1, 0, 0}, {Node{1, 0, 0}}}};
   p.target.bars = {bar({0, 0, 0}, {1, 0, 0})};
-  p.summary = PlanSummary{1, 2, 0, 0, 2, 2, 0};
+  p.summary = PlanSummary{1, 2, 0, 0, 0, 2, 0, 2};
   const PlanCheck c = checkPlan(p);
   REQUIRE_FALSE(c.ok);
   REQUIRE(c.move == 1u);

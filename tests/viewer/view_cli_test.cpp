@@ -80,7 +80,7 @@ TEST_CASE("view escapes a title so that it cannot end the page's data or title e
 
 TEST_CASE("view refuses a malformed plan file with status 65 and writes nothing") {
   ScratchDir dir;
-  writeFile(dir.file("bad.json"), "{\"format\": \"trussmorph.plan\", \"version\": 1, \"moves\": [");
+  writeFile(dir.file("bad.json"), "{\"format\": \"trussmorph.plan\", \"version\": 2, \"moves\": [");
   expectRefusal(dir, {"view", dir.file("bad.json"), "-o", dir.file("r.html")}, 65, "bad.json");
 }
 
