@@ -204,6 +204,7 @@ class Replay {
         if (r.a->z != 0) broken("starts on " + planning::toString(*bar) + " away from the ground");
         reserve(*bar, r.robot);
         s = RobotState{true, *r.a, {*bar}, std::nullopt, std::nullopt, std::nullopt, {}};
+        arrive(s.node, r.robot);
         return;
       case Action::rotate:
         onStructureAtA(s, r);
@@ -225,6 +226,7 @@ class Replay {
           if (r.a->z != 0) broken("climbs on away from the ground");
           s.onStructure = true;
           s.node = *r.a;
+          arrive(s.node, r.robot);
         } else {
           onStructureAtA(s, r);
           if (s.swungOnto != *bar) broken("grips " + planning::toString(*bar) + " without a step onto it");
@@ -239,6 +241,7 @@ class Replay {
       case Action::translate:
         onStructureAtA(s, r);
         if (soleGrip(s, "a translate") != *bar) broken("translates along a bar it does not grip");
+        leave(s.node, r.robot);
         return;
       case Action::detach:
         onStructureAtA(s, r);
@@ -402,10 +405,12 @@ class Replay {
         if (s.grips.empty()) {
           if (!planning::touchesGround(*bar) || s.node.z != 0) broken("lets go of the structure away from the ground");
           s.onStructure = false;
+          leave(s.node, r.robot);
         }
         return;
       case Action::translate:
         s.node = *r.b;
+        arrive(s.node, r.robot);
         if (s.carrying) {
           ++loadedHops_;
           s.travelled.push_back(s.node);
@@ -471,6 +476,24 @@ class Replay {
     }
   }
 
+  // Robot bodies: a robot's hinge is at its node from its start, climb or the end of a translate
+  // onto it until a translate away begins or it leaves; at most node_capacity at a time.
+  void arrive(const Node& node, std::size_t robot) {
+    if (!timing_) return;
+    std::vector<std::size_t>& at = hinges_[node];
+    if (at.size() >= static_cast<std::size_t>(timing_->node_capacity)) {
+      broken("its hinge arrives at " + planning::toString(node) + " where robot " + std::to_string(at.front()) +
+             "'s already is (node_capacity " + std::to_string(timing_->node_capacity) + ")");
+    }
+    at.push_back(robot);
+  }
+
+  void leave(const Node& node, std::size_t robot) {
+    if (!timing_) return;
+    std::vector<std::size_t>& at = hinges_[node];
+    at.erase(std::remove(at.begin(), at.end(), robot), at.end());
+  }
+
   bool present(const Bar& bar) const {
     const auto id = live_.findBar(bar);
     return id && live_.present(*id);
@@ -511,6 +534,7 @@ class Replay {
   planning::LiveStructure live_;         // the plan's bars; present ones, stored elements
   std::map<Bar, std::size_t> occupant_;
   std::map<Bar, std::size_t> reservedBy_;
+  std::map<Node, std::vector<std::size_t>> hinges_;  // the robots whose hinge is at each node
   std::map<Node, std::set<std::size_t>> stored_;
   std::vector<std::deque<std::size_t>> movesOf_;
   std::optional<std::size_t> current_;

@@ -24,7 +24,8 @@ struct TraceCheck {
 };
 
 // `timing`: the model the trace was simulated with; every row's duration is checked against it
-// and the robot's pose. Without it (nullopt) durations are not checked.
+// and the robot's pose, and at most node_capacity robot hinges may be at a node at a time.
+// Without it (nullopt) neither is checked.
 TraceCheck checkTrace(const Trace& trace, const planning::Plan& plan, const std::optional<HingeTiming>& timing);
 
 }  // namespace trussmorph::agents

@@ -4,6 +4,7 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <span>
 
 #include "agents/bar_index.hpp"
 #include "agents/log.hpp"
@@ -48,12 +49,13 @@ struct Robot {
   bool sentHome = false;               // idle, asked to climb down to the depot
 };
 
-// A timed itinerary for one robot: its actions from a start time t0 on, and the bars it holds.
+// A timed itinerary for one robot: its actions from a start time t0 on, and the bars and nodes
+// (reservation slots) it holds.
 struct Itinerary {
   std::size_t robot = 0;
   std::vector<Op> ops;
-  std::vector<Occupancy> holds;        // relative to t0, without the bar it stands on now
-  std::optional<double> heldUntil;     // relative release of the bar it stands on now
+  std::vector<Occupancy> holds;        // relative to t0, without the bar and node it stands on now
+  std::vector<std::pair<std::size_t, double>> heldUntil;  // relative end of those holds, if they end
   double t0 = 0;
   double ready = 0;                    // absolute time it stands ready to start the move
 };
@@ -62,8 +64,6 @@ struct InFlight {
   const Task* task = nullptr;
   bool detached = false;
 };
-
-bool contains(const std::vector<std::size_t>& v, std::size_t x) { return std::find(v.begin(), v.end(), x) != v.end(); }
 
 class Executor {
  public:
@@ -76,9 +76,10 @@ class Executor {
         structure_(liveStructure(index_, plan)),
         routes_(index_, timing_),
         tasks_(tasksFromPlan(plan, index_)),
-        reservations_(index_.size()),
+        reservations_(index_.size() + index_.nodeCount()),
         started_(tasks_.size(), 0),
-        idleOn_(index_.size()) {
+        idleOn_(index_.size()),
+        idleAt_(index_.nodeCount()) {
     robots_.resize(starts.size());
     for (std::size_t r = 0; r < robots_.size(); ++r) {
       Robot& robot = robots_[r];
@@ -89,6 +90,7 @@ class Executor {
         robot.pose = Pose{*starts[r], startNode(*starts[r])};
         robot.grips = {bar};
         reservations_.add(bar, r, 0, kForever);
+        reservations_.add(nodeSlot(robot.pose->node), r, 0, kForever);
         row.a = robot.pose->node;
         row.b = otherEnd(*starts[r], robot.pose->node);
       }
@@ -228,48 +230,61 @@ class Executor {
 
   // ---- timing ---------------------------------------------------------------------------
 
-  // The bars the ops hold and when, relative to their start: from the start of the step onto
-  // a present bar (or the climb onto it) to the end of its release; a detached bar and the bar
-  // the robot ends on are held for good. `held` is the bar the robot stands on at the start.
-  void timeHolds(Itinerary& it, std::optional<std::size_t> held) const {
+  // The reservation slot of a node: slots [0, bars) are the bars, then one per node.
+  std::size_t nodeSlot(const Node& node) const { return index_.size() + index_.nodeId(node); }
+  std::size_t nodeSlotOf(const RouteState& s) const { return index_.size() + index_.endNode(s.bar, s.end); }
+
+  // The bars and nodes the ops hold and when, relative to their start. A bar: from the start of
+  // the step onto it while present (or the climb onto it) to the end of its release; a detached
+  // bar and the bar the robot ends on are held for good. A node: from the start of the first op
+  // with the hinge at it (a translate holds both ends) to the end of the translate away from it
+  // or of the release that leaves the structure; the node the robot ends on is held for good.
+  // `held` are the bar and node the robot stands on at the start.
+  void timeHolds(Itinerary& it, std::span<const std::size_t> held) const {
     std::vector<std::pair<std::size_t, double>> open;
-    if (held) open.emplace_back(*held, -kForever);
+    for (std::size_t slot : held) open.emplace_back(slot, -kForever);
     double t = 0;
-    auto close = [&](std::size_t bar, double end) {
-      const auto found = std::find_if(open.begin(), open.end(), [&](const auto& o) { return o.first == bar; });
+    auto isOpen = [&](std::size_t slot) {
+      return std::any_of(open.begin(), open.end(), [&](const auto& o) { return o.first == slot; });
+    };
+    auto start = [&](std::size_t slot, double from) {
+      if (!isOpen(slot)) open.emplace_back(slot, from);
+    };
+    auto close = [&](std::size_t slot, double end) {
+      const auto found = std::find_if(open.begin(), open.end(), [&](const auto& o) { return o.first == slot; });
       if (found == open.end()) return;
       if (found->second == -kForever) {
-        it.heldUntil = end;
+        it.heldUntil.emplace_back(slot, end);
       } else {
-        it.holds.push_back(Occupancy{bar, found->second, end});
+        it.holds.push_back(Occupancy{slot, found->second, end});
       }
       open.erase(found);
     };
     for (const Op& op : it.ops) {
       const double end = t + op.seconds;
       const bool opens = (op.action == Action::step && structure_.present(*op.bar)) ||
-                         (op.action == Action::grip && !contains(openBars(open), *op.bar));
+                         (op.action == Action::grip && !isOpen(*op.bar));
       if (opens) open.emplace_back(*op.bar, t);
+      start(nodeSlot(op.node), t);
+      if (op.action == Action::translate) {
+        start(nodeSlot(otherEnd(index_.bar(*op.bar), op.node)), t);
+        close(nodeSlot(op.node), end);
+      }
       if (op.action == Action::release) close(*op.bar, end);
+      if (op.action == Action::release && !op.after) close(nodeSlot(op.node), end);
       if (op.action == Action::detach) close(*op.bar, kForever);
       t = end;
     }
-    for (const auto& [bar, from] : open) {
-      if (from != -kForever) it.holds.push_back(Occupancy{bar, from, kForever});
+    for (const auto& [slot, from] : open) {
+      if (from != -kForever) it.holds.push_back(Occupancy{slot, from, kForever});
     }
-  }
-
-  static std::vector<std::size_t> openBars(const std::vector<std::pair<std::size_t, double>>& open) {
-    std::vector<std::size_t> bars;
-    for (const auto& [bar, from] : open) bars.push_back(bar);
-    return bars;
   }
 
   // Times the itinerary (ops already in it) for `robot` (nullopt: from the depot); false when
   // an open-ended hold is in the way.
   bool schedule(Itinerary& it, std::optional<std::size_t> robot) const {
-    std::optional<std::size_t> held;
-    if (robot && robots_[*robot].pose) held = index_.id(robots_[*robot].pose->bar);
+    std::vector<std::size_t> held;
+    if (robot && robots_[*robot].pose) held = {index_.id(robots_[*robot].pose->bar), nodeSlot(robots_[*robot].pose->node)};
     timeHolds(it, held);
     const auto t0 = reservations_.earliestStart(it.holds, robot, sim_.now());
     if (!t0) return false;
@@ -300,6 +315,18 @@ class Executor {
     return !holder || (ignoreIdle && idle(*holder));
   }
 
+  // A node a robot's hinge may plan to pass: not held for good by someone else (with
+  // `ignoreIdle`, idle robots do not count).
+  bool nodeOpen(std::size_t slot, std::optional<std::size_t> robot, bool ignoreIdle) const {
+    const auto holder = reservations_.holderForever(slot, robot);
+    return !holder || (ignoreIdle && idle(*holder));
+  }
+
+  // A state a robot may plan to stand in: its bar and its node open.
+  bool stateOpen(const RouteState& s, std::optional<std::size_t> robot, bool ignoreIdle) const {
+    return open(s.bar, robot, ignoreIdle) && nodeOpen(nodeSlotOf(s), robot, ignoreIdle);
+  }
+
   bool isEntry(const RouteState& s) const {
     const Bar& bar = index_.bar(s.bar);
     return (s.end == 0 ? bar.a : bar.b).z == 0;
@@ -315,11 +342,14 @@ class Executor {
     return states;
   }
 
-  // Whether the element's bar and path are free for a robot to take task t.
+  // Whether the element's bar and the path's bars and nodes are free for a robot to take task t.
   bool taskOpen(const Task& t, bool ignoreIdle) const {
     if (t.fromBar && !open(*t.fromBar, std::nullopt, ignoreIdle)) return false;
-    return std::all_of(t.pathBars.begin(), t.pathBars.end(),
-                       [&](std::size_t bar) { return bar != t.fromBar && open(bar, std::nullopt, ignoreIdle); });
+    const bool nodes = std::all_of(t.path.begin(), t.path.end(),
+                                   [&](const Node& n) { return nodeOpen(nodeSlot(n), std::nullopt, ignoreIdle); });
+    return nodes && std::all_of(t.pathBars.begin(), t.pathBars.end(), [&](std::size_t bar) {
+             return bar != t.fromBar && open(bar, std::nullopt, ignoreIdle);
+           });
   }
 
   // The way from the nearest available robot (an idle one, or one climbing on from the depot)
@@ -327,23 +357,28 @@ class Executor {
   std::optional<std::pair<std::optional<std::size_t>, Route>> nearestApproach(const Task& t) const {
     if (!taskOpen(t, false)) return std::nullopt;
     for (const Robot& r : robots_) {
-      if (idle(r.id)) idleOn_[index_.id(r.pose->bar)] = r.id;
+      if (!idle(r.id)) continue;
+      idleOn_[index_.id(r.pose->bar)] = r.id;
+      idleAt_[index_.nodeId(r.pose->node)] = r.id;
     }
     const bool depot = firstInDepot().has_value();
-    // An idle robot's bar is a goal, never a way through.
+    const auto idleAt = [&](const RouteState& s) { return idleAt_[index_.endNode(s.bar, s.end)]; };
+    // An idle robot's bar and the node its hinge is at are goals, never a way through: at its
+    // node it steps onto the route's bar, elsewhere on its bar it translates first.
     const auto usable = [&](const RouteState& s) {
-      return s.bar != t.fromBar && (open(s.bar, std::nullopt, false) || idleOn_[s.bar]);
+      if (s.bar == t.fromBar) return false;
+      if (idleAt(s)) return true;
+      return idleOn_[s.bar] ? nodeOpen(nodeSlotOf(s), std::nullopt, false) : stateOpen(s, std::nullopt, false);
     };
-    const auto goal = [&](const RouteState& s) { return idleOn_[s.bar] || (depot && isEntry(s)); };
-    // Reaching an idle robot's bar at its far end costs the translate to that end.
+    const auto goal = [&](const RouteState& s) { return idleAt(s) || idleOn_[s.bar] || (depot && isEntry(s)); };
     const auto extra = [&](const RouteState& s) {
-      if (!idleOn_[s.bar] || stateOf(*robots_[*idleOn_[s.bar]].pose) == s) return 0.0;
+      if (idleAt(s) || !idleOn_[s.bar]) return 0.0;
       return timing_.translateSeconds(index_.bar(s.bar));
     };
     std::optional<std::pair<std::optional<std::size_t>, Route>> approach;
     if (auto found = routes_.shortest(workStates(t), usable, goal, extra)) {
       std::reverse(found->begin(), found->end());
-      const std::optional<std::size_t> robot = idleOn_[found->front().bar];
+      const std::optional<std::size_t> robot = idleAt(found->front()) ? idleAt(found->front()) : idleOn_[found->front().bar];
       if (robot) {
         const RouteState at = stateOf(*robots_[*robot].pose);
         if (at != found->front()) found->insert(found->begin(), at);
@@ -351,7 +386,9 @@ class Executor {
       approach.emplace(robot, std::move(*found));
     }
     for (const Robot& r : robots_) {
-      if (idle(r.id)) idleOn_[index_.id(r.pose->bar)].reset();
+      if (!idle(r.id)) continue;
+      idleOn_[index_.id(r.pose->bar)].reset();
+      idleAt_[index_.nodeId(r.pose->node)].reset();
     }
     return approach;
   }
@@ -359,7 +396,7 @@ class Executor {
   // The way from the depot to task t counting idle robots as gone: who would have to leave.
   std::optional<Route> approachIgnoringIdle(const Task& t) const {
     if (!taskOpen(t, true)) return std::nullopt;
-    const auto usable = [&](const RouteState& s) { return s.bar != t.fromBar && open(s.bar, std::nullopt, true); };
+    const auto usable = [&](const RouteState& s) { return s.bar != t.fromBar && stateOpen(s, std::nullopt, true); };
     const auto entry = [&](const RouteState& s) { return isEntry(s); };
     return routes_.shortest(workStates(t), usable, entry);
   }
@@ -442,20 +479,25 @@ class Executor {
     sendHome();
   }
 
-  // Idle robots on some way to task t go home.
+  // Idle robots on some way to task t (on its bars or nodes) go home.
   void evictFor(const Task& t) {
     if (const auto route = approachIgnoringIdle(t)) {
-      std::vector<std::size_t> bars = t.pathBars;
-      if (t.fromBar) bars.push_back(*t.fromBar);
-      for (const RouteState& s : *route) bars.push_back(s.bar);
-      evict(bars);
+      std::vector<std::size_t> slots = t.pathBars;
+      if (t.fromBar) slots.push_back(*t.fromBar);
+      for (const Node& n : t.path) slots.push_back(nodeSlot(n));
+      for (const RouteState& s : *route) {
+        slots.push_back(s.bar);
+        slots.push_back(nodeSlotOf(s));
+      }
+      evict(slots);
     }
   }
 
-  void evict(const std::vector<std::size_t>& bars) {
+  // Idle robots holding one of the reservation slots (bars or nodes) go home.
+  void evict(const std::vector<std::size_t>& slots) {
     bool more = false;
-    for (std::size_t bar : bars) {
-      const auto holder = reservations_.holderForever(bar, std::nullopt);
+    for (std::size_t slot : slots) {
+      const auto holder = reservations_.holderForever(slot, std::nullopt);
       if (!holder || !idle(*holder) || robots_[*holder].sentHome) continue;
       robots_[*holder].sentHome = more = true;
     }
@@ -480,15 +522,18 @@ class Executor {
         }
       }
       if (auto blocked = homeRoute(r, true)) {
-        std::vector<std::size_t> bars;
-        for (const RouteState& s : *blocked) bars.push_back(s.bar);
-        evict(bars);
+        std::vector<std::size_t> slots;
+        for (const RouteState& s : *blocked) {
+          slots.push_back(s.bar);
+          slots.push_back(nodeSlotOf(s));
+        }
+        evict(slots);
       }
     }
   }
 
   std::optional<Route> homeRoute(const Robot& r, bool ignoreIdle) const {
-    const auto usable = [&](const RouteState& s) { return open(s.bar, r.id, ignoreIdle); };
+    const auto usable = [&](const RouteState& s) { return stateOpen(s, r.id, ignoreIdle); };
     const auto exit = [&](const RouteState& s) { return isEntry(s); };
     const RouteState from[] = {stateOf(*r.pose)};
     return routes_.shortest(from, usable, exit);
@@ -507,7 +552,7 @@ class Executor {
   // Books the itinerary's holds and starts it, waiting first until its start time.
   void commit(Robot& r, Itinerary it, Mode mode) {
     const double now = sim_.now();
-    if (r.pose && it.heldUntil) reservations_.close(index_.id(r.pose->bar), r.id, it.t0 + *it.heldUntil);
+    for (const auto& [slot, until] : it.heldUntil) reservations_.close(slot, r.id, it.t0 + until);
     for (const Occupancy& o : it.holds) {
       reservations_.prune(o.bar, now);
       reservations_.add(o.bar, r.id, it.t0 + o.from, o.to == kForever ? kForever : it.t0 + o.to);
@@ -669,8 +714,9 @@ class Executor {
   std::vector<Robot> robots_;
   std::vector<InFlight> inFlight_;
   std::vector<char> started_;
-  // scratch for nearestApproach: the idle robot on each bar, empty between calls
+  // scratch for nearestApproach: the idle robot on each bar and at each node, empty between calls
   mutable std::vector<std::optional<std::size_t>> idleOn_;
+  mutable std::vector<std::optional<std::size_t>> idleAt_;  // the idle robot whose hinge is at each node
   engine::Simulation sim_;
   Trace trace_;
   std::size_t nextMove_ = 0;

@@ -34,7 +34,8 @@ struct KeyInfo {
   TimingKey key;
   Kind kind;
   Range range;
-  double HingeTiming::*real = nullptr;  // null for the capacity
+  double HingeTiming::*real = nullptr;  // null for the whole-number keys, which have
+  int HingeTiming::*whole = nullptr;
 };
 
 const std::vector<KeyInfo>& keyInfos() {
@@ -53,7 +54,10 @@ const std::vector<KeyInfo>& keyInfos() {
        &HingeTiming::attach_s},
       {{"store_s", "s", "leave a carried element at a node connector, seconds"}, Kind::duration, kDurationRange, &HingeTiming::store_s},
       {{"retrieve_s", "s", "take an element from a node connector, seconds"}, Kind::duration, kDurationRange, &HingeTiming::retrieve_s},
-      {{"capacity", "elements", "elements the pod carries (integer >= 1)"}, Kind::capacity, {1, 1e6}, nullptr},
+      {{"capacity", "elements", "elements the pod carries (integer >= 1)"}, Kind::capacity, {1, 1e6}, nullptr,
+       &HingeTiming::capacity},
+      {{"node_capacity", "robots", "robot hinges a node holds at one time (integer >= 1)"}, Kind::capacity, {1, 1e6},
+       nullptr, &HingeTiming::node_capacity},
   };
   return infos;
 }
@@ -89,7 +93,7 @@ void checkValue(const KeyInfo& info, double value, const std::string& origin) {
       break;
     case Kind::capacity:
       if (value != std::floor(value) || value < 1) {
-        throw DataError(shown + ": must be a whole number of elements, at least 1" + allowed);
+        throw DataError(shown + ": must be a whole number of " + std::string(info.key.unit) + ", at least 1" + allowed);
       }
       break;
   }
@@ -105,7 +109,7 @@ double HingeTiming::barLengthM(const planning::Bar& bar) const {
 double HingeTiming::value(std::string_view key) const {
   const KeyInfo* info = findKey(key);
   if (!info) throw DataError("unknown timing key '" + std::string(key) + "' (known: " + knownKeys() + ")");
-  return info->real ? this->*(info->real) : static_cast<double>(capacity);
+  return info->real ? this->*(info->real) : static_cast<double>(this->*(info->whole));
 }
 
 double HingeTiming::translateSeconds(const planning::Bar& bar) const { return barLengthM(bar) / translate_speed_m_s; }
@@ -140,7 +144,7 @@ void setTimingValue(HingeTiming& timing, const std::string& key, const std::stri
   if (info->real) {
     timing.*(info->real) = number;
   } else {
-    timing.capacity = static_cast<int>(number);
+    timing.*(info->whole) = static_cast<int>(number);
   }
 }
 

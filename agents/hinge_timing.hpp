@@ -34,6 +34,7 @@ struct HingeTiming {
   double store_s = 4.0;              // fasten a carried element to a free connector of a node
   double retrieve_s = 4.0;
   int capacity = 1;                  // elements a pod carries
+  int node_capacity = 1;             // robot hinges at one node at a time (check-trace; the executor keeps 1)
 
   // A parameter by its key in timingKeys() (the capacity as a double); DataError on an unknown key.
   double value(std::string_view key) const;
@@ -54,7 +55,7 @@ struct TimingKey {
 const std::vector<TimingKey>& timingKeys();
 
 // Throws DataError naming `origin` and the key when a value is not a finite number, a rate,
-// speed or length is not > 0, a duration is < 0, or the capacity is not an integer >= 1.
+// speed or length is not > 0, a duration is < 0, or a capacity is not an integer >= 1.
 void validate(const HingeTiming& timing, const std::string& origin);
 
 // Sets one parameter from text; throws DataError naming `origin` on an unknown key or a bad value.

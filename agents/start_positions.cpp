@@ -101,14 +101,19 @@ StartPositions defaultStartPositions(const planning::Structure& source, int robo
   if (ground.empty()) return starts;
   // nearest[i]: squared distance to the closest pick so far, -1 once picked
   std::vector<long> nearest(ground.size(), std::numeric_limits<long>::max());
+  // Bars whose start node is taken are out (-1 too): one robot hinge per node.
+  std::set<planning::Node> taken;
   std::size_t pick = static_cast<std::size_t>(seed % ground.size());
-  for (std::size_t r = 0; r < starts.size() && r < ground.size(); ++r) {
+  for (std::size_t r = 0; r < starts.size(); ++r) {
     starts[r] = ground[pick];
-    nearest[pick] = -1;
+    taken.insert(startNode(ground[pick]));
     for (std::size_t i = 0; i < ground.size(); ++i) {
-      if (nearest[i] >= 0) nearest[i] = std::min(nearest[i], squaredMidpointDistance(ground[i], ground[pick]));
+      if (nearest[i] < 0) continue;
+      nearest[i] = taken.count(startNode(ground[i])) ? -1 : std::min(nearest[i], squaredMidpointDistance(ground[i], ground[pick]));
     }
-    pick = static_cast<std::size_t>(std::max_element(nearest.begin(), nearest.end()) - nearest.begin());
+    const auto next = std::max_element(nearest.begin(), nearest.end());
+    if (*next < 0) break;
+    pick = static_cast<std::size_t>(next - nearest.begin());
   }
   return starts;
 }
@@ -122,6 +127,7 @@ std::string startPositionsText(const StartPositions& starts) {
 void validateStartPositions(const StartPositions& starts, const planning::Structure& source, const std::string& origin) {
   const std::set<planning::Bar> bars(source.bars.begin(), source.bars.end());
   std::map<planning::Bar, std::size_t> taken;
+  std::map<planning::Node, std::size_t> hinges;
   for (std::size_t r = 0; r < starts.size(); ++r) {
     if (!starts[r]) continue;
     const planning::Bar& b = *starts[r];
@@ -130,6 +136,11 @@ void validateStartPositions(const StartPositions& starts, const planning::Struct
     if (!planning::touchesGround(b)) throw DataError(who + " does not touch the ground (robots climb on only there)");
     const auto [it, fresh] = taken.emplace(b, r);
     if (!fresh) throw DataError(who + " is already taken by robot " + std::to_string(it->second));
+    const auto [at, free] = hinges.emplace(startNode(b), r);
+    if (!free) {
+      throw DataError(who + ": its hinge would be at " + planning::toString(startNode(b)) + " with robot " +
+                      std::to_string(at->second) + "'s (one robot hinge per node)");
+    }
   }
 }
 

@@ -25,13 +25,15 @@ void checkRobotCount(int robots);
 planning::Node startNode(const planning::Bar& bar);
 
 // Farthest-point spread over the ground-touching bars (midpoint distance, ties by bar order),
-// first pick chosen by `seed`; robots beyond the number of such bars start in the depot.
+// first pick chosen by `seed`, skipping bars whose start node is taken (one robot hinge per
+// node); robots beyond the number of such bars start in the depot.
 // Throws UsageError as checkRobotCount.
 StartPositions defaultStartPositions(const planning::Structure& source, int robots, std::uint64_t seed);
 
 // One line per robot: "depot" or a bar "(x,y,z)-(x,y,z)" ('#' starts a comment, blank lines
 // are skipped). Throws DataError naming `origin` and the line when the count differs from
-// `robots`, a bar is malformed, not in the source, not touching the ground, or taken twice.
+// `robots`, a bar is malformed, not in the source, not touching the ground, or taken twice (or
+// its start node is).
 // The largest start file read (kMaxRobots lines of about 20 bytes each fit many times over).
 inline constexpr std::uint64_t kMaxStartFileBytes = std::uint64_t{16} << 20;  // 16 MiB
 StartPositions readStartPositions(const std::string& text, const std::string& origin,
@@ -40,7 +42,8 @@ StartPositions readStartPositions(const std::string& text, const std::string& or
 // The start file text of `starts`: one line per robot, "depot" or the bar.
 std::string startPositionsText(const StartPositions& starts);
 
-// Throws DataError when a start is not a ground-touching source bar or two robots share one.
+// Throws DataError when a start is not a ground-touching source bar or two robots share one bar
+// or one start node.
 void validateStartPositions(const StartPositions& starts, const planning::Structure& source,
                             const std::string& origin);
 

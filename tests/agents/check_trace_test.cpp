@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "agents/start_positions.hpp"
 #include "sim_fixtures.hpp"
 
 using namespace trussmorph;
@@ -179,6 +180,35 @@ TEST_CASE("the checker rejects rows faster or slower than the timing model and t
     t[d].end = t[d].start + 1;
     CHECK(checkTrace(t, builtinPlan("G1", "G3"), std::nullopt).ok);
   }
+}
+
+TEST_CASE("the checker rejects two robot hinges at one node beyond node_capacity", "[check_trace]") {
+  const planning::Plan& plan = builtinPlan("G1", "G3");
+  Trace t = goodTrace();
+  // Robot 1 starts on another ground bar at robot 0's start node: two hinges there at t = 0.
+  const TraceRow& first = t[firstRow(t, Action::start)];
+  REQUIRE(first.robot == 0);
+  REQUIRE(first.a);
+  std::optional<Bar> other;
+  for (const Bar& b : plan.source.bars) {
+    if (b != bar(*first.a, *first.b) && startNode(b) == *first.a) other = b;
+  }
+  REQUIRE(other);
+  const std::size_t second = firstRow(t, Action::start, firstRow(t, Action::start) + 1);
+  REQUIRE(t[second].robot == 1);
+  t[second].a = *first.a;
+  t[second].b = otherEnd(*other, *first.a);
+  const TraceCheck c = check(t);
+  CHECK_FALSE(c.ok);
+  CHECK_THAT(c.violation, Catch::Contains("its hinge arrives at " + planning::toString(*first.a) +
+                                          " where robot 0's already is (node_capacity 1)"));
+  REQUIRE(c.row);
+  CHECK(*c.row == second);
+  // Without a timing model the node rule is not checked: the replay then fails elsewhere (robot
+  // 1's later rows are not at that node), not at the start.
+  const TraceCheck unchecked = checkTrace(t, plan, std::nullopt);
+  CHECK_FALSE(unchecked.ok);
+  CHECK(unchecked.row != c.row);
 }
 
 TEST_CASE("the checker rejects a detach that cuts off part of a structure that was whole", "[check_trace]") {

@@ -219,7 +219,7 @@ TEST_CASE("a robot starting on the bar to detach is sent out of the way", "[exec
   SimOptions options;
   options.robots = 2;
   options.policy = findDispatchPolicy("parallel");
-  options.starts = StartPositions{ground, bar({0, 0, 0}, {0, 1, 0})};
+  options.starts = StartPositions{ground, bar({0, 1, 0}, {1, 1, 0})};
   const SimResult result = simulate(plan, options);
   INFO(result.reason);
   REQUIRE(result.status == SimStatus::completed);

@@ -9,13 +9,15 @@
 using namespace trussmorph;
 using namespace trussmorph::agents;
 
-TEST_CASE("default starts: distinct ground bars spread out, the rest in the depot", "[starts]") {
+TEST_CASE("default starts: ground bars at distinct nodes spread out, the rest in the depot", "[starts]") {
   const planning::Structure g2 = *planning::builtinStructure("G2");
-  std::size_t ground = 0;
-  for (const auto& b : g2.bars) ground += planning::touchesGround(b) ? 1 : 0;
+  std::set<planning::Node> startNodes;  // where a robot on a ground bar may have its hinge
+  for (const auto& b : g2.bars) {
+    if (planning::touchesGround(b)) startNodes.insert(startNode(b));
+  }
   const StartPositions s = defaultStartPositions(g2, 16, 0);
   REQUIRE(s.size() == 16);
-  std::set<planning::Bar> used;
+  std::set<planning::Node> used;
   std::size_t depot = 0;
   for (const auto& b : s) {
     if (!b) {
@@ -23,10 +25,10 @@ TEST_CASE("default starts: distinct ground bars spread out, the rest in the depo
       continue;
     }
     CHECK(planning::touchesGround(*b));
-    CHECK(used.insert(*b).second);
+    CHECK(used.insert(startNode(*b)).second);
   }
-  CHECK(used.size() == ground);
-  CHECK(depot == 16 - ground);
+  CHECK(used == startNodes);
+  CHECK(depot == 16 - startNodes.size());
   CHECK(defaultStartPositions(g2, 4, 3) == defaultStartPositions(g2, 4, 3));
   CHECK(defaultStartPositions(g2, 1, 0) != defaultStartPositions(g2, 1, 1));
   CHECK_THROWS_AS(defaultStartPositions(g2, 0, 0), UsageError);
@@ -43,6 +45,8 @@ TEST_CASE("start files", "[starts][errors]") {
   CHECK_THROWS_WITH(readStartPositions("(0,0,1)-(1,0,1)\n", "s.txt", g2, 1), Catch::Contains("does not touch the ground"));
   CHECK_THROWS_WITH(readStartPositions("(0,0,0)-(1,0,0)\n(1,0,0)-(0,0,0)\n", "s.txt", g2, 2),
                     Catch::Contains("robot 1: bar (0,0,0)-(1,0,0) is already taken by robot 0"));
+  CHECK_THROWS_WITH(readStartPositions("(0,0,0)-(1,0,0)\n(0,0,0)-(0,1,0)\n", "s.txt", g2, 2),
+                    Catch::Contains("robot 1: bar (0,0,0)-(0,1,0): its hinge would be at (0,0,0) with robot 0's"));
   CHECK_THROWS_WITH(readStartPositions("here\n", "s.txt", g2, 1), Catch::Contains("s.txt:1: expected 'depot' or a bar"));
   CHECK_THROWS_WITH(readStartPositions("(0,0,0)-(2,0,0)\n", "s.txt", g2, 1), Catch::Contains("expected 'depot' or a bar"));
   CHECK_THROWS_AS(readStartPositions("", "s.txt", g2, 0), UsageError);

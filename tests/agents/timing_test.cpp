@@ -82,6 +82,8 @@ TEST_CASE("bad timing values are data errors naming the key", "[timing][errors]"
   CHECK_THROWS_WITH(timingFromIni("grip_speed = 4\n", "t.ini"), Catch::Contains("t.ini: unknown timing key 'grip_speed'"));
   CHECK_THROWS_WITH(timingFromIni("capacity = 0\n", "t.ini"), Catch::Contains("capacity") && Catch::Contains("at least 1"));
   CHECK_THROWS_WITH(timingFromIni("capacity = 1.5\n", "t.ini"), Catch::Contains("whole number"));
+  CHECK_THROWS_WITH(timingFromIni("node_capacity = 0\n", "t.ini"), Catch::Contains("node_capacity") && Catch::Contains("whole number of robots"));
+  CHECK(timingFromIni("node_capacity = 3\n", "t.ini").node_capacity == 3);
   CHECK_THROWS_WITH(timingFromIni("hinge_rate_deg_s = -30\n", "t.ini"), Catch::Contains("must be greater than 0"));
   CHECK_THROWS_WITH(timingFromIni("side_length_m = 0\n", "t.ini"), Catch::Contains("must be greater than 0"));
   CHECK_THROWS_WITH(timingFromIni("grip_s = -1\n", "t.ini"), Catch::Contains("cannot be negative"));
