@@ -351,18 +351,20 @@ Breach LiveStructure::withBar(std::size_t bar, const Leaving& leaving) const {
   const auto [a, b] = ends_[bar];
   const auto left = [&](std::size_t n) { return leaving.bar ? degreeWithout(n, *leaving.bar) : degree_[n]; };
   if (left(a) == 0 && left(b) == 0) return {Breach::Kind::barOff, bar};
-  const std::optional<std::size_t> gone = leaving.bar;
-  std::optional<std::pair<std::size_t, BarType>> unstored;
-  if (leaving.storedAt) unstored = std::pair{*leaving.storedAt, leaving.type};
-  return standing([gone](std::size_t id) { return gone && id == *gone; }, bar, unstored);
+  return standingAfter(leaving, bar, std::nullopt);
 }
 
 Breach LiveStructure::withStored(std::size_t node, BarType type, const Leaving& leaving) const {
   if ((leaving.bar ? degreeWithout(node, *leaving.bar) : degree_[node]) == 0) return {Breach::Kind::nodeOff, node};
+  return standingAfter(leaving, std::nullopt, std::pair{node, type});
+}
+
+Breach LiveStructure::standingAfter(const Leaving& leaving, std::optional<std::size_t> extraBar,
+                                    std::optional<std::pair<std::size_t, BarType>> extraStored) const {
   const std::optional<std::size_t> gone = leaving.bar;
   std::optional<std::pair<std::size_t, BarType>> unstored;
   if (leaving.storedAt) unstored = std::pair{*leaving.storedAt, leaving.type};
-  return standing([gone](std::size_t id) { return gone && id == *gone; }, std::nullopt, unstored, std::pair{node, type});
+  return standing([gone](std::size_t id) { return gone && id == *gone; }, extraBar, unstored, extraStored);
 }
 
 void LiveStructure::setStructuralRule(StructuralRule* rule) {

@@ -171,6 +171,9 @@ class LiveStructure {
   Breach standing(Excluded excluded, std::optional<std::size_t> extraBar = std::nullopt,
                   std::optional<std::pair<std::size_t, BarType>> unstored = std::nullopt,
                   std::optional<std::pair<std::size_t, BarType>> extraStored = std::nullopt) const;
+  // standing() once an element has left (`leaving`), with `extraBar` added or `extraStored` stored.
+  Breach standingAfter(const Leaving& leaving, std::optional<std::size_t> extraBar,
+                       std::optional<std::pair<std::size_t, BarType>> extraStored) const;
 
   std::vector<Bar> bars_;
   std::vector<Node> nodes_;
