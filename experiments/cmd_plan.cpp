@@ -50,6 +50,10 @@ std::string describeStep(const planning::StructuralStep& s) {
   return text;
 }
 
+// Threads of a structural check (check --structural, and plan --structural's own check) unless
+// --threads says otherwise: the machines we run on have at least two cores.
+constexpr unsigned kCheckThreads = 2;
+
 // check --structural: the analysis after every detach and attach, steps.csv, the worst step.
 int checkStructurally(const planning::Plan& plan, const po::variables_map& vm, const std::string& path, std::ostream& out) {
   const mechanics::MechanicsChoice choice = mechanicsFrom(vm);
@@ -60,7 +64,10 @@ int checkStructurally(const planning::Plan& plan, const po::variables_map& vm, c
   } else {
     changes = planning::planChanges(plan);
   }
-  const planning::StructuralReport r = planning::checkStructural(plan, changes, choice.params, choice.model);
+  const unsigned threads = vm["threads"].as<unsigned>();
+  if (threads == 0 || threads > 256) throw UsageError("--threads: expected 1 to 256, got " + std::to_string(threads));
+  const planning::StructuralReport r =
+      planning::checkStructural(plan, changes, choice.params, choice.model, planning::SolveReuse::update, threads);
   const std::string stepsPath = vm["steps"].as<std::string>();
   core::writeFileAtomically(stepsPath, stepsCsv(r));
   out << path << ": structural check, model " << mechanics::toString(choice.model)
@@ -112,7 +119,8 @@ int runPlanCommand(const Args& args, std::ostream& out) {
   if (structural) {
     const auto changes = planning::planChanges(outcome.plan);
     const planning::StructuralReport r =
-        planning::checkStructural(outcome.plan, changes, structural->params, structural->model);
+        planning::checkStructural(outcome.plan, changes, structural->params, structural->model,
+                                  planning::SolveReuse::update, kCheckThreads);
     if (r.firstUnsound) {
       throw std::logic_error("the structural order left an unsound state, which check --structural finds at " +
                              describeStep(r.steps[*r.firstUnsound]));
@@ -132,13 +140,16 @@ int runPlanCommand(const Args& args, std::ostream& out) {
 
 int runCheckCommand(const Args& args, std::ostream& out) {
   const std::string synopsis =
-      "check PLAN.json [--structural [--trace TRACE] [--steps steps.csv] [--model frame|pin] [--mechanics FILE] "
-      "[--set KEY=VALUE]...]";
+      "check PLAN.json [--structural [--trace TRACE] [--steps steps.csv] [--threads N] [--model frame|pin] "
+      "[--mechanics FILE] [--set KEY=VALUE]...]";
   po::options_description options("check options");
   options.add_options()("plan", po::value<std::string>(), "the plan file to replay")(
       "structural", "also analyse the structure after every detach and attach (docs/mechanics.md)")(
       "trace", po::value<std::string>(), "with --structural: the robots' positions and loads from this simulation trace")(
-      "steps", po::value<std::string>()->default_value("steps.csv"), "with --structural: write the per-step CSV here");
+      "steps", po::value<std::string>()->default_value("steps.csv"), "with --structural: write the per-step CSV here")(
+      "threads", po::value<unsigned>()->default_value(kCheckThreads),
+      "with --structural: solve runs of at least 500 consecutive steps on this many threads at once (the output "
+      "is the same byte for byte for the same count, and up to round-off for any)");
   addMechanicsOptions(options);
   po::positional_options_description positional;
   positional.add("plan", 1);

@@ -26,12 +26,21 @@ Eigen::Matrix3d localAxes(const Eigen::Vector3d& delta) {
   return rows;
 }
 
-Eigen::Matrix<double, 12, 12> localFrameStiffness(double length, const MechanicsParams& p) {
-  const double e = p.youngs_modulus_pa;
-  const double axial = e * p.areaM2() / length;
-  const double torsion = p.shear_modulus_pa * p.polarMomentM4() / length;
-  const double ei = e * p.secondMomentM4();
-  const double k12 = 12 * ei / std::pow(length, 3);
+}  // namespace
+
+ElementModel::ElementModel(Model model, const MechanicsParams& params)
+    : model_(model),
+      params_(params),
+      area_(params.areaM2()),
+      inertia_(params.secondMomentM4()),
+      polar_(params.polarMomentM4()) {}
+
+Eigen::Matrix<double, 12, 12> ElementModel::localFrameStiffness(double length) const {
+  const double e = params_.youngs_modulus_pa;
+  const double axial = e * area_ / length;
+  const double torsion = params_.shear_modulus_pa * polar_ / length;
+  const double ei = e * inertia_;
+  const double k12 = 12 * ei / (length * length * length);
   const double k6 = 6 * ei / (length * length);
   const double k4 = 4 * ei / length;
   const double k2 = 2 * ei / length;
@@ -59,6 +68,8 @@ Eigen::Matrix<double, 12, 12> localFrameStiffness(double length, const Mechanics
   return k;
 }
 
+namespace {
+
 Eigen::Matrix<double, 12, 12> frameTransform(const Eigen::Vector3d& delta) {
   const Eigen::Matrix3d r = localAxes(delta);
   Eigen::Matrix<double, 12, 12> t = Eigen::Matrix<double, 12, 12>::Zero();
@@ -70,48 +81,47 @@ Eigen::Matrix<double, 12, 12> frameTransform(const Eigen::Vector3d& delta) {
 
 int dofsPerNode(Model model) { return model == Model::frame ? 6 : 3; }
 
-ElementMatrix elementStiffness(Model model, const Eigen::Vector3d& delta, const MechanicsParams& params) {
-  const double length = params.side_length_m * delta.norm();
-  if (model == Model::pin) {
+ElementMatrix ElementModel::stiffness(const Eigen::Vector3d& delta) const {
+  const double length = params_.side_length_m * delta.norm();
+  if (model_ == Model::pin) {
     const Eigen::Vector3d n = delta.normalized();
-    const Eigen::Matrix3d block = params.youngs_modulus_pa * params.areaM2() / length * (n * n.transpose());
+    const Eigen::Matrix3d block = params_.youngs_modulus_pa * area_ / length * (n * n.transpose());
     ElementMatrix k(6, 6);
     k << block, -block, -block, block;
     return k;
   }
   const Eigen::Matrix<double, 12, 12> t = frameTransform(delta);
-  return t.transpose() * localFrameStiffness(length, params) * t;
+  return t.transpose() * localFrameStiffness(length) * t;
 }
 
-MemberEndForces memberEndForces(Model model, const Eigen::Vector3d& delta, const MechanicsParams& params,
-                                const ElementVector& displacements) {
-  const double length = params.side_length_m * delta.norm();
+MemberEndForces ElementModel::endForces(const Eigen::Vector3d& delta, const ElementVector& displacements) const {
+  const double length = params_.side_length_m * delta.norm();
   MemberEndForces out;
-  if (model == Model::pin) {
+  if (model_ == Model::pin) {
     const Eigen::Vector3d n = delta.normalized();
     const Eigen::Vector3d stretch = displacements.segment<3>(3) - displacements.segment<3>(0);
-    out.axialN = params.youngs_modulus_pa * params.areaM2() / length * n.dot(stretch);
+    out.axialN = params_.youngs_modulus_pa * area_ / length * n.dot(stretch);
     return out;
   }
-  const Eigen::Matrix<double, 12, 12> t = frameTransform(delta);
-  const Eigen::Matrix<double, 12, 1> local = localFrameStiffness(length, params) * (t * displacements);
+  const Eigen::Matrix3d r = localAxes(delta);
+  Eigen::Matrix<double, 12, 1> rotated;
+  for (int block = 0; block < 4; ++block) rotated.segment<3>(3 * block) = r * displacements.segment<3>(3 * block);
+  const Eigen::Matrix<double, 12, 1> local = localFrameStiffness(length) * rotated;
   out.axialN = -local(0);
   out.momentNm = std::max(local.segment<3>(3).norm(), local.segment<3>(9).norm());
   return out;
 }
 
-double utilisation(Model model, const MemberEndForces& forces, double lengthM, const MechanicsParams& params) {
-  const double area = params.areaM2();
-  const double inertia = params.secondMomentM4();
-  const double bendingStress = forces.momentNm * (params.outer_diameter_m / 2) / inertia;
-  const double stress = std::abs(forces.axialN) / area + (model == Model::frame ? bendingStress : 0.0);
-  double u = stress / params.yield_stress_pa;
+double ElementModel::utilisation(const MemberEndForces& forces, double lengthM) const {
+  const double bendingStress = forces.momentNm * (params_.outer_diameter_m / 2) / inertia_;
+  const double stress = std::abs(forces.axialN) / area_ + (model_ == Model::frame ? bendingStress : 0.0);
+  double u = stress / params_.yield_stress_pa;
   if (forces.axialN < 0) {
-    const double effective = params.buckling_length_factor * lengthM;
-    const double euler = std::numbers::pi * std::numbers::pi * params.youngs_modulus_pa * inertia / (effective * effective);
+    const double effective = params_.buckling_length_factor * lengthM;
+    const double euler = std::numbers::pi * std::numbers::pi * params_.youngs_modulus_pa * inertia_ / (effective * effective);
     u = std::max(u, -forces.axialN / euler);
   }
-  if (model == Model::frame) u = std::max(u, forces.momentNm / params.hub_moment_limit_nm);
+  if (model_ == Model::frame) u = std::max(u, forces.momentNm / params_.hub_moment_limit_nm);
   return u;
 }
 

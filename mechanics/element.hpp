@@ -1,6 +1,7 @@
-// Element stiffness in global coordinates: 3D Euler-Bernoulli beam (frame) and axial bar (pin).
-//   ElementMatrix k = elementStiffness(Model::frame, delta, params);   // 12x12 (frame) or 6x6 (pin)
-//   MemberEnd e = memberEndForces(Model::frame, delta, params, displacements);   // axial, moments
+// One model's elements: stiffness in global coordinates (3D Euler-Bernoulli beam for frame, axial
+// bar for pin), end forces and utilisation, with the tube's section computed once.
+//   const ElementModel elements(Model::frame, params);
+//   ElementMatrix k = elements.stiffness(delta);   // 12x12 (frame) or 6x6 (pin)
 #pragma once
 
 #include <Eigen/Core>
@@ -15,19 +16,31 @@ using ElementVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1>;
 
 int dofsPerNode(Model model);
 
-// `delta` is b - a in lattice units. Dofs: a's then b's; per node x, y, z translations and, in
-// the frame model, rotations about x, y, z.
-ElementMatrix elementStiffness(Model model, const Eigen::Vector3d& delta, const MechanicsParams& params);
-
 struct MemberEndForces {
   double axialN = 0;    // tension positive
   double momentNm = 0;  // larger of the two end moment resultants (frame)
 };
-// From the element's global end displacements (a's dofs then b's).
-MemberEndForces memberEndForces(Model model, const Eigen::Vector3d& delta, const MechanicsParams& params,
-                                const ElementVector& displacements);
 
-// The largest of stress / yield, compression / Euler load and (frame) moment / hub limit.
-double utilisation(Model model, const MemberEndForces& forces, double lengthM, const MechanicsParams& params);
+class ElementModel {
+ public:
+  ElementModel(Model model, const MechanicsParams& params);
+
+  // `delta` is b - a in lattice units. Dofs: a's then b's; per node x, y, z translations and, in
+  // the frame model, rotations about x, y, z.
+  ElementMatrix stiffness(const Eigen::Vector3d& delta) const;
+  // From the element's global end displacements (a's dofs then b's).
+  MemberEndForces endForces(const Eigen::Vector3d& delta, const ElementVector& displacements) const;
+  // The largest of stress / yield, compression / Euler load and (frame) moment / hub limit.
+  double utilisation(const MemberEndForces& forces, double lengthM) const;
+
+ private:
+  Eigen::Matrix<double, 12, 12> localFrameStiffness(double length) const;
+
+  Model model_;
+  MechanicsParams params_;
+  double area_;
+  double inertia_;
+  double polar_;
+};
 
 }  // namespace trussmorph::mechanics

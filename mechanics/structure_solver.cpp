@@ -7,7 +7,7 @@
 #include <string>
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/SparseCholesky>
+#include <Eigen/OrderingMethods>
 #include <Eigen/SparseCore>
 
 #include "core/errors.hpp"
@@ -20,9 +20,8 @@ namespace {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 // The dofs are numbered in a minimum-degree order of the nodes (AMD on the node graph: the
-// dofs of a node are eliminated together), so the factorisation keeps their order and an updated
-// factor (UpdatableLdlt) needs no permutation.
-using Factor = Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::NaturalOrdering<int>>;
+// dofs of a node are eliminated together), so the factorisation (UpdatableLdlt) keeps their order
+// and needs no permutation.
 
 // A pivot of the LDL^T factorisation this small against its row's diagonal means a zero-energy
 // mode: docs/mechanics.md ("Mechanisms") says why 1e-10 separates the two cases on the lattice.
@@ -49,6 +48,7 @@ Eigen::Vector3d delta(const Member& m) { return Eigen::Vector3d(m.b.x - m.a.x, m
 struct StructureSolver::Impl {
   MechanicsParams params;
   Model model;
+  ElementModel elements{Model::frame, MechanicsParams{}};
   Factorisation factorisation = Factorisation::update;
   int perNode;
   std::vector<Member> members;
@@ -59,7 +59,6 @@ struct StructureSolver::Impl {
   std::vector<std::vector<int>> slots;    // per member: value index of each (row, col) entry, -1 if fixed
   std::vector<int> diagonalSlot;          // per free dof
   SparseMatrix matrix;
-  Factor factor;
   double parkStiffness = 1;
   Eigen::Index dofs = 0;
 
@@ -144,7 +143,7 @@ struct StructureSolver::Impl {
     stiffness.resize(members.size());
     for (std::size_t e = 0; e < members.size(); ++e) {
       ends[e] = {nodeIndex(members[e].a), nodeIndex(members[e].b)};
-      stiffness[e] = elementStiffness(model, delta(members[e]), params);
+      stiffness[e] = elements.stiffness(delta(members[e]));
       for (int r = 0; r < size; ++r) {
         for (int c = 0; c < size; ++c) {
           const int row = elementDof(e, r);
@@ -172,7 +171,7 @@ struct StructureSolver::Impl {
     for (int d = 0; d < dofs; ++d) diagonalSlot[static_cast<std::size_t>(d)] = slotOf(d, d);
     // Absent nodes get this stiffness on their own dofs: decoupled and unloaded, they stay put.
     parkStiffness = params.youngs_modulus_pa * params.areaM2() / params.side_length_m;
-    if (dofs > 0) factor.analyzePattern(matrix);
+    if (dofs > 0) ldlt = UpdatableLdlt(matrix);
   }
 
   struct Loads {
@@ -236,31 +235,19 @@ struct StructureSolver::Impl {
     }
   }
 
-  bool hasZeroPivot() const {
-    if (factor.info() != Eigen::Success) return true;
-    const Eigen::VectorXd& d = factor.vectorD();
-    const double* values = matrix.valuePtr();
-    for (Eigen::Index j = 0; j < dofs; ++j) {
-      if (!(d(j) > kPivotTolerance * values[diagonalSlot[static_cast<std::size_t>(j)]])) return true;
-    }
-    return false;
-  }
-
   // A zero-energy mode by inverse iteration on K + sigma I (sigma far below every non-zero
   // eigenvalue, so the iteration converges to the null space in a few steps).
   std::vector<Point> modeNodes(const std::vector<int>& use) {
     const double* values = matrix.valuePtr();
     double scale = 0;
     for (Eigen::Index j = 0; j < dofs; ++j) scale = std::max(scale, values[diagonalSlot[static_cast<std::size_t>(j)]]);
-    factor.setShift(1e-9 * scale);
-    factor.factorize(matrix);
+    if (ldlt.factorize(matrix, 1e-9 * scale, 0)) throw std::logic_error("shifted stiffness not positive definite");
     Eigen::VectorXd x(dofs);
     for (Eigen::Index j = 0; j < dofs; ++j) x(j) = 1.0 + 0.5 * std::sin(0.7 * static_cast<double>(j) + 1.0);
     for (int iteration = 0; iteration < 6; ++iteration) {
-      x = factor.solve(x);
+      x = ldlt.solve(x);
       x /= x.cwiseAbs().maxCoeff();
     }
-    factor.setShift(0);
     std::vector<Point> out;
     for (std::size_t n = 0; n < nodes.size(); ++n) {
       if (use[n] == 0 || firstDof[n] < 0) continue;
@@ -362,6 +349,46 @@ struct StructureSolver::Impl {
     return out;
   }
 
+  // Applies `changes` to the factorisation by rank-one updates, stopping at the first pivot that
+  // does not stay above the tolerance; returns its column. `together`: each member's terms in one
+  // pass (rankUpdate), which on a failure says only that there is one (the column is size()).
+  std::optional<Eigen::Index> applyChanges(const std::vector<Change>& changes, std::span<const double> diagonal,
+                                           bool together) {
+    for (const Change& c : changes) {
+      std::optional<Eigen::Index> zeroPivot;
+      if (c.member) {
+        const RankOnes& r = rankOnesOf(c.id);
+        if (together) {
+          if (!ldlt.rankUpdate(r.rows, r.terms, c.sign, diagonal, kPivotTolerance)) return ldlt.size();
+          continue;
+        }
+        for (std::size_t t = 0; t < r.terms.size() && !zeroPivot; t += r.rows.size()) {
+          zeroPivot = ldlt.rankOne(r.rows, std::span(r.terms).subspan(t, r.rows.size()), c.sign, diagonal, kPivotTolerance);
+        }
+      } else if (together) {
+        // The node's dofs each get sqrt(park) e_l: one term per dof.
+        std::array<int, 6> rows{};
+        std::array<double, 36> terms{};
+        for (int l = 0; l < perNode; ++l) {
+          rows[static_cast<std::size_t>(l)] = firstDof[c.id] + l;
+          terms[static_cast<std::size_t>(l * perNode + l)] = std::sqrt(parkStiffness);
+        }
+        const auto n = static_cast<std::size_t>(perNode);
+        if (!ldlt.rankUpdate(std::span(rows).first(n), std::span(terms).first(n * n), c.sign, diagonal, kPivotTolerance)) {
+          return ldlt.size();
+        }
+      } else {
+        const double w = std::sqrt(parkStiffness);
+        for (int l = 0; l < perNode && !zeroPivot; ++l) {
+          const int row = firstDof[c.id] + l;
+          zeroPivot = ldlt.rankOne(std::span(&row, 1), std::span(&w, 1), c.sign, diagonal, kPivotTolerance);
+        }
+      }
+      if (zeroPivot) return zeroPivot;
+    }
+    return std::nullopt;
+  }
+
   // Follows the factorised state to `present` by rank-one changes. Returns false when the result
   // cannot be trusted (its residual), leaving the factorised state as it was; otherwise fills `out`
   // (with the mode when the new state is a mechanism, after which the factorised state is again
@@ -381,21 +408,10 @@ struct StructureSolver::Impl {
       }
     }
     for (std::size_t d = 0; d < diagonal.size(); ++d) diagonal[d] = std::max(diagonal[d], matrix.valuePtr()[diagonalSlot[d]]);
-    std::optional<Eigen::Index> zeroPivot;
-    for (const Change& c : changes) {
-      if (c.member) {
-        const RankOnes& r = rankOnesOf(c.id);
-        for (std::size_t t = 0; t < r.terms.size() && !zeroPivot; t += r.rows.size()) {
-          zeroPivot = ldlt.rankOne(r.rows, std::span(r.terms).subspan(t, r.rows.size()), c.sign, diagonal, kPivotTolerance);
-        }
-      } else {
-        const double w = std::sqrt(parkStiffness);
-        for (int l = 0; l < perNode && !zeroPivot; ++l) {
-          const int row = firstDof[c.id] + l;
-          zeroPivot = ldlt.rankOne(std::span(&row, 1), std::span(&w, 1), c.sign, diagonal, kPivotTolerance);
-        }
-      }
-      if (zeroPivot) break;
+    std::optional<Eigen::Index> zeroPivot = applyChanges(changes, diagonal, true);
+    if (zeroPivot) {
+      ldlt.rollback();
+      zeroPivot = applyChanges(changes, diagonal, false);
     }
     bool trusted = true;
     if (zeroPivot) {
@@ -433,18 +449,16 @@ struct StructureSolver::Impl {
                Analysis& out, Eigen::VectorXd& u) {
     haveBase = false;
     assemble(present, use);
-    factor.factorize(matrix);
     ++factorisations;
-    if (hasZeroPivot()) {
+    if (ldlt.factorize(matrix, 0, kPivotTolerance)) {
       out.mechanism = true;
       out.modeNodes = modeNodes(use);
       return;
     }
-    u = factor.solve(f);
+    u = ldlt.solve(f);
     const double load = f.norm();
     out.residual = load > 0 ? (matrix * u - f).norm() / load : 0.0;
     if (factorisation == Factorisation::update) {
-      ldlt = UpdatableLdlt(factor.matrixL().nestedExpression(), factor.vectorD());
       based.assign(members.size(), 0);
       for (const std::size_t e : present) based[e] = 1;
       basedUse = use;
@@ -498,13 +512,13 @@ struct StructureSolver::Impl {
         if (d >= 0) ue(k) = u(d);
       }
       const Eigen::Vector3d d = delta(members[e]);
-      const MemberEndForces forces = memberEndForces(model, d, params, ue);
+      const MemberEndForces forces = elements.endForces(d, ue);
       const double length = params.side_length_m * d.norm();
-      out.members.push_back({forces.axialN, forces.momentNm, utilisation(model, forces, length, params)});
+      out.members.push_back({forces.axialN, forces.momentNm, elements.utilisation(forces, length)});
       out.maxUtilisation = std::max(out.maxUtilisation, out.members.back().utilisation);
-      const ElementVector endForces = stiffness[e] * ue;
       for (int side = 0; side < 2; ++side) {
-        if (firstDof[ends[e][static_cast<std::size_t>(side)]] < 0) groundEnds += endForces.segment<3>(side * perNode);
+        if (firstDof[ends[e][static_cast<std::size_t>(side)]] >= 0) continue;
+        groundEnds += stiffness[e].middleRows<3>(side * perNode) * ue;
       }
     }
     // Reaction = what the ground pushes on the structure: the element end forces at the ground
@@ -540,6 +554,7 @@ StructureSolver::StructureSolver(std::span<const Member> universe, const Mechani
   impl_->params = params;
   impl_->model = model;
   impl_->factorisation = factorisation;
+  impl_->elements = ElementModel(model, params);
   impl_->perNode = dofsPerNode(model);
   impl_->build(universe);
 }

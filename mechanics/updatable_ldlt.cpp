@@ -1,29 +1,201 @@
 #include "mechanics/updatable_ldlt.hpp"
 
 #include <algorithm>
+#include <array>
+#include <stdexcept>
+
+#include <Eigen/Dense>
 
 namespace trussmorph::mechanics {
 
-UpdatableLdlt::UpdatableLdlt(const SparseMatrix& strictLower, const Eigen::VectorXd& d) : d_(d) {
-  const auto n = static_cast<std::size_t>(d.size());
-  start_.assign(strictLower.outerIndexPtr(), strictLower.outerIndexPtr() + n + 1);
-  row_.assign(strictLower.innerIndexPtr(), strictLower.innerIndexPtr() + start_[n]);
-  value_.assign(strictLower.valuePtr(), strictLower.valuePtr() + start_[n]);
-  parent_.assign(n, -1);
-  for (std::size_t j = 0; j < n; ++j) {
-    if (start_[j] < start_[j + 1]) parent_[j] = row_[static_cast<std::size_t>(start_[j])];
+namespace {
+
+// Terms one rankUpdate() takes: an element's stiffness has rank at most 6 (12 dofs less its six
+// rigid-body motions).
+constexpr std::size_t kMaxTerms = 12;
+
+using Block = Eigen::Map<Eigen::MatrixXd>;
+using ConstBlock = Eigen::Map<const Eigen::MatrixXd>;
+
+}  // namespace
+
+// The elimination tree and the row pattern of each column of L (Liu's algorithm and the row
+// subtrees, as in Davis, "Direct Methods for Sparse Linear Systems", 4.1-4.3); a run of columns
+// j, j+1, ... is one supernode while each is the parent of the one before and has one entry less.
+UpdatableLdlt::UpdatableLdlt(const SparseMatrix& pattern) {
+  if (!pattern.isCompressed() || pattern.rows() != pattern.cols()) {
+    throw std::invalid_argument("UpdatableLdlt: the pattern must be square and compressed");
   }
-  work_.assign(n, 0.0);
-  saved_.assign(n, 0);
+  const auto n = static_cast<int>(pattern.cols());
+  const int* outer = pattern.outerIndexPtr();
+  const int* inner = pattern.innerIndexPtr();
+  parent_.assign(static_cast<std::size_t>(n), -1);
+  std::vector<int> ancestor(static_cast<std::size_t>(n), -1);
+  for (int k = 0; k < n; ++k) {
+    for (int p = outer[k]; p < outer[k + 1]; ++p) {
+      for (int i = inner[p], next = 0; i != -1 && i < k; i = next) {
+        next = ancestor[static_cast<std::size_t>(i)];
+        ancestor[static_cast<std::size_t>(i)] = k;
+        if (next == -1) parent_[static_cast<std::size_t>(i)] = k;
+      }
+    }
+  }
+  // Row k of L holds the columns on the tree paths from each i < k of K's column k up to k.
+  std::vector<int> mark(static_cast<std::size_t>(n), -1);
+  auto eachInRow = [&](int k, auto&& visit) {
+    mark[static_cast<std::size_t>(k)] = k;
+    for (int p = outer[k]; p < outer[k + 1]; ++p) {
+      for (int i = inner[p]; i < k && mark[static_cast<std::size_t>(i)] != k; i = parent_[static_cast<std::size_t>(i)]) {
+        visit(i);
+        mark[static_cast<std::size_t>(i)] = k;
+      }
+    }
+  };
+  std::vector<int> count(static_cast<std::size_t>(n), 0);
+  for (int k = 0; k < n; ++k) eachInRow(k, [&](int j) { ++count[static_cast<std::size_t>(j)]; });
+  supernodeOf_.assign(static_cast<std::size_t>(n), 0);
+  for (int j = 0; j < n; ++j) {
+    const auto uj = static_cast<std::size_t>(j);
+    const bool extends = j > 0 && parent_[uj - 1] == j && count[uj - 1] == count[uj] + 1;
+    if (!extends) {
+      first_.push_back(j);
+      rowStart_.push_back(static_cast<int>(rows_.size()));
+      rows_.push_back(j);
+      rows_.resize(rows_.size() + static_cast<std::size_t>(count[uj]));
+    }
+    supernodeOf_[uj] = static_cast<int>(first_.size()) - 1;
+    nonZeros_ += static_cast<std::size_t>(count[uj]);
+  }
+  first_.push_back(n);
+  rowStart_.push_back(static_cast<int>(rows_.size()));
+  // The pattern of each supernode's first column, in increasing row order.
+  std::vector<int> fill(first_.size(), 0);
+  std::fill(mark.begin(), mark.end(), -1);
+  for (int k = 0; k < n; ++k) {
+    eachInRow(k, [&](int j) {
+      const auto s = static_cast<std::size_t>(supernodeOf_[static_cast<std::size_t>(j)]);
+      if (first_[s] != j) return;
+      rows_[static_cast<std::size_t>(rowStart_[s] + 1 + fill[s]++)] = k;
+    });
+  }
+  valueStart_.assign(first_.size(), 0);
+  std::size_t values = 0;
+  for (std::size_t s = 0; s + 1 < first_.size(); ++s) {
+    valueStart_[s] = values;
+    values += static_cast<std::size_t>(height(static_cast<int>(s))) * static_cast<std::size_t>(width(static_cast<int>(s)));
+  }
+  valueStart_.back() = values;
+  for (std::size_t s = 0; s + 1 < first_.size(); ++s) tallest_ = std::max(tallest_, height(static_cast<int>(s)));
+  values_.assign(values, 0.0);
+  d_ = Eigen::VectorXd::Zero(n);
+  work_.assign(static_cast<std::size_t>(n) * kMaxTerms, 0.0);
+  saved_.assign(static_cast<std::size_t>(n), 0);
 }
 
-void UpdatableLdlt::save(int column) {
-  const auto j = static_cast<std::size_t>(column);
-  if (saved_[j]) return;
-  saved_[j] = 1;
-  savedColumns_.push_back(column);
-  savedPivots_.push_back(d_(column));
-  savedValues_.insert(savedValues_.end(), value_.begin() + start_[j], value_.begin() + start_[j + 1]);
+UpdatableLdlt::Column UpdatableLdlt::column(int j) const {
+  const auto s = static_cast<std::size_t>(supernodeOf_[static_cast<std::size_t>(j)]);
+  const int t = j - first_[s];
+  const int h = height(static_cast<int>(s));
+  return {valueStart_[s] + static_cast<std::size_t>(t) * static_cast<std::size_t>(h) + static_cast<std::size_t>(t) + 1,
+          static_cast<std::size_t>(rowStart_[s] + t + 1), h - t - 1};
+}
+
+// Left-looking by supernodes: each supernode gathers the updates of the supernodes below it that
+// reach its columns (a dense product each), then factorises its own columns densely.
+std::optional<Eigen::Index> UpdatableLdlt::factorize(const SparseMatrix& matrix, double shift, double tolerance) {
+  commit();
+  const auto n = static_cast<std::size_t>(size());
+  const auto supernodes = first_.size() - 1;
+  const int* outer = matrix.outerIndexPtr();
+  const int* inner = matrix.innerIndexPtr();
+  const double* value = matrix.valuePtr();
+  std::fill(values_.begin(), values_.end(), 0.0);
+  std::vector<int> position(n, 0);
+  std::vector<int> head(supernodes, -1);
+  std::vector<int> next(supernodes, -1);
+  std::vector<int> cursor(supernodes, 0);  // the first row not yet passed on to a later supernode
+  std::vector<double> diagonal(n, 0.0);
+  int widest = 0;
+  for (std::size_t s = 0; s < supernodes; ++s) widest = std::max(widest, width(static_cast<int>(s)));
+  const auto tallest = static_cast<std::size_t>(tallest_);
+  std::vector<double> scaled(tallest * static_cast<std::size_t>(widest));
+  std::vector<double> product(tallest * tallest);
+  Eigen::VectorXd pivotRow(widest);
+  for (std::size_t s = 0; s < supernodes; ++s) {
+    const int c0 = first_[s];
+    const int w = width(static_cast<int>(s));
+    const int h = height(static_cast<int>(s));
+    const int* rows = rows_.data() + rowStart_[s];
+    for (int r = 0; r < h; ++r) position[static_cast<std::size_t>(rows[r])] = r;
+    Block b(values_.data() + valueStart_[s], h, w);
+    for (int t = 0; t < w; ++t) {
+      const int j = c0 + t;
+      for (int p = outer[j]; p < outer[j + 1]; ++p) {
+        if (inner[p] < j) continue;
+        b(position[static_cast<std::size_t>(inner[p])], t) += value[p];
+        if (inner[p] == j) diagonal[static_cast<std::size_t>(j)] = value[p];
+      }
+      b(t, t) += shift;
+    }
+    for (int k = head[s]; k != -1;) {
+      const auto uk = static_cast<std::size_t>(k);
+      const int following = next[uk];
+      const int kh = height(k);
+      const int kw = width(k);
+      const int* krows = rows_.data() + rowStart_[uk];
+      const int p = cursor[uk];
+      int q = p;
+      while (q < kh && krows[q] < c0 + w) ++q;
+      const int m = q - p;
+      const auto below = ConstBlock(values_.data() + valueStart_[uk], kh, kw).bottomRows(kh - p);
+      Block wd(scaled.data(), m, kw);
+      wd.noalias() = below.topRows(m) * d_.segment(first_[uk], kw).asDiagonal();
+      Block c(product.data(), kh - p, m);
+      c.noalias() = below * wd.transpose();
+      for (int col = 0; col < m; ++col) {
+        const int target = krows[p + col] - c0;
+        for (int a = col; a < kh - p; ++a) b(position[static_cast<std::size_t>(krows[p + a])], target) -= c(a, col);
+      }
+      cursor[uk] = q;
+      if (q < kh) {
+        const auto later = static_cast<std::size_t>(supernodeOf_[static_cast<std::size_t>(krows[q])]);
+        next[uk] = head[later];
+        head[later] = k;
+      }
+      k = following;
+    }
+    for (int t = 0; t < w; ++t) {
+      const int j = c0 + t;
+      const double pivot = b(t, t);
+      if (!(pivot > tolerance * diagonal[static_cast<std::size_t>(j)])) return j;
+      d_(j) = pivot;
+      const int rest = h - t - 1;
+      const int inside = w - t - 1;
+      if (rest == 0) continue;
+      auto l = b.col(t).tail(rest);
+      pivotRow.head(inside) = l.head(inside);
+      l /= pivot;
+      if (inside > 0) b.block(t + 1, t + 1, rest, inside).noalias() -= l * pivotRow.head(inside).transpose();
+    }
+    cursor[s] = w;
+    if (h > w) {
+      const auto later = static_cast<std::size_t>(supernodeOf_[static_cast<std::size_t>(rows[w])]);
+      next[s] = head[later];
+      head[later] = static_cast<int>(s);
+    }
+  }
+  return std::nullopt;
+}
+
+void UpdatableLdlt::save(int j) {
+  const auto uj = static_cast<std::size_t>(j);
+  if (saved_[uj]) return;
+  saved_[uj] = 1;
+  savedColumns_.push_back(j);
+  savedPivots_.push_back(d_(j));
+  const Column c = column(j);
+  savedValues_.insert(savedValues_.end(), values_.begin() + static_cast<std::ptrdiff_t>(c.value),
+                      values_.begin() + static_cast<std::ptrdiff_t>(c.value) + c.count);
 }
 
 // Method C1 of Gill, Golub, Murray and Saunders (1974), "Methods for modifying matrix
@@ -32,17 +204,17 @@ void UpdatableLdlt::save(int column) {
 std::optional<Eigen::Index> UpdatableLdlt::rankOne(std::span<const int> rows, std::span<const double> values,
                                                    double sign, std::span<const double> scale, double tolerance) {
   const Eigen::Index n = size();
-  int column = static_cast<int>(n);
+  int start = static_cast<int>(n);
   for (std::size_t k = 0; k < rows.size(); ++k) {
     work_[static_cast<std::size_t>(rows[k])] += values[k];
-    column = std::min(column, rows[k]);
+    start = std::min(start, rows[k]);
   }
-  if (column == n) return std::nullopt;
   double alpha = sign;
   std::optional<Eigen::Index> failed;
-  // Every entry w gets lies on the path to the root, so clearing each column's entry as the walk
-  // passes it leaves work_ zero, also when the walk stops writing at a failed pivot.
-  for (int j = column; j >= 0; j = parent_[static_cast<std::size_t>(j)]) {
+  // Every entry w gets lies on the path to the root (a column's rows are all its ancestors), so
+  // clearing each column's entry as the walk passes it leaves work_ zero, also when the walk stops
+  // writing at a failed pivot.
+  for (int j = start; j >= 0 && j < n; j = parent_[static_cast<std::size_t>(j)]) {
     const auto uj = static_cast<std::size_t>(j);
     const double p = work_[uj];
     work_[uj] = 0;
@@ -57,40 +229,140 @@ std::optional<Eigen::Index> UpdatableLdlt::rankOne(std::span<const int> rows, st
     d_(j) = updated;
     const double beta = p * alpha / updated;
     alpha *= dj / updated;
-    for (int q = start_[uj]; q < start_[uj + 1]; ++q) {
-      const auto uq = static_cast<std::size_t>(q);
-      double& w = work_[static_cast<std::size_t>(row_[uq])];
-      w -= p * value_[uq];
-      value_[uq] += beta * w;
+    const Column c = column(j);
+    for (int q = 0; q < c.count; ++q) {
+      double& lq = values_[c.value + static_cast<std::size_t>(q)];
+      double& w = work_[static_cast<std::size_t>(rows_[c.row + static_cast<std::size_t>(q)])];
+      w -= p * lq;
+      lq += beta * w;
     }
   }
   return failed;
 }
 
+// rankOne() for each term in turn, interleaved column by column: term k at column j needs only the
+// terms before it at column j and itself at the columns before j, so every value is computed
+// from the same operands in the same order, reading each column once instead of once per term.
+bool UpdatableLdlt::rankUpdate(std::span<const int> rows, std::span<const double> terms, double sign,
+                               std::span<const double> scale, double tolerance) {
+  const Eigen::Index n = size();
+  if (rows.empty() || terms.empty()) return true;
+  const std::size_t r = terms.size() / rows.size();
+  if (r * rows.size() != terms.size() || r > kMaxTerms) {
+    throw std::invalid_argument("UpdatableLdlt::rankUpdate: terms must be whole vectors, at most 12");
+  }
+  int start = static_cast<int>(n);
+  for (std::size_t k = 0; k < r; ++k) {
+    for (std::size_t i = 0; i < rows.size(); ++i) work_[static_cast<std::size_t>(rows[i]) * r + k] += terms[k * rows.size() + i];
+  }
+  for (const int row : rows) start = std::min(start, row);
+  std::array<double, kMaxTerms> alpha;
+  alpha.fill(sign);
+  std::array<double, kMaxTerms> p{};
+  std::array<double, kMaxTerms> beta{};
+  std::array<std::size_t, kMaxTerms> active{};
+  bool ok = true;
+  for (int j = start; j >= 0 && j < n; j = parent_[static_cast<std::size_t>(j)]) {
+    const auto uj = static_cast<std::size_t>(j);
+    double* wj = work_.data() + uj * r;
+    std::copy_n(wj, r, p.begin());
+    std::fill_n(wj, r, 0.0);
+    if (!ok) continue;
+    std::size_t live = 0;
+    double dj = d_(j);
+    for (std::size_t k = 0; k < r && ok; ++k) {
+      if (p[k] == 0) continue;
+      const double updated = dj + alpha[k] * p[k] * p[k];
+      if (!(updated > tolerance * scale[uj])) {
+        ok = false;
+        break;
+      }
+      beta[k] = p[k] * alpha[k] / updated;
+      alpha[k] *= dj / updated;
+      dj = updated;
+      active[live++] = k;
+    }
+    if (!ok || live == 0) continue;
+    save(j);
+    d_(j) = dj;
+    const Column c = column(j);
+    double* l = values_.data() + c.value;
+    const int* rows = rows_.data() + c.row;
+    // Each entry's terms form one dependent chain; eight entries at a time keep eight in flight.
+    constexpr int kLanes = 8;
+    int q = 0;
+    for (; q + kLanes <= c.count; q += kLanes) {
+      std::array<double, kLanes> lane;
+      std::array<double*, kLanes> w;
+      for (int e = 0; e < kLanes; ++e) {
+        lane[static_cast<std::size_t>(e)] = l[q + e];
+        w[static_cast<std::size_t>(e)] = work_.data() + static_cast<std::size_t>(rows[q + e]) * r;
+      }
+      for (std::size_t a = 0; a < live; ++a) {
+        const std::size_t k = active[a];
+        for (std::size_t e = 0; e < kLanes; ++e) {
+          const double updated = w[e][k] - p[k] * lane[e];
+          w[e][k] = updated;
+          lane[e] += beta[k] * updated;
+        }
+      }
+      for (int e = 0; e < kLanes; ++e) l[q + e] = lane[static_cast<std::size_t>(e)];
+    }
+    for (; q < c.count; ++q) {
+      double* w = work_.data() + static_cast<std::size_t>(rows[q]) * r;
+      for (std::size_t a = 0; a < live; ++a) {
+        const std::size_t k = active[a];
+        w[k] -= p[k] * l[q];
+        l[q] += beta[k] * w[k];
+      }
+    }
+  }
+  return ok;
+}
+
 Eigen::VectorXd UpdatableLdlt::solve(const Eigen::VectorXd& b) const {
   Eigen::VectorXd y = b;
-  const auto n = static_cast<std::size_t>(size());
-  for (std::size_t j = 0; j < n; ++j) {
-    const double yj = y(static_cast<Eigen::Index>(j));
-    if (yj == 0) continue;
-    for (int q = start_[j]; q < start_[j + 1]; ++q) y(row_[static_cast<std::size_t>(q)]) -= value_[static_cast<std::size_t>(q)] * yj;
+  const auto supernodes = first_.size() - 1;
+  std::vector<double> buffer(static_cast<std::size_t>(tallest_));
+  for (std::size_t s = 0; s < supernodes; ++s) {
+    const int w = width(static_cast<int>(s));
+    const int h = height(static_cast<int>(s));
+    const ConstBlock block(values_.data() + valueStart_[s], h, w);
+    auto x = y.segment(first_[s], w);
+    block.topRows(w).triangularView<Eigen::UnitLower>().solveInPlace(x);
+    if (h == w) continue;
+    Eigen::Map<Eigen::VectorXd> t(buffer.data(), h - w);
+    t.noalias() = block.bottomRows(h - w) * x;
+    const int* rows = rows_.data() + rowStart_[s] + w;
+    for (int a = 0; a < h - w; ++a) y(rows[a]) -= t(a);
   }
   y.array() /= d_.array();
-  for (std::size_t j = n; j-- > 0;) {
-    double s = y(static_cast<Eigen::Index>(j));
-    for (int q = start_[j]; q < start_[j + 1]; ++q) s -= value_[static_cast<std::size_t>(q)] * y(row_[static_cast<std::size_t>(q)]);
-    y(static_cast<Eigen::Index>(j)) = s;
+  for (std::size_t s = supernodes; s-- > 0;) {
+    const int w = width(static_cast<int>(s));
+    const int h = height(static_cast<int>(s));
+    const ConstBlock block(values_.data() + valueStart_[s], h, w);
+    auto x = y.segment(first_[s], w);
+    if (h > w) {
+      Eigen::Map<Eigen::VectorXd> t(buffer.data(), h - w);
+      const int* rows = rows_.data() + rowStart_[s] + w;
+      for (int a = 0; a < h - w; ++a) t(a) = y(rows[a]);
+      x.noalias() -= block.bottomRows(h - w).transpose() * t;
+    }
+    block.topRows(w).triangularView<Eigen::UnitLower>().transpose().solveInPlace(x);
   }
   return y;
 }
 
-Eigen::VectorXd UpdatableLdlt::nullVector(Eigen::Index column) const {
+Eigen::VectorXd UpdatableLdlt::nullVector(Eigen::Index target) const {
   Eigen::VectorXd y = Eigen::VectorXd::Zero(size());
-  y(column) = 1;
-  for (auto j = static_cast<std::size_t>(column); j-- > 0;) {
+  y(target) = 1;
+  for (auto j = static_cast<int>(target); j-- > 0;) {
+    const Column c = column(j);
     double s = 0;
-    for (int q = start_[j]; q < start_[j + 1]; ++q) s -= value_[static_cast<std::size_t>(q)] * y(row_[static_cast<std::size_t>(q)]);
-    y(static_cast<Eigen::Index>(j)) = s;
+    for (int q = 0; q < c.count; ++q) {
+      s -= values_[c.value + static_cast<std::size_t>(q)] * y(rows_[c.row + static_cast<std::size_t>(q)]);
+    }
+    y(j) = s;
   }
   return y;
 }
@@ -105,11 +377,12 @@ void UpdatableLdlt::commit() {
 void UpdatableLdlt::rollback() {
   std::size_t offset = 0;
   for (std::size_t k = 0; k < savedColumns_.size(); ++k) {
-    const auto j = static_cast<std::size_t>(savedColumns_[k]);
-    d_(savedColumns_[k]) = savedPivots_[k];
-    const auto count = static_cast<std::size_t>(start_[j + 1] - start_[j]);
-    std::copy_n(savedValues_.begin() + static_cast<std::ptrdiff_t>(offset), count, value_.begin() + start_[j]);
-    offset += count;
+    const int j = savedColumns_[k];
+    d_(j) = savedPivots_[k];
+    const Column c = column(j);
+    std::copy_n(savedValues_.begin() + static_cast<std::ptrdiff_t>(offset), c.count,
+                values_.begin() + static_cast<std::ptrdiff_t>(c.value));
+    offset += static_cast<std::size_t>(c.count);
   }
   commit();
 }

@@ -1,9 +1,10 @@
-// A sparse factorisation K = L D Lᵀ (taken over from Eigen's SimplicialLDLT with its natural
-// ordering: the caller numbers the unknowns in elimination order) that is changed in place by
-// symmetric rank-one updates K ± w wᵀ, solves with the changed K, and can be rolled back to its
-// last commit; how StructureSolver follows a plan step by step without refactorising.
-//   UpdatableLdlt f(factor.matrixL().nestedExpression(), factor.vectorD());
-//   if (!f.rankOne(dofs, w, +1, diagonal, 1e-10)) f.commit();  Eigen::VectorXd u = f.solve(b);
+// A sparse factorisation K = L D Lᵀ in the caller's order of unknowns (the caller numbers them in
+// elimination order), stored by supernodes (runs of columns with one row pattern, kept as dense
+// blocks) on a pattern fixed at construction: factorised, changed in place by symmetric rank-one
+// updates K ± w wᵀ, solved, and rolled back to its last commit; how StructureSolver analyses a
+// structure and follows a plan step by step without refactorising.
+//   UpdatableLdlt f(pattern);  if (!f.factorize(k, 0, 1e-10)) u = f.solve(b);
+//   if (f.rankUpdate(rows, terms, +1, diagonal, 1e-10)) f.commit(); else f.rollback();
 #pragma once
 
 #include <cstddef>
@@ -21,11 +22,17 @@ class UpdatableLdlt {
   using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
   UpdatableLdlt() = default;
-  // `strictLower`: L without its unit diagonal, compressed, rows sorted in each column (as
-  // SimplicialLDLT stores it); `d` the pivots.
-  UpdatableLdlt(const SparseMatrix& strictLower, const Eigen::VectorXd& d);
+  // The symbolic factorisation of `pattern` (symmetric, compressed, both triangles and the whole
+  // diagonal stored): every matrix given to factorize() must have exactly this pattern.
+  explicit UpdatableLdlt(const SparseMatrix& pattern);
 
-  Eigen::Index size() const { return d_.size(); }
+  Eigen::Index size() const { return static_cast<Eigen::Index>(parent_.size()); }
+  // Entries of L below its unit diagonal.
+  std::size_t nonZeros() const { return nonZeros_; }
+
+  // Factorises `matrix` + shift·I afresh (forgetting every change). Returns the first column whose
+  // pivot is not above tolerance · matrix(j, j), having stopped there, or nothing.
+  std::optional<Eigen::Index> factorize(const SparseMatrix& matrix, double shift, double tolerance);
 
   // K += sign · w wᵀ, w non-zero only at the rows `rows` (with `values`), which must lie on one
   // path of the elimination tree (a clique of K's pattern, as one element's dofs are). Each pivot
@@ -34,6 +41,12 @@ class UpdatableLdlt {
   // holds the columns before it updated).
   std::optional<Eigen::Index> rankOne(std::span<const int> rows, std::span<const double> values, double sign,
                                       std::span<const double> scale, double tolerance);
+  // The rank-one updates of `terms` (one w after the other, each on `rows`) in one pass over the
+  // path: the same arithmetic as rankOne() on each term in turn. Returns false when a pivot would
+  // not stay above the tolerance; the factor is then half changed and must be rolled back (rankOne()
+  // term by term finds the column).
+  bool rankUpdate(std::span<const int> rows, std::span<const double> terms, double sign, std::span<const double> scale,
+                  double tolerance);
 
   // K⁻¹ b.
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
@@ -46,20 +59,39 @@ class UpdatableLdlt {
   void rollback();
 
  private:
+  // Column j's entries below the diagonal: `count` values from values_[value], their rows from
+  // rows_[row].
+  struct Column {
+    std::size_t value;
+    std::size_t row;
+    int count;
+  };
+  Column column(int j) const;
   void save(int column);
 
-  std::vector<int> start_;    // column j's entries are [start_[j], start_[j + 1])
-  std::vector<int> row_;
-  std::vector<double> value_;
-  std::vector<int> parent_;   // elimination tree: the first row below the diagonal, -1 at a root
+  // Supernode s: columns [first_[s], first_[s + 1]); rows rows_[rowStart_[s] ...] (its own columns
+  // first, then the rows below), values a dense column-major block of height(s) rows from
+  // valueStart_[s] (above-diagonal part unused).
+  std::vector<int> first_;
+  std::vector<int> rowStart_;
+  std::vector<std::size_t> valueStart_;
+  std::vector<int> rows_;
+  std::vector<double> values_;
+  std::vector<int> supernodeOf_;  // per column
+  std::vector<int> parent_;       // elimination tree: the first row below the diagonal, -1 at a root
+  std::size_t nonZeros_ = 0;
+  int tallest_ = 0;  // rows of the tallest supernode
   Eigen::VectorXd d_;
-  std::vector<double> work_;  // the w being propagated; zero between calls
+  std::vector<double> work_;  // the w's being propagated (row-major, one row per unknown); zero between calls
 
   // undo log: the columns changed since the last commit, their pivots and entries before
   std::vector<char> saved_;
   std::vector<int> savedColumns_;
   std::vector<double> savedPivots_;
   std::vector<double> savedValues_;
+
+  int height(int s) const { return rowStart_[static_cast<std::size_t>(s) + 1] - rowStart_[static_cast<std::size_t>(s)]; }
+  int width(int s) const { return first_[static_cast<std::size_t>(s) + 1] - first_[static_cast<std::size_t>(s)]; }
 };
 
 }  // namespace trussmorph::mechanics

@@ -29,5 +29,7 @@ add_library(trussmorph_planning
 )
 add_library(trussmorph::planning ALIAS trussmorph_planning)
 target_include_directories(trussmorph_planning PUBLIC ${PROJECT_SOURCE_DIR})
+find_package(Threads REQUIRED)
 target_link_libraries(trussmorph_planning
-  PUBLIC trussmorph::core trussmorph::mechanics nlohmann_json::nlohmann_json spdlog::spdlog Boost::headers)
+  PUBLIC trussmorph::core trussmorph::mechanics nlohmann_json::nlohmann_json spdlog::spdlog Boost::headers
+  PRIVATE Threads::Threads)

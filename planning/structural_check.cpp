@@ -1,8 +1,10 @@
 #include "planning/structural_check.hpp"
 
 #include <algorithm>
+#include <exception>
 #include <map>
 #include <memory>
+#include <thread>
 
 #include "core/errors.hpp"
 #include "mechanics/structure_solver.hpp"
@@ -54,84 +56,167 @@ std::vector<StructuralChange> planChanges(const Plan& plan) {
   return out;
 }
 
+namespace {
+
+// What rests on the lattice between two changes: the bars present (per universe index) and the
+// stored elements (element -> node).
+struct State {
+  std::vector<char> present;
+  std::map<std::size_t, Node> stored;
+};
+
+// Applies one change to `state`, refusing one that does not fit it; true when the change is a
+// detach or an attach (a step to analyse).
+bool apply(const Plan& plan, const std::vector<Bar>& universe, const StructuralChange& c, State& state) {
+  if (c.element >= plan.source.bars.size()) throw DataError("change names element " + std::to_string(c.element) + ", which does not exist");
+  switch (c.kind) {
+    case ChangeKind::detach:
+    case ChangeKind::attach: {
+      const Bar* bar = std::get_if<Bar>(&c.at);
+      if (!bar) throw DataError("a " + std::string(toString(c.kind)) + " names a node, not a bar");
+      char& here = state.present[indexOf(universe, *bar)];
+      const bool attach = c.kind == ChangeKind::attach;
+      if (static_cast<bool>(here) == attach) {
+        throw DataError("move " + std::to_string(c.move) + ": " + std::string(toString(c.kind)) + " at " + toString(*bar) +
+                        (attach ? ", which is occupied" : ", which is empty"));
+      }
+      here = attach ? 1 : 0;
+      return true;
+    }
+    case ChangeKind::store: {
+      const Node* node = std::get_if<Node>(&c.at);
+      if (!node) throw DataError("move " + std::to_string(c.move) + ": a store names a bar, not a node");
+      state.stored[c.element] = *node;
+      return false;
+    }
+    case ChangeKind::retrieve:
+      state.stored.erase(c.element);
+      return false;
+  }
+  return false;
+}
+
+// Fewer steps than this are not worth a solver and a factorisation of their own.
+constexpr std::size_t kMinRunSteps = 500;
+
+// A run of consecutive steps, solved on its own: it starts from `start`, the state analysed at
+// its first step, which follows change `firstChange` (none for step 0).
+struct Run {
+  std::size_t firstStep = 0;
+  std::size_t steps = 0;
+  std::optional<std::size_t> firstChange;
+  State start;
+};
+
+}  // namespace
+
 StructuralReport checkStructural(const Plan& plan, std::span<const StructuralChange> changes,
-                                 const mechanics::MechanicsParams& params, mechanics::Model model, SolveReuse reuse) {
+                                 const mechanics::MechanicsParams& params, mechanics::Model model, SolveReuse reuse,
+                                 unsigned threads) {
   const std::vector<Bar> universe = barUniverse(plan);
   const std::vector<mechanics::Member> members = toMembers(universe);
-  std::unique_ptr<mechanics::StructureSolver> shared;
-  if (reuse != SolveReuse::scratch) {
-    shared = std::make_unique<mechanics::StructureSolver>(
-        members, params, model,
-        reuse == SolveReuse::update ? mechanics::Factorisation::update : mechanics::Factorisation::refactor);
+
+  // Every change is checked against the replayed state first, so that a bad one is reported the
+  // same way whatever the threads.
+  State initial{std::vector<char>(universe.size(), 0), {}};
+  for (const Bar& b : plan.source.bars) initial.present[indexOf(universe, b)] = 1;
+  std::size_t stepCount = 1;
+  {
+    State replayed = initial;
+    for (const StructuralChange& c : changes) stepCount += apply(plan, universe, c, replayed) ? 1 : 0;
+  }
+  const std::size_t runCount = std::clamp<std::size_t>(std::min<std::size_t>(threads, stepCount / kMinRunSteps), 1, stepCount);
+  std::vector<Run> runs(runCount);
+  {
+    State replayed = initial;
+    std::size_t step = 0;
+    std::size_t next = 0;  // the run whose first step comes next
+    auto begin = [&](std::optional<std::size_t> change) {
+      while (next < runCount && step == next * stepCount / runCount) {
+        Run& r = runs[next];
+        r.firstStep = step;
+        r.steps = (next + 1) * stepCount / runCount - step;
+        r.firstChange = change;
+        r.start = replayed;
+        ++next;
+      }
+    };
+    begin(std::nullopt);
+    for (std::size_t i = 0; i < changes.size(); ++i) {
+      if (!apply(plan, universe, changes[i], replayed)) continue;
+      ++step;
+      begin(i);
+    }
   }
 
-  std::vector<char> present(universe.size(), 0);
-  for (const Bar& b : plan.source.bars) present[indexOf(universe, b)] = 1;
-  std::map<std::size_t, Node> stored;  // element -> node
+  std::vector<StructuralStep> steps(stepCount);
+  auto solveRun = [&](Run& run) {
+    std::unique_ptr<mechanics::StructureSolver> shared;
+    if (reuse != SolveReuse::scratch) {
+      shared = std::make_unique<mechanics::StructureSolver>(
+          members, params, model,
+          reuse == SolveReuse::update ? mechanics::Factorisation::update : mechanics::Factorisation::refactor);
+    }
+    State& state = run.start;
+    auto analyseNow = [&](std::size_t step, const StructuralChange* change) {
+      std::vector<std::size_t> indices;
+      for (std::size_t i = 0; i < universe.size(); ++i) {
+        if (state.present[i]) indices.push_back(i);
+      }
+      mechanics::LoadCase loads = change ? change->robots : mechanics::LoadCase{};
+      for (const auto& [element, node] : state.stored) {
+        loads.masses.push_back({toPoint(node), params.barMassKg(static_cast<int>(typeOf(plan.source.bars[element])))});
+      }
+      mechanics::Analysis a;
+      if (shared) {
+        a = shared->solve(indices, loads);
+      } else {
+        std::vector<mechanics::Member> now;
+        for (const std::size_t i : indices) now.push_back(members[i]);
+        a = mechanics::analyse(now, loads, params, model);
+      }
+      StructuralStep& s = steps[step];
+      s.step = step;
+      if (change) {
+        s.move = change->move;
+        s.event = change->kind;
+      }
+      s.bars = indices.size();
+      s.mechanism = a.mechanism;
+      for (const mechanics::Point& p : a.modeNodes) s.modeNodes.push_back(toNode(p));
+      s.maxUtilisation = a.maxUtilisation;
+      if (a.worstMember) s.worstBar = universe[indices[*a.worstMember]];
+      s.maxDeflectionM = a.maxDeflectionM;
+    };
+    std::size_t step = run.firstStep;
+    analyseNow(step, run.firstChange ? &changes[*run.firstChange] : nullptr);
+    for (std::size_t i = run.firstChange ? *run.firstChange + 1 : 0; i < changes.size() && step + 1 < run.firstStep + run.steps; ++i) {
+      if (apply(plan, universe, changes[i], state)) analyseNow(++step, &changes[i]);
+    }
+  };
+  std::vector<std::exception_ptr> failures(runCount);
+  auto guarded = [&](std::size_t r) {
+    try {
+      solveRun(runs[r]);
+    } catch (...) {
+      failures[r] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> helpers;
+  for (std::size_t r = 1; r < runCount; ++r) helpers.emplace_back(guarded, r);
+  guarded(0);
+  for (std::thread& t : helpers) t.join();
+  for (const std::exception_ptr& e : failures) {
+    if (e) std::rethrow_exception(e);
+  }
 
   StructuralReport report;
-  auto analyseNow = [&](std::optional<std::size_t> move, std::optional<ChangeKind> event, const mechanics::LoadCase& robots) {
-    std::vector<std::size_t> indices;
-    for (std::size_t i = 0; i < universe.size(); ++i) {
-      if (present[i]) indices.push_back(i);
-    }
-    mechanics::LoadCase loads = robots;
-    for (const auto& [element, node] : stored) {
-      loads.masses.push_back({toPoint(node), params.barMassKg(static_cast<int>(typeOf(plan.source.bars[element])))});
-    }
-    mechanics::Analysis a;
-    if (shared) {
-      a = shared->solve(indices, loads);
-    } else {
-      std::vector<mechanics::Member> now;
-      for (const std::size_t i : indices) now.push_back(members[i]);
-      a = mechanics::analyse(now, loads, params, model);
-    }
-    StructuralStep s;
-    s.step = report.steps.size();
-    s.move = move;
-    s.event = event;
-    s.bars = indices.size();
-    s.mechanism = a.mechanism;
-    for (const mechanics::Point& p : a.modeNodes) s.modeNodes.push_back(toNode(p));
-    s.maxUtilisation = a.maxUtilisation;
-    if (a.worstMember) s.worstBar = universe[indices[*a.worstMember]];
-    s.maxDeflectionM = a.maxDeflectionM;
+  report.steps = std::move(steps);
+  for (const StructuralStep& s : report.steps) {
     if (s.mechanism) ++report.mechanisms;
     if (!s.mechanism && s.maxUtilisation > 1) ++report.overLimit;
     if (!s.mechanism) report.maxUtilisation = std::max(report.maxUtilisation, s.maxUtilisation);
     if (!report.firstUnsound && (s.mechanism || s.maxUtilisation > 1)) report.firstUnsound = s.step;
-    report.steps.push_back(std::move(s));
-  };
-
-  analyseNow(std::nullopt, std::nullopt, {});
-  for (const StructuralChange& c : changes) {
-    if (c.element >= plan.source.bars.size()) throw DataError("change names element " + std::to_string(c.element) + ", which does not exist");
-    switch (c.kind) {
-      case ChangeKind::detach:
-      case ChangeKind::attach: {
-        const Bar* bar = std::get_if<Bar>(&c.at);
-        if (!bar) throw DataError("a " + std::string(toString(c.kind)) + " names a node, not a bar");
-        char& here = present[indexOf(universe, *bar)];
-        const bool attach = c.kind == ChangeKind::attach;
-        if (static_cast<bool>(here) == attach) {
-          throw DataError("move " + std::to_string(c.move) + ": " + std::string(toString(c.kind)) + " at " + toString(*bar) +
-                          (attach ? ", which is occupied" : ", which is empty"));
-        }
-        here = attach ? 1 : 0;
-        analyseNow(c.move, c.kind, c.robots);
-        break;
-      }
-      case ChangeKind::store: {
-        const Node* node = std::get_if<Node>(&c.at);
-        if (!node) throw DataError("move " + std::to_string(c.move) + ": a store names a bar, not a node");
-        stored[c.element] = *node;
-        break;
-      }
-      case ChangeKind::retrieve:
-        stored.erase(c.element);
-        break;
-    }
   }
   // The worst step: the first mechanism, else the first within 1e-9 (relative) of the largest
   // utilisation, so that round-off between ways of solving does not pick another of equal steps.

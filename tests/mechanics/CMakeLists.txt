@@ -3,4 +3,5 @@ trussmorph_add_test(mechanics_tests
     parameters_test.cpp
     closed_form_test.cpp
     solver_test.cpp
+    updatable_ldlt_test.cpp
   LIBS trussmorph_planning)

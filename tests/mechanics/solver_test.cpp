@@ -52,7 +52,7 @@ Dense denseSystem(const std::vector<Member>& members, const LoadCase& loads, con
   };
   for (const Member& m : members) {
     const Eigen::Vector3d delta(m.b.x - m.a.x, m.b.y - m.a.y, m.b.z - m.a.z);
-    const ElementMatrix ke = elementStiffness(model, delta, p);
+    const ElementMatrix ke = ElementModel(model, p).stiffness(delta);
     const Point ends[2] = {m.a, m.b};
     for (int r = 0; r < 2 * per; ++r) {
       for (int c = 0; c < 2 * per; ++c) {
