@@ -149,7 +149,8 @@ int runCheckCommand(const Args& args, std::ostream& out) {
       "steps", po::value<std::string>()->default_value("steps.csv"), "with --structural: write the per-step CSV here")(
       "threads", po::value<unsigned>()->default_value(kCheckThreads),
       "with --structural: solve runs of at least 500 consecutive steps on this many threads at once (the output "
-      "is the same byte for byte for the same count, and up to round-off for any)");
+      "is the same byte for byte for the same count, and up to round-off and the mode named for a mechanism for "
+      "any)");
   addMechanicsOptions(options);
   po::positional_options_description positional;
   positional.add("plan", 1);

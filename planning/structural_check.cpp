@@ -96,9 +96,6 @@ bool apply(const Plan& plan, const std::vector<Bar>& universe, const StructuralC
   return false;
 }
 
-// Fewer steps than this are not worth a solver and a factorisation of their own.
-constexpr std::size_t kMinRunSteps = 500;
-
 // A run of consecutive steps, solved on its own: it starts from `start`, the state analysed at
 // its first step, which follows change `firstChange` (none for step 0).
 struct Run {
@@ -112,7 +109,7 @@ struct Run {
 
 StructuralReport checkStructural(const Plan& plan, std::span<const StructuralChange> changes,
                                  const mechanics::MechanicsParams& params, mechanics::Model model, SolveReuse reuse,
-                                 unsigned threads) {
+                                 unsigned threads, std::size_t minRunSteps) {
   const std::vector<Bar> universe = barUniverse(plan);
   const std::vector<mechanics::Member> members = toMembers(universe);
 
@@ -125,7 +122,7 @@ StructuralReport checkStructural(const Plan& plan, std::span<const StructuralCha
     State replayed = initial;
     for (const StructuralChange& c : changes) stepCount += apply(plan, universe, c, replayed) ? 1 : 0;
   }
-  const std::size_t runCount = std::clamp<std::size_t>(std::min<std::size_t>(threads, stepCount / kMinRunSteps), 1, stepCount);
+  const std::size_t runCount = std::clamp<std::size_t>(std::min<std::size_t>(threads, stepCount / std::max<std::size_t>(minRunSteps, 1)), 1, stepCount);
   std::vector<Run> runs(runCount);
   {
     State replayed = initial;

@@ -64,11 +64,13 @@ enum class SolveReuse { update, refactor, scratch };
 
 // Throws DataError when a change does not fit the replayed state (use checkPlan first).
 // `threads`: the steps are cut into that many runs of consecutive steps (fewer, so that each has
-// at least 500), each solved by its own
+// at least `minRunSteps`), each solved by its own
 // solver on its own thread from a fresh factorisation at its first step. The report is the same
-// up to round-off whatever the count, and the same byte for byte for the same count.
+// up to round-off (and which mode of a mechanism is named) whatever the count, and the same byte
+// for byte for the same count.
 StructuralReport checkStructural(const Plan& plan, std::span<const StructuralChange> changes,
                                  const mechanics::MechanicsParams& params, mechanics::Model model,
-                                 SolveReuse reuse = SolveReuse::update, unsigned threads = 1);
+                                 SolveReuse reuse = SolveReuse::update, unsigned threads = 1,
+                                 std::size_t minRunSteps = 500);
 
 }  // namespace trussmorph::planning

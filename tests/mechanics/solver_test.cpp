@@ -9,6 +9,7 @@
 
 #include <Eigen/Dense>
 
+#include "core/errors.hpp"
 #include "mechanics/analysis.hpp"
 #include "mechanics/element.hpp"
 #include "mechanics/structure_solver.hpp"
@@ -265,4 +266,51 @@ TEST_CASE("a plan's structural check gives the same steps updated, refactorised 
       }
     }
   }
+}
+
+TEST_CASE("a structural check cut into runs on threads gives the steps of one run", "[mechanics][solver]") {
+  const planning::PlanOutcome outcome =
+      planning::plan(*planning::builtinStructure("G2"), *planning::builtinStructure("G6"));
+  REQUIRE(outcome.status == planning::PlanStatus::ok);
+  const auto changes = planning::planChanges(outcome.plan);
+  for (const Model model : {Model::frame, Model::pin}) {
+    const auto one = planning::checkStructural(outcome.plan, changes, MechanicsParams{}, model, planning::SolveReuse::update);
+    for (const unsigned threads : {2u, 3u, 7u}) {
+      INFO(toString(model) << ", " << threads << " threads");
+      const auto cut = planning::checkStructural(outcome.plan, changes, MechanicsParams{}, model,
+                                                 planning::SolveReuse::update, threads, 5);
+      REQUIRE(cut.steps.size() == one.steps.size());
+      CHECK(cut.mechanisms == one.mechanisms);
+      CHECK(cut.overLimit == one.overLimit);
+      CHECK(cut.firstUnsound == one.firstUnsound);
+      CHECK(cut.worstStep == one.worstStep);
+      for (std::size_t i = 0; i < cut.steps.size(); ++i) {
+        INFO("step " << i);
+        CHECK(cut.steps[i].step == i);
+        CHECK(cut.steps[i].move == one.steps[i].move);
+        CHECK(cut.steps[i].event == one.steps[i].event);
+        CHECK(cut.steps[i].bars == one.steps[i].bars);
+        REQUIRE(cut.steps[i].mechanism == one.steps[i].mechanism);
+        // A run that starts afresh may find another mode of the same mechanism.
+        CHECK(cut.steps[i].modeNodes.empty() == one.steps[i].modeNodes.empty());
+        CHECK(cut.steps[i].maxUtilisation == Approx(one.steps[i].maxUtilisation).epsilon(1e-8));
+        CHECK(cut.steps[i].maxDeflectionM == Approx(one.steps[i].maxDeflectionM).epsilon(1e-8));
+      }
+    }
+  }
+  // A change that does not fit is refused alike, wherever it falls.
+  auto broken = changes;
+  broken[broken.size() / 2 + 1].kind = broken[broken.size() / 2 + 1].kind == planning::ChangeKind::attach
+                                           ? planning::ChangeKind::detach
+                                           : planning::ChangeKind::attach;
+  std::string alone;
+  try {
+    planning::checkStructural(outcome.plan, broken, MechanicsParams{}, Model::pin);
+  } catch (const trussmorph::DataError& e) {
+    alone = e.what();
+  }
+  REQUIRE_FALSE(alone.empty());
+  CHECK_THROWS_WITH(planning::checkStructural(outcome.plan, broken, MechanicsParams{}, Model::pin,
+                                              planning::SolveReuse::update, 3, 5),
+                    alone);
 }
