@@ -13,6 +13,7 @@
 #include "planning/check_plan.hpp"
 #include "planning/plan_io.hpp"
 #include "planning/matchers.hpp"
+#include "planning/move_orders.hpp"
 #include "planning/planner.hpp"
 #include "planning/structural_check.hpp"
 #include "planning/structure_ref.hpp"
@@ -77,13 +78,15 @@ int checkStructurally(const planning::Plan& plan, const po::variables_map& vm, c
 
 int runPlanCommand(const Args& args, std::ostream& out) {
   const std::string synopsis = "plan SOURCE TARGET [-o PLAN.json] [--matcher " + core::joinedNames(planning::matchers(), "|") +
-                               "] [--structural [--model frame|pin] [--mechanics FILE] [--set KEY=VALUE]...]";
+                               "] [--order " + core::joinedNames(planning::moveOrders(), "|") + "] [--structural [--model frame|pin] [--mechanics FILE] [--set KEY=VALUE]...]";
   po::options_description options("plan options");
   options.add_options()("source", po::value<std::string>(), ("source structure: " + planning::structureRefGrammar()).c_str())(
       "target", po::value<std::string>(), "target structure, the same forms")(
       "output,o", po::value<std::string>(), "write the plan file here")(
       "matcher", po::value<std::string>()->default_value(std::string(planning::defaultMatcher().name)),
       ("matcher: " + core::described(planning::matchers())).c_str())(
+      "order", po::value<std::string>()->default_value(std::string(planning::defaultMoveOrder().name)),
+      ("move order: " + core::described(planning::moveOrders())).c_str())(
       "structural", "refuse the plan unless every intermediate state is free of mechanisms and within the limits");
   addMechanicsOptions(options);
   po::positional_options_description positional;
@@ -101,9 +104,12 @@ int runPlanCommand(const Args& args, std::ostream& out) {
   const std::string matcherName = (*vm)["matcher"].as<std::string>();
   const planning::MatcherEntry* matcher = planning::findMatcher(matcherName);
   if (!matcher) throw UsageError("--matcher: expected " + core::alternatives(planning::matchers()) + ", got '" + matcherName + "'");
+  const std::string orderName = (*vm)["order"].as<std::string>();
+  const planning::MoveOrderEntry* order = planning::findMoveOrder(orderName);
+  if (!order) throw UsageError("--order: expected " + core::alternatives(planning::moveOrders()) + ", got '" + orderName + "'");
   const planning::Structure source = structureArg(sourceName, "source");
   const planning::Structure target = structureArg(targetName, "target");
-  const planning::PlanOutcome outcome = planning::plan(source, target, planning::PlanOptions{matcher});
+  const planning::PlanOutcome outcome = planning::plan(source, target, planning::PlanOptions{matcher, order});
   if (outcome.status != planning::PlanStatus::ok) {
     std::cerr << "trussmorph plan: " << source.name << " -> " << target.name << ": " << outcome.reason << "\n";
     return 1;

@@ -19,7 +19,11 @@ add_library(trussmorph_planning
   baseline_matcher.cpp
   matchers.cpp
   live_structure.cpp
-  move_order.cpp
+  order_state.cpp
+  default_order.cpp
+  paper_order.cpp
+  greedy_order.cpp
+  move_orders.cpp
   planner.cpp
   check_plan.cpp
   plan_io.cpp

@@ -1,12 +1,15 @@
-// Algorithm 2: turns a matching into an executable list of moves that keeps the truss connected
-// and grounded after every detach and attach, exchanging targets and buffering at nodes as needed.
-//   OrderOutcome o = orderMoves(source, matching);
+// Algorithm 2, the move order: turns a matching into an executable list of moves that keeps the
+// truss sound after every detach and attach; an object behind one interface, each in its own
+// file, listed in move_orders.hpp.
+//   OrderOutcome o = defaultMoveOrder().make()->order(source, matching);
 //   if (o.ok) plan.moves = o.moves; else std::cerr << o.reason;
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "core/registry.hpp"
 #include "planning/matcher.hpp"
 #include "planning/plan.hpp"
 #include "planning/structure.hpp"
@@ -17,8 +20,17 @@ struct OrderOutcome {
   bool ok = true;
   std::string reason;            // when !ok: why, naming the first blocking element
   std::vector<Move> moves;       // when ok
+  std::size_t exchanges = 0;     // times two elements (or an element and an unowned target) swapped targets
 };
 
-OrderOutcome orderMoves(const Structure& source, const Matching& matching);
+class MoveOrder {
+ public:
+  virtual ~MoveOrder() = default;
+  // The moves carrying out `matching` (elements that stay are not moved); every soundness
+  // question goes to a LiveStructure (order_state.hpp).
+  virtual OrderOutcome order(const Structure& source, const Matching& matching) const = 0;
+};
+
+using MoveOrderEntry = core::RegistryEntry<std::unique_ptr<MoveOrder> (*)()>;
 
 }  // namespace trussmorph::planning

@@ -4,7 +4,6 @@
 
 #include "planning/check_plan.hpp"
 #include "planning/log.hpp"
-#include "planning/move_order.hpp"
 
 namespace trussmorph::planning {
 
@@ -30,7 +29,7 @@ PlanOutcome plan(const Structure& source, const Structure& target, const PlanOpt
   out.stats = matching->stats;
   out.plan.target = matching->placed;
   out.plan.placement = matching->placement;
-  OrderOutcome order = orderMoves(source, *matching);
+  OrderOutcome order = options.order->make()->order(source, *matching);
   if (!order.ok) {
     out.status = PlanStatus::infeasible;
     out.reason = order.reason;

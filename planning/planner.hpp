@@ -1,11 +1,12 @@
 // The planner: optimal matching (Algorithm 1) plus a connectivity-preserving move order (Algorithm 2).
-//   PlanOutcome out = plan(loadStructure("G1"), loadStructure("G2"), PlanOptions{});
+//   PlanOutcome out = plan(loadStructure("G1"), loadStructure("G2"), PlanOptions{});  // or {matcher, order}
 //   if (out.status == PlanStatus::ok) writePlan(out.plan, "plan.json");
 #pragma once
 
 #include <string>
 
 #include "planning/matchers.hpp"
+#include "planning/move_orders.hpp"
 #include "planning/plan.hpp"
 #include "planning/structure.hpp"
 
@@ -13,6 +14,7 @@ namespace trussmorph::planning {
 
 struct PlanOptions {
   const MatcherEntry* matcher = &defaultMatcher();  // never null: an entry of matchers()
+  const MoveOrderEntry* order = &defaultMoveOrder();  // never null: an entry of moveOrders()
 };
 
 enum class PlanStatus { ok, infeasible };

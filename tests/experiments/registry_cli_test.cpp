@@ -5,6 +5,7 @@
 
 #include "agents/dispatch_policies.hpp"
 #include "planning/matchers.hpp"
+#include "planning/move_orders.hpp"
 #include "tests/experiments/run_cli.hpp"
 
 using trussmorph::testing::CliRun;
@@ -71,4 +72,18 @@ TEST_CASE("an unknown matcher is refused naming every registered one", "[cli][re
   const CliRun sweep = runTrussmorph({"sweep", "--pair", "G1->G2", "--matcher", "greedy", "--list"});
   CHECK(sweep.status == 65);
   CHECK_THAT(sweep.err, Catch::Contains("matcher: " + expected + ", got \"greedy\""));
+}
+
+TEST_CASE("the help of plan lists every registered move order with its summary", "[cli][registry]") {
+  const std::string plan = helpOf("plan");
+  requireListsEvery(plan, trussmorph::planning::moveOrders());
+  CHECK_THAT(plan, Catch::Contains("--order " + trussmorph::core::joinedNames(trussmorph::planning::moveOrders(), "|")));
+  CHECK_THAT(plan, Catch::Contains("(=" + std::string(trussmorph::planning::defaultMoveOrder().name) + ")"));
+}
+
+TEST_CASE("an unknown move order is refused naming every registered one", "[cli][registry][errors]") {
+  const std::string expected = "expected " + trussmorph::core::alternatives(trussmorph::planning::moveOrders());
+  const CliRun plan = runTrussmorph({"plan", "G2", "G3", "--order", "random"});
+  CHECK(plan.status == 64);
+  CHECK_THAT(plan.err, Catch::Contains("--order: " + expected + ", got 'random'"));
 }

@@ -1,0 +1,122 @@
+// The world a move order works on while it chooses moves: where every element is (a bar or stored
+// at a node), which element owns which target bar, the present bars as a LiveStructure (the only
+// judge of soundness) and the moves chosen so far. Shared by every order in move_orders.hpp.
+//   OrderState s(source, withStableLeftovers(source, matching));
+//   if (!s.detachBlocker(bar, s.bridges())) s.attach(e, target, path);   ... s.takeMoves()
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "planning/live_structure.hpp"
+#include "planning/matcher.hpp"
+#include "planning/plan.hpp"
+#include "planning/structure.hpp"
+#include "planning/truss_graph.hpp"
+
+namespace trussmorph::planning {
+
+// The matching an order should carry out when leftovers stay in place: per type, as many
+// leftovers as the matching has, chosen first among the elements touching a target node (the
+// matching's own leftovers first, then those farthest from their targets), the rest re-assigned
+// optimally (reassign). The matching itself when its leftovers already rest on the target.
+Matching withStableLeftovers(const Structure& source, const Matching& matching);
+
+class OrderState {
+ public:
+  static constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+
+  struct Place {
+    std::size_t id = none;  // bar id, or node id when stored
+    bool stored = false;
+  };
+
+  // Bars are the union of the source bars (ids 0..m-1, element i starts at bar i) and the placed
+  // target bars not among them (ids m..); the source bars are present.
+  OrderState(const Structure& source, const Matching& matching);
+
+  const TrussGraph& graph() const { return graph_; }
+  const LiveStructure& live() const { return live_; }
+  std::size_t elementCount() const { return location_.size(); }
+  BarType typeOfElement(std::size_t e) const { return typeOf(source_.bars[e]); }
+  const Place& location(std::size_t e) const { return location_[e]; }
+  std::size_t target(std::size_t e) const { return target_[e]; }    // none for leftovers
+  std::size_t owner(std::size_t bar) const { return owner_[bar]; }   // none when unowned
+  std::size_t occupant(std::size_t bar) const { return occupant_[bar]; }
+  bool isTarget(std::size_t bar) const { return isTarget_[bar] != 0; }
+  bool permanent(std::size_t node) const { return permanent_[node] != 0; }  // touched by a bar that never leaves
+  bool atTarget(std::size_t e) const { return !location_[e].stored && isTarget_[location_[e].id]; }
+  bool done(std::size_t e) const { return target_[e] == none || (!location_[e].stored && location_[e].id == target_[e]); }
+  bool finished() const { return remaining_ == 0; }
+  // Target bars with no element on them.
+  std::vector<std::size_t> openTargets() const;
+  // Gives element e target bar u; u's owner (if any) takes e's old target.
+  void exchangeTargets(std::size_t e, std::size_t u);
+
+  // The bridges of the present bars, for the questions below (valid until the next move).
+  std::vector<char> bridges() const { return graph_.bridges(live_.presentMask()); }
+  // Why a bar cannot be detached right now (LiveStructure's answer, worded), or nullopt.
+  std::optional<std::string> detachBlocker(std::size_t bar, const std::vector<char>& bridge) const;
+  bool canLeave(std::size_t e, const std::vector<char>& bridge) const {
+    return location_[e].stored || !detachBlocker(location_[e].id, bridge);
+  }
+  // The bar e leaves when it moves, none when it is stored.
+  std::size_t leavingBar(std::size_t e) const { return location_[e].stored ? none : location_[e].id; }
+  // Present bars at a node once `leaving` (a bar id, or none) is gone.
+  std::size_t degreeWithout(std::size_t node, std::size_t leaving) const {
+    return leaving == none ? live_.degree(node) : live_.degreeWithout(node, leaving);
+  }
+  // The ends of `bar` the structure touches once `leaving` is gone: where an attach may arrive.
+  std::vector<std::size_t> liveEnds(std::size_t bar, std::size_t leaving) const;
+  bool attachable(std::size_t bar, std::size_t leaving) const { return !liveEnds(bar, leaving).empty(); }
+  // Where e's path starts: the ends of its bar that keep a bar once it leaves, or its storage node.
+  std::vector<std::size_t> startNodes(std::size_t e) const;
+
+  // f(), asked while `bar` (present) is taken away from the structure; it is put back after.
+  template <class F>
+  auto whileAway(std::size_t bar, F f) {
+    live_.remove(bar);
+    auto result = f();
+    live_.add(bar);
+    return result;
+  }
+
+  // Runs a search from e's start nodes through the present bars other than e's own (see
+  // TrussSearch::run for `to` and `maxHops`); the result stays in `search`.
+  void searchFrom(std::size_t e, TrussSearch& search, std::span<const std::size_t> to = {},
+                  int maxHops = TrussSearch::unlimited);
+
+  // The moves. `path` is a list of node ids from e's place to an end of `bar` (or to `node`).
+  void attach(std::size_t e, std::size_t bar, const std::vector<std::size_t>& path);
+  void store(std::size_t e, std::size_t node, const std::vector<std::size_t>& path);
+  std::size_t moveCount() const { return moves_.size(); }
+  std::vector<Move> takeMoves() { return std::move(moves_); }
+
+  // "no valid order: ..." naming the first element that must move and cannot leave its bar, or
+  // that no open target touches the structure.
+  std::string blockedReason(const std::vector<char>& bridge) const;
+
+ private:
+  OrderState(const Structure& source, const Matching& matching, const std::vector<Bar>& bars);
+  void recordMove(std::size_t e, const std::vector<std::size_t>& path, Location to);
+  void leave(std::size_t e);
+  void markPermanent(std::size_t bar);
+
+  const Structure& source_;
+  TrussGraph graph_;
+  LiveStructure live_;                 // the present bars and stored elements, over graph_'s bars
+  std::vector<std::size_t> occupant_;  // element at each bar
+  std::vector<std::size_t> owner_;     // element assigned to each target bar
+  std::vector<char> isTarget_;
+  std::vector<char> permanent_;
+  std::vector<Place> location_;
+  std::vector<std::size_t> target_;    // destination bar of each element, none for leftovers
+  std::vector<Move> moves_;
+  std::size_t remaining_ = 0;          // elements not done
+};
+
+}  // namespace trussmorph::planning
