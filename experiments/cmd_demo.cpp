@@ -2,6 +2,7 @@
 #include <iomanip>
 #include <map>
 #include <optional>
+#include <span>
 #include <string_view>
 
 #include "core/errors.hpp"
@@ -12,6 +13,10 @@
 #include "experiments/paper_table.hpp"
 #include "experiments/sweep/execute.hpp"
 #include "experiments/sweep/journal.hpp"
+#include "planning/matchers.hpp"
+#include "planning/move_orders.hpp"
+#include "planning/planner.hpp"
+#include "planning/structure_ref.hpp"
 
 namespace trussmorph::experiments {
 
@@ -49,18 +54,36 @@ std::string shown(const std::optional<T>& value) {
   return value ? std::to_string(*value) : std::string();
 }
 
+// One order's columns of Table I: moving, cost, queue, parked, or why it refused.
+void printOrderColumns(const planning::PlanOutcome& outcome, std::ostream& out) {
+  if (outcome.status != planning::PlanStatus::ok) {
+    out << std::setw(30) << "refused";
+    return;
+  }
+  const planning::PlanSummary& s = outcome.plan.summary;
+  out << std::setw(8) << s.moving << std::setw(8) << s.cost << std::setw(7) << s.queued << std::setw(7) << s.parked;
+}
+
+// The paper's columns, the matching optimum, then each move order's plan of the pair (planned
+// here, with the default matcher; the default order's is the one runs.csv's simulations ran).
 void printTableOne(const SweepSpec& spec, const RunsTable& runs, const std::vector<PaperRow>& paper,
                    const std::string& paperNote, std::ostream& out) {
   out << "Table I: the paper (Yun et al., ICRA 2009) vs this build, reconstructed structures.\n"
       << "The paper's G1..G6 geometry is unpublished; the built-ins are reconstructions of the same classes,\n"
-      << "so compare the shape of the results (moving counts of the same order, zero queue), not exact numbers.\n";
+      << "so compare the shape of the results (moving counts of the same order, zero queue), not exact numbers.\n"
+      << "queue = temporary stores retrieved later; parked = leftovers left at a node at the end.\n";
   if (!paperNote.empty()) out << "(" << paperNote << ")\n";
-  out << "\n" << std::left << std::setw(10) << "" << std::right << std::setw(24) << "paper" << "  |" << std::setw(40)
-      << "this build, reconstructed structures\n";
+  const std::span<const planning::MoveOrderEntry> orders = planning::moveOrders();
+  out << "\n" << std::left << std::setw(10) << "" << std::right << std::setw(24) << "paper" << "  |" << std::setw(9)
+      << "optimum";
+  for (const planning::MoveOrderEntry& order : orders) out << "  |" << std::setw(30) << (std::string(order.name) + " order");
+  out << "  |" << std::setw(10) << "plan ms" << "\n";
   out << std::left << std::setw(10) << "pair" << std::right << std::setw(8) << "moving" << std::setw(8) << "cost"
-      << std::setw(8) << "queue" << "  |" << std::setw(8) << "moving" << std::setw(8) << "cost" << std::setw(9)
-      << "optimum" << std::setw(8) << "queue" << std::setw(8) << "parked" << std::setw(12) << "plan" << std::setw(10)
-      << "plan ms" << "\n";
+      << std::setw(8) << "queue" << "  |" << std::setw(9) << "cost";
+  for (std::size_t k = 0; k < orders.size(); ++k) {
+    out << "  |" << std::setw(8) << "moving" << std::setw(8) << "cost" << std::setw(7) << "queue" << std::setw(7) << "parked";
+  }
+  out << "  |" << std::setw(10) << "default" << "\n";
   for (const SweepPair& pair : spec.pairs) {
     out << std::left << std::setw(10) << pair.name() << std::right;
     if (const PaperRow* row = findPaperRow(paper, pair.source, pair.target)) {
@@ -68,17 +91,25 @@ void printTableOne(const SweepSpec& spec, const RunsTable& runs, const std::vect
     } else {
       out << std::setw(8) << "-" << std::setw(8) << "-" << std::setw(8) << "-";
     }
-    out << "  |";
-    const RunRecord* row = runs.find(pair.name(), std::string(spec.policies.front()->name), kRobots.front());
-    if (row == nullptr) {
-      out << "  (no run)\n";
-      continue;
+    const planning::Structure source = planning::loadStructure(pair.source);
+    const planning::Structure target = planning::loadStructure(pair.target);
+    std::vector<planning::PlanOutcome> outcomes;
+    for (const planning::MoveOrderEntry& order : orders) {
+      outcomes.push_back(planning::plan(source, target, planning::PlanOptions{&planning::defaultMatcher(), &order}));
     }
-    const bool planned = row->costHops.has_value();
-    out << std::setw(8) << shown(row->moving) << std::setw(8) << shown(row->costHops) << std::setw(9)
-        << shown(row->matchingCostHops) << std::setw(8) << shown(row->queued) << std::setw(8) << shown(row->parked) << std::setw(12)
-        << (planned ? std::string_view("ok") : toString(row->status)) << std::setw(10) << std::fixed
-        << std::setprecision(1) << 1000 * row->planWallS.value_or(0.0) << "\n";
+    const std::optional<planning::Matching> optimum = planning::match(source, target, planning::defaultMatcher());
+    out << "  |" << std::setw(9) << (optimum ? std::to_string(optimum->cost) : std::string("-"));
+    for (const planning::PlanOutcome& outcome : outcomes) {
+      out << "  |";
+      printOrderColumns(outcome, out);
+    }
+    const RunRecord* row = runs.find(pair.name(), std::string(spec.policies.front()->name), kRobots.front());
+    out << "  |" << std::setw(10);
+    if (row == nullptr) {
+      out << "(no run)\n";
+    } else {
+      out << std::fixed << std::setprecision(1) << 1000 * row->planWallS.value_or(0.0) << "\n";
+    }
   }
 }
 
