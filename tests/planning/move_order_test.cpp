@@ -12,7 +12,7 @@
 #include "planning/planner.hpp"
 #include "planning/structure_io.hpp"
 #include "random_structures.hpp"
-#include "registry_checks.hpp"
+#include "tests/registry_checks.hpp"
 #include "theorem2.hpp"
 
 using namespace trussmorph::planning;
