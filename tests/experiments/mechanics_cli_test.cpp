@@ -86,14 +86,19 @@ TEST_CASE("bad mechanics files and values exit 65 naming the file, the key and t
 TEST_CASE("check --structural writes one steps.csv row per detach and attach and names the worst step", "[mechanics]") {
   ScratchDir dir;
   REQUIRE(runTrussmorph({"plan", "G1", "G4", "-o", dir.file("plan.json")}).status == 0);
-  const std::size_t moves = nlohmann::json::parse(readWholeFile(dir.file("plan.json")))["moves"].size();
   const CliRun run = runTrussmorph({"check", dir.file("plan.json"), "--structural", "--steps", dir.file("steps.csv")});
   INFO(run.err);
   REQUIRE(run.status == 0);
   CHECK_THAT(run.out, Catch::Contains("worst       step "));
   const std::string steps = readWholeFile(dir.file("steps.csv"));
   CHECK(steps.rfind("step,move,event,bars,mechanism,max_utilisation,worst_bar,max_deflection_m\n0,,start,83,0,", 0) == 0);
-  CHECK(lines(steps) == 1 + 1 + 2 * moves);  // header, the source, a detach and an attach per move (none queued)
+  // The header, the source, then a row per detach (a move from a bar) and per attach (a move to a bar).
+  std::size_t changes = 0;
+  for (const auto& m : nlohmann::json::parse(readWholeFile(dir.file("plan.json")))["moves"]) {
+    changes += m["from"].contains("bar") ? 1 : 0;
+    changes += m["to"].contains("bar") ? 1 : 0;
+  }
+  CHECK(lines(steps) == 1 + 1 + changes);
   // With the robots from a trace: the same number of steps, the robots' weight on top.
   REQUIRE(runTrussmorph({"simulate", dir.file("plan.json"), "--robots", "2", "--trace", dir.file("trace.csv")}).status == 0);
   const CliRun traced = runTrussmorph({"check", dir.file("plan.json"), "--structural", "--trace", dir.file("trace.csv"),

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -112,8 +113,19 @@ TEST_CASE("the main job prints every built-in pair beside the paper, all checked
   INFO(demo.out);
   REQUIRE(demo.status == 0);
   REQUIRE_THAT(demo.out, Catch::Contains("the paper") && Catch::Contains("reconstructed structures"));
+  // A row per pair: the paper's columns | the optimum | one block per order (the default first) | plan ms.
   std::size_t rows = 0;
-  for (std::size_t at = demo.out.find("  ok "); at != std::string::npos; at = demo.out.find("  ok ", at + 1)) ++rows;
+  std::istringstream lines(demo.out.substr(0, demo.out.find("Makespan")));
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("G", 0) != 0 || line.find("->") == std::string::npos) continue;
+    ++rows;
+    INFO(line);
+    const std::size_t first = line.find('|');
+    const std::size_t second = line.find('|', first + 1);
+    REQUIRE(second != std::string::npos);
+    CHECK_THAT(line.substr(second, line.find('|', second + 1) - second), !Catch::Contains("refused"));
+    CHECK_THAT(line, !Catch::Contains("(no run)"));
+  }
   REQUIRE(rows == 15);
   REQUIRE_THAT(demo.out, Catch::Contains("G1->G2          68     418       0"));
 }

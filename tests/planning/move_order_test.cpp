@@ -66,13 +66,15 @@ TEST_CASE("the paper order exchanges targets with a same-type element whose path
   // so B is picked; it lies on A's path and has A's type: they exchange targets, B's path becomes
   // the rest of A's (n2-n3-n4) and A's runs up to B, over it and on along B's (n1-n2-n3). A, on no
   // other path now, moves first; then B, whose target T2 now touches T1.
-  const Node n[] = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}, {5, 0, 0}};
+  // A bypass n1-(1,1,0)-(2,1,0)-n2 (kept, 3 hops) lets B leave without cutting A off and is no
+  // shortcut for any path.
+  const Node n[] = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}, {5, 0, 0}, {1, 1, 0}, {2, 1, 0}};
   const auto bar = [&](int a, int b) { return *makeBar(n[a], n[b]); };
-  const Structure source{"line", {bar(0, 1), bar(1, 2), bar(2, 3)}};
-  const Structure target{"line-moved", {bar(2, 3), bar(3, 4), bar(4, 5)}};
+  const Structure source{"line", {bar(0, 1), bar(1, 2), bar(2, 3), bar(1, 6), bar(6, 7), bar(7, 2)}};
+  const Structure target{"line-moved", {bar(2, 3), bar(3, 4), bar(4, 5), bar(1, 6), bar(6, 7), bar(7, 2)}};
   Matching matching;
   matching.placed = target;
-  matching.kept = {2};
+  matching.kept = {2, 3, 4, 5};
   matching.pairs = {{0, 2}, {1, 1}};
   matching.cost = 4;
   const OrderOutcome o = paperOrder().make()->order(source, matching);
@@ -98,7 +100,7 @@ TEST_CASE("the paper order exchanges targets with a same-type element whose path
   CHECK(replay.observed.queued == 0);
 }
 
-TEST_CASE("the paper order queues an element on its way and retrieves it later, at the matching's cost") {
+TEST_CASE("the paper order queues an element on its way and retrieves it later at the matching's cost") {
   // Found by a search over small random pairs (docs/decisions.md, #11): the deepest predecessor of
   // the picked element cannot reach its target yet, so it waits at the farthest node its path
   // reaches and goes on once the target touches the structure.
@@ -141,7 +143,7 @@ TEST_CASE("Theorem 2 fails: in an optimal matching every moving element can lie 
   CHECK_THAT(out.reason, Catch::Contains("paper order") && Catch::Contains("cycle"));
 }
 
-TEST_CASE("the paper order plans the built-in pairs it does not refuse within the cost of its matching, and names why it refuses") {
+TEST_CASE("the paper order plans the built-in pairs it does not refuse within the cost of its matching and names why it refuses") {
   const auto names = builtinNames();
   int planned = 0;
   for (std::size_t a = 0; a < names.size(); ++a) {
@@ -166,12 +168,12 @@ TEST_CASE("the paper order plans the built-in pairs it does not refuse within th
   CHECK(planned >= 8);
 }
 
-TEST_CASE("on 240 random pairs the default order plans whatever the paper order plans, never with more hops plus queued moves") {
+TEST_CASE("on 320 random pairs the default order plans whatever the paper order plans and never with more hops plus queued moves") {
   std::mt19937_64 rng(11);
   int compared = 0;
   int larger = 0;
   int smaller = 0;
-  for (int trial = 0; trial < 240; ++trial) {
+  for (int trial = 0; trial < 320; ++trial) {
     const bool bars = trial % 2 == 0;
     const Structure source = bars ? trussmorph::planning::testing::randomBarStructure(rng, 3 + static_cast<int>(rng() % 9), 2)
                                   : generateRandomPolycube(1 + static_cast<int>(rng() % 3), rng());
