@@ -16,7 +16,7 @@
 #include "planning/matchers.hpp"
 #include "planning/move_orders.hpp"
 #include "planning/planner.hpp"
-#include "planning/structure_ref.hpp"
+#include "planning/structure_io.hpp"
 
 namespace trussmorph::experiments {
 
