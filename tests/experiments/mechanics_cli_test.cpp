@@ -93,8 +93,9 @@ TEST_CASE("check --structural writes one steps.csv row per detach and attach and
   const std::string steps = readWholeFile(dir.file("steps.csv"));
   CHECK(steps.rfind("step,move,event,bars,mechanism,max_utilisation,worst_bar,max_deflection_m\n0,,start,83,0,", 0) == 0);
   // The header, the source, then a row per detach (a move from a bar) and per attach (a move to a bar).
+  const nlohmann::json plan = nlohmann::json::parse(readWholeFile(dir.file("plan.json")));
   std::size_t changes = 0;
-  for (const auto& m : nlohmann::json::parse(readWholeFile(dir.file("plan.json")))["moves"]) {
+  for (const auto& m : plan["moves"]) {
     changes += m["from"].contains("bar") ? 1 : 0;
     changes += m["to"].contains("bar") ? 1 : 0;
   }
