@@ -74,7 +74,7 @@ PartResult benchOrders(const BenchConfig& config) {
       std::vector<Outcome> outcomes;
       for (const Pair& p : pairs) {
         const planning::PlanOutcome out =
-            planning::plan(p.source, p.target, planning::PlanOptions{&planning::defaultMatcher(), &order});
+            planning::plan(p.source, p.target, planning::PlanOptions{&planning::defaultMatcher(), &order, std::nullopt});
         Outcome o;
         if (out.status == planning::PlanStatus::ok) {
           if (const planning::PlanCheck c = planning::checkPlan(out.plan); !c.ok) {

@@ -95,7 +95,7 @@ void printTableOne(const SweepSpec& spec, const RunsTable& runs, const std::vect
     const planning::Structure target = planning::loadStructure(pair.target);
     std::vector<planning::PlanOutcome> outcomes;
     for (const planning::MoveOrderEntry& order : orders) {
-      outcomes.push_back(planning::plan(source, target, planning::PlanOptions{&planning::defaultMatcher(), &order}));
+      outcomes.push_back(planning::plan(source, target, planning::PlanOptions{&planning::defaultMatcher(), &order, std::nullopt}));
     }
     const std::optional<planning::Matching> optimum = planning::match(source, target, planning::defaultMatcher());
     out << "  |" << std::setw(9) << (optimum ? std::to_string(optimum->cost) : std::string("-"));

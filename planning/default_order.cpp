@@ -2,6 +2,7 @@
 // move something, a greedy step (greedy_steps.hpp) where they are stuck, then the paper's paths
 // again — once with the paper's queue, once without — and the greedy order on its own. The plan
 // with the fewest hops plus queued moves wins (then the fewest moves, then the first).
+#include <optional>
 #include <tuple>
 #include <variant>
 
@@ -17,8 +18,9 @@ namespace {
 
 // The paper's steps while they move something; where they are stuck, one greedy step and the
 // stale paths planned again. Where the paper order alone plans the pair, this is its plan.
-OrderOutcome paperThenGreedy(const Structure& source, const Matching& matching, PaperSteps::Queue queue) {
-  OrderState state(source, matching);
+OrderOutcome paperThenGreedy(const Structure& source, const Matching& matching, PaperSteps::Queue queue,
+                             const std::optional<mechanics::MechanicsChoice>& structural) {
+  OrderState state(source, matching, structural);
   PaperSteps paper(state, queue);
   GreedySteps greedy(state);
   OrderOutcome out;
@@ -52,11 +54,12 @@ long hopsPlusQueued(const OrderOutcome& o) {
 
 class DefaultOrder final : public MoveOrder {
  public:
-  OrderOutcome order(const Structure& source, const Matching& matching) const override {
+  OrderOutcome order(const Structure& source, const Matching& matching,
+                     const std::optional<mechanics::MechanicsChoice>& structural) const override {
     const Matching stable = withStableLeftovers(source, matching);
-    OrderOutcome candidates[] = {paperThenGreedy(source, stable, PaperSteps::Queue::allowed),
-                                 paperThenGreedy(source, stable, PaperSteps::Queue::never),
-                                 makeGreedyOrder()->order(source, matching)};
+    OrderOutcome candidates[] = {paperThenGreedy(source, stable, PaperSteps::Queue::allowed, structural),
+                                 paperThenGreedy(source, stable, PaperSteps::Queue::never, structural),
+                                 makeGreedyOrder()->order(source, matching, structural)};
     const auto key = [](const OrderOutcome& o) { return std::tuple{!o.ok, hopsPlusQueued(o), o.moves.size()}; };
     OrderOutcome* best = &candidates[0];
     for (OrderOutcome& c : candidates) {

@@ -2,6 +2,8 @@
 // trussmorph before #11, kept for comparison and as the default order's fallback.
 #include <algorithm>
 #include <limits>
+#include <optional>
+#include <tuple>
 
 #include "planning/greedy_steps.hpp"
 #include "planning/log.hpp"
@@ -36,8 +38,9 @@ std::vector<std::size_t> firstBy(const std::vector<std::size_t>& items, std::siz
 
 class GreedyOrder final : public MoveOrder {
  public:
-  OrderOutcome order(const Structure& source, const Matching& matching) const override {
-    OrderState state(source, withStableLeftovers(source, matching));
+  OrderOutcome order(const Structure& source, const Matching& matching,
+                     const std::optional<mechanics::MechanicsChoice>& structural) const override {
+    OrderState state(source, withStableLeftovers(source, matching), structural);
     GreedySteps greedy(state);
     OrderOutcome out;
     const std::size_t limit = 4 * state.elementCount() + 16;
@@ -136,7 +139,7 @@ bool GreedySteps::moveDirect(const std::vector<char>& bridge) {
   std::vector<std::size_t> ready;
   for (std::size_t e = 0; e < state_.elementCount(); ++e) {
     if (state_.done(e)) continue;
-    if (!state_.canLeave(e, bridge) || !state_.attachable(state_.target(e), state_.leavingBar(e))) continue;
+    if (!state_.canLeave(e, bridge) || !state_.canAttach(e, state_.target(e))) continue;
     ready.push_back(e);
   }
   for (std::size_t e : firstBy(ready, kDirectWidth[narrow()], [&](std::size_t e) { return preference(e, state_.target(e)); })) {
@@ -193,7 +196,7 @@ bool GreedySteps::exchange(const std::vector<char>& bridge) {
         if (own != kNone) rise += unionDistance(other, own);
       }
       const auto candidate = std::make_tuple(rise, preference(e, u), e, u);
-      if (!best || candidate < *best) best = candidate;
+      if ((!best || candidate < *best) && state_.canAttach(e, u)) best = candidate;
     }
   }
   if (!best) return false;
@@ -211,7 +214,8 @@ bool GreedySteps::exchange(const std::vector<char>& bridge) {
 }
 
 // Stores a detachable element at a node of the structure so that others become detachable: the
-// paper's queue. Prefers an element whose removal unblocks a move, and nodes that stay touched.
+// paper's queue. Prefers an element whose removal unblocks a move, and nodes that stay touched;
+// the next candidate when no node takes this one.
 bool GreedySteps::buffer(const std::vector<char>& bridge) {
   std::vector<std::size_t> candidates;
   for (std::size_t e = 0; e < state_.elementCount(); ++e) {
@@ -221,27 +225,25 @@ bool GreedySteps::buffer(const std::vector<char>& bridge) {
   if (candidates.empty()) return false;
   candidates = firstBy(candidates, candidates.size(),
                        [&](std::size_t e) { return std::make_tuple(state_.target(e) == kNone, fromPreference(e)); });
-  std::size_t chosen = candidates.front();
-  for (std::size_t e : candidates) {
-    if (unblocks(e)) {
-      chosen = e;
-      break;
+  const auto unblocking = std::find_if(candidates.begin(), candidates.end(), [&](std::size_t e) { return unblocks(e); });
+  if (unblocking != candidates.end()) std::rotate(candidates.begin(), unblocking, unblocking + 1);
+  for (std::size_t chosen : candidates) {
+    state_.searchFrom(chosen, search_);
+    std::optional<std::tuple<int, int, int, std::size_t>> bestNode;
+    for (std::size_t n = 0; n < graph().nodeCount(); ++n) {
+      const int hops = search_.distance(n);
+      if (hops == TrussGraph::unreachable || state_.degreeWithout(n, state_.location(chosen).id) == 0) continue;
+      const int toGoal = state_.target(chosen) == kNone ? 0 : targetDistances(state_.target(chosen))[n];
+      const auto key = std::make_tuple(state_.permanent(n) ? 0 : 1, toGoal, hops, n);
+      if ((!bestNode || key < *bestNode) && state_.canStore(chosen, n)) bestNode = key;
     }
+    if (!bestNode) continue;
+    const std::size_t node = std::get<3>(*bestNode);
+    planningLog().debug("buffer: element {} stored at {}", chosen, toString(graph().node(node)));
+    state_.store(chosen, node, search_.pathTo(node));
+    return true;
   }
-  const std::size_t leaving = state_.location(chosen).id;
-  state_.searchFrom(chosen, search_);
-  std::optional<std::tuple<int, int, int, std::size_t>> bestNode;
-  for (std::size_t n = 0; n < graph().nodeCount(); ++n) {
-    const int hops = search_.distance(n);
-    if (hops == TrussGraph::unreachable || state_.degreeWithout(n, leaving) == 0) continue;
-    const int toGoal = state_.target(chosen) == kNone ? 0 : targetDistances(state_.target(chosen))[n];
-    const auto key = std::make_tuple(state_.permanent(n) ? 0 : 1, toGoal, hops, n);
-    if (!bestNode || key < *bestNode) bestNode = key;
-  }
-  const std::size_t node = std::get<3>(*bestNode);
-  planningLog().debug("buffer: element {} stored at {}", chosen, toString(graph().node(node)));
-  state_.store(chosen, node, search_.pathTo(node));
-  return true;
+  return false;
 }
 
 // Whether detaching e would let some element of a needed type reach a reachable open target.

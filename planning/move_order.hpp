@@ -6,12 +6,14 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/registry.hpp"
 #include "planning/matcher.hpp"
 #include "planning/plan.hpp"
+#include "planning/structural_rule.hpp"
 #include "planning/structure.hpp"
 
 namespace trussmorph::planning {
@@ -27,8 +29,12 @@ class MoveOrder {
  public:
   virtual ~MoveOrder() = default;
   // The moves carrying out `matching` (elements that stay are not moved); every soundness
-  // question goes to a LiveStructure (order_state.hpp).
-  virtual OrderOutcome order(const Structure& source, const Matching& matching) const = 0;
+  // question goes to a LiveStructure (order_state.hpp). With `structural`, every state after a
+  // detach, attach or store also stands under the structural rule (planning/structural_rule.hpp:
+  // no mechanism, every bar within its limits), or the order is refused naming the first element
+  // that cannot move without breaking it.
+  virtual OrderOutcome order(const Structure& source, const Matching& matching,
+                             const std::optional<mechanics::MechanicsChoice>& structural) const = 0;
 };
 
 using MoveOrderEntry = core::RegistryEntry<std::unique_ptr<MoveOrder> (*)()>;

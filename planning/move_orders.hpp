@@ -1,7 +1,7 @@
 // The registry of move orders: {name, summary, factory} for each; the CLI's --order help text, its
 // error messages and sweep-spec validation take the names and summaries from here.
 //   const MoveOrderEntry* entry = findMoveOrder("paper");   // nullptr if unknown
-//   PlanOutcome out = plan(source, target, PlanOptions{&defaultMatcher(), entry});
+//   PlanOutcome out = plan(source, target, PlanOptions{&defaultMatcher(), entry, std::nullopt});
 #pragma once
 
 #include <span>

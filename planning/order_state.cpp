@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cstdlib>
 #include <map>
+#include <stdexcept>
 #include <tuple>
 #include <unordered_map>
 #include <unordered_set>
+#include <variant>
 
 namespace trussmorph::planning {
 
@@ -23,10 +25,12 @@ std::vector<Bar> unionBars(const Structure& source, const Matching& matching) {
 
 }  // namespace
 
-OrderState::OrderState(const Structure& source, const Matching& matching)
-    : OrderState(source, matching, unionBars(source, matching)) {}
+OrderState::OrderState(const Structure& source, const Matching& matching,
+                       const std::optional<mechanics::MechanicsChoice>& structural)
+    : OrderState(source, matching, unionBars(source, matching), structural) {}
 
-OrderState::OrderState(const Structure& source, const Matching& matching, const std::vector<Bar>& bars)
+OrderState::OrderState(const Structure& source, const Matching& matching, const std::vector<Bar>& bars,
+                       const std::optional<mechanics::MechanicsChoice>& structural)
     : source_(source), graph_(bars), live_(bars) {
   const std::size_t m = source.bars.size();
   occupant_.assign(bars.size(), none);
@@ -55,6 +59,10 @@ OrderState::OrderState(const Structure& source, const Matching& matching, const 
     owner_[placedToUnion[placed]] = element;
   }
   for (std::size_t e = 0; e < m; ++e) remaining_ += done(e) ? 0 : 1;
+  if (structural) {
+    rule_ = std::make_unique<StructuralRule>(bars, *structural);
+    live_.setStructuralRule(rule_.get());
+  }
 }
 
 void OrderState::markPermanent(std::size_t bar) {
@@ -96,8 +104,20 @@ std::optional<std::string> OrderState::detachBlocker(std::size_t bar, const std:
     case Breach::Kind::storedOff:
       return "stored elements rest on its node " + toString(graph_.node(b.at));
     default:
-      return "it would break the structure";
+      return describe(live_, b);
   }
+}
+
+LiveStructure::Leaving OrderState::leavingOf(std::size_t e) const {
+  const Place& p = location_[e];
+  LiveStructure::Leaving l;
+  if (p.stored) {
+    l.storedAt = p.id;
+  } else {
+    l.bar = p.id;
+  }
+  l.type = typeOfElement(e);
+  return l;
 }
 
 std::vector<std::size_t> OrderState::liveEnds(std::size_t bar, std::size_t leaving) const {
@@ -143,7 +163,7 @@ void OrderState::recordMove(std::size_t e, const std::vector<std::size_t>& path,
 void OrderState::leave(std::size_t e) {
   Place& p = location_[e];
   if (p.stored) {
-    live_.unstore(p.id);
+    live_.unstore(p.id, typeOfElement(e));
   } else {
     occupant_[p.id] = none;
     live_.remove(p.id);
@@ -151,6 +171,10 @@ void OrderState::leave(std::size_t e) {
 }
 
 void OrderState::attach(std::size_t e, std::size_t bar, const std::vector<std::size_t>& path) {
+  if (const Breach b = attachBreach(e, bar)) {
+    throw std::logic_error("move order: element " + std::to_string(e) + " attached at " + toString(graph_.bar(bar)) +
+                           " although " + describe(live_, b));
+  }
   recordMove(e, path, graph_.bar(bar));
   const bool wasDone = done(e);
   leave(e);
@@ -162,22 +186,42 @@ void OrderState::attach(std::size_t e, std::size_t bar, const std::vector<std::s
 }
 
 void OrderState::store(std::size_t e, std::size_t node, const std::vector<std::size_t>& path) {
+  if (const Breach b = storeBreach(e, node)) {
+    throw std::logic_error("move order: element " + std::to_string(e) + " stored at " + toString(graph_.node(node)) +
+                           " although " + describe(live_, b));
+  }
   recordMove(e, path, graph_.node(node));
   const bool wasDone = done(e);
   leave(e);
   location_[e] = Place{node, true};
-  live_.store(node);
+  live_.store(node, typeOfElement(e));
   remaining_ += (done(e) ? 0 : 1) - (wasDone ? 0 : 1);
 }
 
 std::string OrderState::blockedReason(const std::vector<char>& bridge) const {
   std::string reason = "no valid order: " + std::to_string(remaining_) + " element(s) cannot reach their targets";
+  if (live_.hasStructuralRule()) {
+    std::size_t steps = 0;  // detaches and attaches so far, as check --structural numbers its steps
+    for (const Move& m : moves_) steps += std::holds_alternative<Bar>(m.from) + std::holds_alternative<Bar>(m.to);
+    reason += " standing after " + std::to_string(moves_.size()) + " move(s) (step " + std::to_string(steps) +
+              " of check --structural is the last)";
+  }
   for (std::size_t e = 0; e < location_.size(); ++e) {
     if (target_[e] == none || atTarget(e) || location_[e].stored) continue;
     const auto blocker = detachBlocker(location_[e].id, bridge);
     if (blocker) {
       return reason + "; first blocking element " + std::to_string(e) + " at " + toString(graph_.bar(location_[e].id)) +
              " (" + std::string(toString(typeOfElement(e))) + "): " + *blocker;
+    }
+  }
+  if (live_.hasStructuralRule()) {
+    for (std::size_t e = 0; e < location_.size(); ++e) {
+      if (target_[e] == none || atTarget(e)) continue;
+      const Breach b = attachBreach(e, target_[e]);
+      if (b.kind == Breach::Kind::mechanism || b.kind == Breach::Kind::overloaded) {
+        return reason + "; first blocking element " + std::to_string(e) + " (" + std::string(toString(typeOfElement(e))) +
+               "): attached at " + toString(graph_.bar(target_[e])) + ", " + describe(live_, b);
+      }
     }
   }
   return reason + "; no open target touches the structure";

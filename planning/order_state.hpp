@@ -1,12 +1,15 @@
 // The world a move order works on while it chooses moves: where every element is (a bar or stored
 // at a node), which element owns which target bar, the present bars as a LiveStructure (the only
-// judge of soundness) and the moves chosen so far. Shared by every order in move_orders.hpp.
-//   OrderState s(source, withStableLeftovers(source, matching));
-//   if (!s.detachBlocker(bar, s.bridges())) s.attach(e, target, path);   ... s.takeMoves()
+// judge of soundness, with plan --structural's rule attached) and the moves chosen so far. Shared
+// by every order in move_orders.hpp: they ask every detach (detachBlocker), attach (canAttach) and
+// store (canStore) here, and attach()/store() refuse a state the live structure rejects.
+//   OrderState s(source, withStableLeftovers(source, matching), structural);
+//   if (!s.detachBlocker(bar, s.bridges()) && s.canAttach(e, target)) s.attach(e, target, path);
 #pragma once
 
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -15,6 +18,7 @@
 #include "planning/live_structure.hpp"
 #include "planning/matcher.hpp"
 #include "planning/plan.hpp"
+#include "planning/structural_rule.hpp"
 #include "planning/structure.hpp"
 #include "planning/truss_graph.hpp"
 
@@ -36,8 +40,12 @@ class OrderState {
   };
 
   // Bars are the union of the source bars (ids 0..m-1, element i starts at bar i) and the placed
-  // target bars not among them (ids m..); the source bars are present.
-  OrderState(const Structure& source, const Matching& matching);
+  // target bars not among them (ids m..); the source bars are present. With `structural`, the
+  // live structure obeys the structural rule (every state stands) besides the topological ones.
+  OrderState(const Structure& source, const Matching& matching,
+             const std::optional<mechanics::MechanicsChoice>& structural = std::nullopt);
+  OrderState(const OrderState&) = delete;
+  OrderState& operator=(const OrderState&) = delete;
 
   const TrussGraph& graph() const { return graph_; }
   const LiveStructure& live() const { return live_; }
@@ -72,7 +80,18 @@ class OrderState {
   }
   // The ends of `bar` the structure touches once `leaving` is gone: where an attach may arrive.
   std::vector<std::size_t> liveEnds(std::size_t bar, std::size_t leaving) const;
+  // Whether `bar` touches the structure once `leaving` is gone (topology only: for heuristics).
   bool attachable(std::size_t bar, std::size_t leaving) const { return !liveEnds(bar, leaving).empty(); }
+  // The live structure's verdict on the state once e has left its place and arrived at `bar`
+  // (absent) / been stored at `node`: barOff, nodeOff, or the structural rule's breach.
+  Breach attachBreach(std::size_t e, std::size_t bar) const { return live_.withBar(bar, leavingOf(e)); }
+  Breach storeBreach(std::size_t e, std::size_t node) const {
+    return live_.withStored(node, typeOfElement(e), leavingOf(e));
+  }
+  bool canAttach(std::size_t e, std::size_t bar) const { return !attachBreach(e, bar); }
+  bool canStore(std::size_t e, std::size_t node) const { return !storeBreach(e, node); }
+  // A breach found by a question about a change, worded (planning::describe).
+  std::string describeBreach(const Breach& b) const { return describe(live_, b); }
   // Where e's path starts: the ends of its bar that keep a bar once it leaves, or its storage node.
   std::vector<std::size_t> startNodes(std::size_t e) const;
 
@@ -90,18 +109,22 @@ class OrderState {
   void searchFrom(std::size_t e, TrussSearch& search, std::span<const std::size_t> to = {},
                   int maxHops = TrussSearch::unlimited);
 
-  // The moves. `path` is a list of node ids from e's place to an end of `bar` (or to `node`).
+  // The moves. `path` is a list of node ids from e's place to an end of `bar` (or to `node`). The
+  // caller has asked detachBlocker; throws std::logic_error when the arrival breaks the structure.
   void attach(std::size_t e, std::size_t bar, const std::vector<std::size_t>& path);
   void store(std::size_t e, std::size_t node, const std::vector<std::size_t>& path);
   std::size_t moveCount() const { return moves_.size(); }
   std::vector<Move> takeMoves() { return std::move(moves_); }
 
-  // "no valid order: ..." naming the first element that must move and cannot leave its bar, or
-  // that no open target touches the structure.
+  // "no valid order: ..." naming the first element that must move and cannot leave its bar (or,
+  // with a structural rule, whose attach would not stand), or that no open target touches the
+  // structure; with a structural rule also how many moves and check --structural steps stood.
   std::string blockedReason(const std::vector<char>& bridge) const;
 
  private:
-  OrderState(const Structure& source, const Matching& matching, const std::vector<Bar>& bars);
+  OrderState(const Structure& source, const Matching& matching, const std::vector<Bar>& bars,
+             const std::optional<mechanics::MechanicsChoice>& structural);
+  LiveStructure::Leaving leavingOf(std::size_t e) const;
   void recordMove(std::size_t e, const std::vector<std::size_t>& path, Location to);
   void leave(std::size_t e);
   void markPermanent(std::size_t bar);
@@ -117,6 +140,7 @@ class OrderState {
   std::vector<std::size_t> target_;    // destination bar of each element, none for leftovers
   std::vector<Move> moves_;
   std::size_t remaining_ = 0;          // elements not done
+  std::unique_ptr<StructuralRule> rule_;  // plan --structural: the rule live_ obeys
 };
 
 }  // namespace trussmorph::planning

@@ -19,8 +19,9 @@ constexpr std::size_t kNone = OrderState::none;
 
 class PaperOrder final : public MoveOrder {
  public:
-  OrderOutcome order(const Structure& source, const Matching& matching) const override {
-    OrderState state(source, withStableLeftovers(source, matching));
+  OrderOutcome order(const Structure& source, const Matching& matching,
+                     const std::optional<mechanics::MechanicsChoice>& structural) const override {
+    OrderState state(source, withStableLeftovers(source, matching), structural);
     PaperSteps paper(state);
     OrderOutcome out;
     const std::size_t limit = 4 * state.elementCount() + 16;
@@ -139,7 +140,8 @@ bool PaperSteps::pathPresent(std::size_t e) const {
 }
 
 // Line 7's condition, with the soundness the paper takes for granted: e may leave its place,
-// its target then touches the structure, and its path runs over present bars. Empty when e
+// its target then touches the structure, its path runs over present bars, and the structure
+// stands once it is there (the structural rule, when attached). Empty when e
 // qualifies, else why not.
 std::string PaperSteps::unready(std::size_t e, const std::vector<char>& bridge) const {
   if (!state_.location(e).stored) {
@@ -151,6 +153,7 @@ std::string PaperSteps::unready(std::size_t e, const std::vector<char>& bridge) 
   if (!pathPresent(e)) return "its path crosses a bar that is not there yet";
   const std::vector<std::size_t>& nodes = path_[e];
   if (state_.degreeWithout(nodes.front(), leaving) == 0 && nodes.size() == 1) return "its path starts at a bare node";
+  if (const Breach b = state_.attachBreach(e, t)) return "attached at its target " + toString(graph().bar(t)) + ", " + state_.describeBreach(b);
   return {};
 }
 
@@ -261,7 +264,8 @@ std::optional<std::string> PaperSteps::advancePredecessor(std::size_t j, const s
       return "the deepest predecessor " + describe(k) + " cannot leave: " + *blocker;
     }
   }
-  // The farthest node along k's path over present bars that keeps a bar once k has left.
+  // The farthest node along k's path over present bars where k may wait: it keeps a bar once k
+  // has left (and the structure stands with k stored there).
   const std::size_t leaving = state_.leavingBar(k);
   const std::vector<std::size_t>& nodes = path_[k];
   std::size_t reach = 0;
@@ -270,7 +274,7 @@ std::optional<std::string> PaperSteps::advancePredecessor(std::size_t j, const s
     if (!state_.live().present(bar) || bar == leaving) break;
     ++reach;
   }
-  while (state_.degreeWithout(nodes[reach], leaving) == 0) {
+  while (!state_.canStore(k, nodes[reach])) {
     if (reach == 0) return "the deepest predecessor " + describe(k) + " has no node to wait at";
     --reach;
   }

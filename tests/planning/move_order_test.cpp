@@ -33,13 +33,13 @@ Ordered orderPair(const Structure& source, const Structure& target, const MoveOr
   const std::optional<Matching> m = match(source, target, defaultMatcher());
   REQUIRE(m);
   Ordered o{withStableLeftovers(source, *m), {}};
-  o.outcome = order.make()->order(source, o.matching);
+  o.outcome = order.make()->order(source, o.matching, std::nullopt);
   return o;
 }
 
 // A plan of the pair by `order` that checkPlan accepts.
 Plan checkedPlan(const Structure& source, const Structure& target, const MoveOrderEntry& order) {
-  const PlanOutcome out = plan(source, target, PlanOptions{&defaultMatcher(), &order});
+  const PlanOutcome out = plan(source, target, PlanOptions{&defaultMatcher(), &order, std::nullopt});
   INFO(out.reason);
   REQUIRE(out.status == PlanStatus::ok);
   const PlanCheck check = checkPlan(out.plan);
@@ -77,7 +77,7 @@ TEST_CASE("the paper order exchanges targets with a same-type element whose path
   matching.kept = {2, 3, 4, 5};
   matching.pairs = {{0, 2}, {1, 1}};
   matching.cost = 4;
-  const OrderOutcome o = paperOrder().make()->order(source, matching);
+  const OrderOutcome o = paperOrder().make()->order(source, matching, std::nullopt);
   INFO(o.reason);
   REQUIRE(o.ok);
   CHECK(o.exchanges == 1);
@@ -138,7 +138,7 @@ TEST_CASE("Theorem 2 fails: in an optimal matching every moving element can lie 
   const std::vector<char> forced = trussmorph::planning::testing::forcedOnAnotherPath(source, stable);
   REQUIRE(forced.size() >= 2);
   for (char f : forced) CHECK(f);
-  const PlanOutcome out = plan(source, target, PlanOptions{&defaultMatcher(), &paperOrder()});
+  const PlanOutcome out = plan(source, target, PlanOptions{&defaultMatcher(), &paperOrder(), std::nullopt});
   REQUIRE(out.status == PlanStatus::infeasible);
   CHECK_THAT(out.reason, Catch::Contains("paper order") && Catch::Contains("cycle"));
 }
@@ -151,7 +151,7 @@ TEST_CASE("the paper order plans the built-in pairs it does not refuse within th
       INFO(names[a] << " -> " << names[b]);
       const Structure source = *builtinStructure(names[a]);
       const Structure target = *builtinStructure(names[b]);
-      const PlanOutcome out = plan(source, target, PlanOptions{&defaultMatcher(), &paperOrder()});
+      const PlanOutcome out = plan(source, target, PlanOptions{&defaultMatcher(), &paperOrder(), std::nullopt});
       if (out.status != PlanStatus::ok) {
         CHECK_THAT(out.reason, Catch::StartsWith("paper order: no element can advance"));
         continue;
@@ -182,7 +182,7 @@ TEST_CASE("on 320 random pairs the default order plans whatever the paper order 
     INFO("trial " << trial);
     larger += source.bars.size() > target.bars.size();
     smaller += source.bars.size() < target.bars.size();
-    const PlanOutcome paper = plan(source, target, PlanOptions{&defaultMatcher(), &paperOrder()});
+    const PlanOutcome paper = plan(source, target, PlanOptions{&defaultMatcher(), &paperOrder(), std::nullopt});
     const PlanOutcome chosen = plan(source, target, PlanOptions{});
     if (chosen.status == PlanStatus::ok) REQUIRE(checkPlan(chosen.plan).ok);
     if (paper.status != PlanStatus::ok) continue;
