@@ -20,7 +20,11 @@ add_library(trussmorph_planning
   matchers.cpp
   structural_rule.cpp
   live_structure.cpp
-  move_order.cpp
+  order_state.cpp
+  default_order.cpp
+  paper_order.cpp
+  greedy_order.cpp
+  move_orders.cpp
   planner.cpp
   check_plan.cpp
   plan_io.cpp
