@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Times two builds of trussmorph side by side, in one run: before and after a change.
 
-    bench/compare_builds.py OLD_BUILD NEW_BUILD [--runs 5] [--warmup 1] [--parts builtin,1k,10k,simulate,engine] [--out DIR]
+    bench/compare_builds.py OLD_BUILD NEW_BUILD [--runs 5] [--warmup 1] [--parts builtin,1k,10k,simulate,mechanics,engine] [--out DIR]
 
 OLD_BUILD and NEW_BUILD are Release build directories (each with experiments/trussmorph and
 bench/trussmorph-bench). Every case runs --warmup times per build uncounted, then --runs times per build
@@ -14,6 +14,8 @@ Cases (the pairs of bench/pairs.cpp):
   builtin   `plan Gi Gj` for the 15 built-in pairs, one figure for all 15
   1k, 10k   `plan` of the box, tower and random pairs of ~1,000 and ~10,000 bars
   simulate  `simulate --robots 64 --policy parallel` of the 10k box pair's plan (each build's own)
+  mechanics `analyse box:24x16x4` (frame), and `check --structural` (frame) of one plan file of
+            box:8x8x2 -> box:8x4x4 made by the new build, so both builds solve the same steps
   engine    trussmorph-bench --parts engine
 
 Writes DIR/compare.csv (one row per case and run) and prints a Markdown table. Needs only python3.
@@ -28,7 +30,7 @@ import tempfile
 
 from diff_outputs import generated_pairs
 
-PARTS = ("builtin", "1k", "10k", "simulate", "engine")
+PARTS = ("builtin", "1k", "10k", "simulate", "mechanics", "engine")
 
 
 def cpu_run(commands):
@@ -39,7 +41,9 @@ def cpu_run(commands):
         err = child.stderr.read()
         _, status, usage = os.wait4(child.pid, 0)
         child.returncode = os.waitstatus_to_exitcode(status)
-        if child.returncode != 0:
+        # check --structural exits 1 when a step is unsound: its answer, not a failure.
+        answered = child.returncode == 1 and "--structural" in cmd and cmd[1] == "check"
+        if child.returncode != 0 and not answered:
             raise RuntimeError(f"{' '.join(cmd)}: exit {child.returncode}: {err.decode(errors='replace')[:300]}")
         cpu += usage.ru_utime + usage.ru_stime
         peak = max(peak, usage.ru_maxrss / 1024.0)
@@ -120,6 +124,13 @@ def main():
                 sim = {who: [[binary[who], "simulate", plans[who], "--robots", "64", "--policy", "parallel"]]
                        for who in builds}
                 cases.append(("10k box, K = 64", "simulate", sim))
+        if "mechanics" in parts:
+            cases.append(("box:24x16x4, frame", "analyse", {who: [[binary[who], "analyse", "box:24x16x4"]] for who in builds}))
+            plan = os.path.join(work, "plan-mechanics.json")
+            subprocess.run([binary["new"], "plan", "box:8x8x2", "box:8x4x4", "-o", plan], check=True, stdout=subprocess.DEVNULL)
+            steps = os.path.join(work, "steps.csv")
+            cases.append(("box:8x8x2 -> box:8x4x4, frame", "check --structural",
+                          {who: [[binary[who], "check", plan, "--structural", "--steps", steps]] for who in builds}))
         for label, kind, commands in cases:
             print(f"{label} ({kind}) ...", file=sys.stderr, flush=True)
             for _ in range(args.warmup):

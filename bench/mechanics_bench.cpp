@@ -46,12 +46,13 @@ PartResult benchMechanics(const BenchConfig& config) {
 
   // The whole plan of the small box pairs, each way of solving side by side on the same changes;
   // at 10k the three on the first 10 changes (refactor and scratch take seconds a step there), and
-  // update alone on the first 600 (the per-step figure is what the 6,547-step total follows from).
+  // the whole plan updated, on one thread and on two (check --structural's default), once each.
   struct PlanCase {
     planning::Structure source;
     planning::Structure target;
     std::size_t changes;  // 0: all
     std::vector<planning::SolveReuse> ways;
+    unsigned threads = 1;
   };
   using planning::SolveReuse;
   const std::vector<SolveReuse> all3 = {SolveReuse::update, SolveReuse::refactor, SolveReuse::scratch};
@@ -60,7 +61,8 @@ PartResult benchMechanics(const BenchConfig& config) {
   if (!config.quick) {
     cases.push_back({planning::generateBox(8, 8, 2), planning::generateBox(8, 4, 4), 0, all3});
     cases.push_back({planning::generateBox(24, 16, 4), planning::generateBox(16, 16, 6), 10, all3});
-    cases.push_back({planning::generateBox(24, 16, 4), planning::generateBox(16, 16, 6), 600, {SolveReuse::update}});
+    cases.push_back({planning::generateBox(24, 16, 4), planning::generateBox(16, 16, 6), 0, {SolveReuse::update}, 1});
+    cases.push_back({planning::generateBox(24, 16, 4), planning::generateBox(16, 16, 6), 0, {SolveReuse::update}, 2});
   }
   for (const PlanCase& c : cases) {
     const planning::PlanOutcome outcome = planning::plan(c.source, c.target);
@@ -75,12 +77,17 @@ PartResult benchMechanics(const BenchConfig& config) {
                              (changes.size() < all ? " (first " + std::to_string(changes.size()) + " of " +
                                                          std::to_string(all) + " changes)"
                                                    : "");
+    // The whole 10k plan (minutes a run) under the default model only.
+    const bool whole = c.changes == 0 && all > 5000;
     for (const Model model : {Model::frame, Model::pin}) {
+      if (whole && model != Model::frame) continue;
       std::vector<double> first;
       for (const SolveReuse reuse : c.ways) {
         const Repeated r = repeatInChildren(
-            [&] { return summaryOf(planning::checkStructural(outcome.plan, changes, params, model, reuse)); }, budget);
-        const char* how = reuse == SolveReuse::update ? "update" : reuse == SolveReuse::refactor ? "refactor" : "scratch";
+            [&] { return summaryOf(planning::checkStructural(outcome.plan, changes, params, model, reuse, c.threads)); },
+            whole ? Budget{1, 1800, 1} : budget);
+        const std::string how = std::string(reuse == SolveReuse::update ? "update" : reuse == SolveReuse::refactor ? "refactor" : "scratch") +
+                                (c.threads > 1 ? ", " + std::to_string(c.threads) + " threads" : "");
         if (!r.ok()) {
           result.failures.push_back(name + " " + how + ": " + r.why());
           continue;
@@ -99,7 +106,7 @@ PartResult benchMechanics(const BenchConfig& config) {
     }
   }
   result.table.note("targets: one analysis of ~10,000 bars < 1 s; the check of the whole 10k box plan "
-                    "(~6,500 changes) < 60 s, i.e. < 9 ms per step");
+                    "(~6,500 changes) < 60 s");
   return result;
 }
 
