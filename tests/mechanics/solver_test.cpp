@@ -244,57 +244,63 @@ TEST_CASE("loads away from the structure's nodes are refused", "[mechanics][inpu
   CHECK_THROWS_WITH(analyse(post, loads, MechanicsParams{}, Model::frame), Catch::Contains("(0,0,2): not a node"));
 }
 
-TEST_CASE("a plan's structural check gives the same steps updated, refactorised and from scratch", "[mechanics][solver]") {
+namespace {
+
+planning::Plan g2ToG6() {
   const planning::PlanOutcome outcome =
       planning::plan(*planning::builtinStructure("G2"), *planning::builtinStructure("G6"));
   REQUIRE(outcome.status == planning::PlanStatus::ok);
-  const auto changes = planning::planChanges(outcome.plan);
+  return outcome.plan;
+}
+
+// Two structural checks of one plan agree: the counts, the steps named, and every step's verdict,
+// with its utilisation and deflection to round-off.
+void checkSameSteps(const planning::StructuralReport& r, const planning::StructuralReport& expected) {
+  REQUIRE(r.steps.size() == expected.steps.size());
+  CHECK(r.mechanisms == expected.mechanisms);
+  CHECK(r.overLimit == expected.overLimit);
+  CHECK(r.firstUnsound == expected.firstUnsound);
+  CHECK(r.worstStep == expected.worstStep);
+  for (std::size_t i = 0; i < r.steps.size(); ++i) {
+    INFO("step " << i);
+    REQUIRE(r.steps[i].mechanism == expected.steps[i].mechanism);
+    CHECK(r.steps[i].maxUtilisation == Approx(expected.steps[i].maxUtilisation).epsilon(1e-8));
+    CHECK(r.steps[i].maxDeflectionM == Approx(expected.steps[i].maxDeflectionM).epsilon(1e-8));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("a plan's structural check gives the same steps updated, refactorised and from scratch", "[mechanics][solver]") {
+  const planning::Plan plan = g2ToG6();
+  const auto changes = planning::planChanges(plan);
   for (const Model model : {Model::frame, Model::pin}) {
-    const auto updated = planning::checkStructural(outcome.plan, changes, MechanicsParams{}, model, planning::SolveReuse::update);
+    const auto updated = planning::checkStructural(plan, changes, MechanicsParams{}, model, planning::SolveReuse::update);
     for (const planning::SolveReuse other : {planning::SolveReuse::refactor, planning::SolveReuse::scratch}) {
-      const auto r = planning::checkStructural(outcome.plan, changes, MechanicsParams{}, model, other);
-      REQUIRE(r.steps.size() == updated.steps.size());
-      CHECK(r.mechanisms == updated.mechanisms);
-      CHECK(r.overLimit == updated.overLimit);
-      CHECK(r.firstUnsound == updated.firstUnsound);
-      CHECK(r.worstStep == updated.worstStep);
-      for (std::size_t i = 0; i < r.steps.size(); ++i) {
-        INFO(toString(model) << " step " << i);
-        REQUIRE(r.steps[i].mechanism == updated.steps[i].mechanism);
-        CHECK(r.steps[i].maxUtilisation == Approx(updated.steps[i].maxUtilisation).epsilon(1e-8));
-        CHECK(r.steps[i].maxDeflectionM == Approx(updated.steps[i].maxDeflectionM).epsilon(1e-8));
-      }
+      INFO(toString(model));
+      checkSameSteps(planning::checkStructural(plan, changes, MechanicsParams{}, model, other), updated);
     }
   }
 }
 
 TEST_CASE("a structural check cut into runs on threads gives the steps of one run", "[mechanics][solver]") {
-  const planning::PlanOutcome outcome =
-      planning::plan(*planning::builtinStructure("G2"), *planning::builtinStructure("G6"));
-  REQUIRE(outcome.status == planning::PlanStatus::ok);
-  const auto changes = planning::planChanges(outcome.plan);
+  const planning::Plan plan = g2ToG6();
+  const auto changes = planning::planChanges(plan);
   for (const Model model : {Model::frame, Model::pin}) {
-    const auto one = planning::checkStructural(outcome.plan, changes, MechanicsParams{}, model, planning::SolveReuse::update);
+    const auto one = planning::checkStructural(plan, changes, MechanicsParams{}, model, planning::SolveReuse::update);
     for (const unsigned threads : {2u, 3u, 7u}) {
       INFO(toString(model) << ", " << threads << " threads");
-      const auto cut = planning::checkStructural(outcome.plan, changes, MechanicsParams{}, model,
-                                                 planning::SolveReuse::update, threads, 5);
-      REQUIRE(cut.steps.size() == one.steps.size());
-      CHECK(cut.mechanisms == one.mechanisms);
-      CHECK(cut.overLimit == one.overLimit);
-      CHECK(cut.firstUnsound == one.firstUnsound);
-      CHECK(cut.worstStep == one.worstStep);
+      const auto cut =
+          planning::checkStructural(plan, changes, MechanicsParams{}, model, planning::SolveReuse::update, threads, 5);
+      checkSameSteps(cut, one);
       for (std::size_t i = 0; i < cut.steps.size(); ++i) {
         INFO("step " << i);
         CHECK(cut.steps[i].step == i);
         CHECK(cut.steps[i].move == one.steps[i].move);
         CHECK(cut.steps[i].event == one.steps[i].event);
         CHECK(cut.steps[i].bars == one.steps[i].bars);
-        REQUIRE(cut.steps[i].mechanism == one.steps[i].mechanism);
         // A run that starts afresh may find another mode of the same mechanism.
         CHECK(cut.steps[i].modeNodes.empty() == one.steps[i].modeNodes.empty());
-        CHECK(cut.steps[i].maxUtilisation == Approx(one.steps[i].maxUtilisation).epsilon(1e-8));
-        CHECK(cut.steps[i].maxDeflectionM == Approx(one.steps[i].maxDeflectionM).epsilon(1e-8));
       }
     }
   }
@@ -305,12 +311,12 @@ TEST_CASE("a structural check cut into runs on threads gives the steps of one ru
                                            : planning::ChangeKind::attach;
   std::string alone;
   try {
-    planning::checkStructural(outcome.plan, broken, MechanicsParams{}, Model::pin);
+    planning::checkStructural(plan, broken, MechanicsParams{}, Model::pin);
   } catch (const trussmorph::DataError& e) {
     alone = e.what();
   }
   REQUIRE_FALSE(alone.empty());
-  CHECK_THROWS_WITH(planning::checkStructural(outcome.plan, broken, MechanicsParams{}, Model::pin,
+  CHECK_THROWS_WITH(planning::checkStructural(plan, broken, MechanicsParams{}, Model::pin,
                                               planning::SolveReuse::update, 3, 5),
                     alone);
 }
