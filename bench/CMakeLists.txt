@@ -13,6 +13,7 @@ add_executable(trussmorph-bench
   sweep_bench.cpp
   mechanics_bench.cpp
   order_bench.cpp
+  order_speed_bench.cpp
 )
 target_include_directories(trussmorph-bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(trussmorph-bench PRIVATE

@@ -15,6 +15,7 @@
 #include "bench/machine.hpp"
 #include "bench/mechanics_bench.hpp"
 #include "bench/order_bench.hpp"
+#include "bench/order_speed_bench.hpp"
 #include "bench/planner_bench.hpp"
 #include "bench/simulator_bench.hpp"
 #include "bench/sweep_bench.hpp"
@@ -26,12 +27,12 @@ using trussmorph::UsageError;
 using namespace trussmorph::bench;
 
 constexpr const char* kUsage =
-    "usage: trussmorph-bench [--quick] [--out DIR] [--parts planner,engine,simulator,sweep,mechanics,orders] [--repetitions N] "
+    "usage: trussmorph-bench [--quick] [--out DIR] [--parts planner,engine,simulator,sweep,mechanics,orders,order-speed] [--repetitions N] "
     "[--trussmorph PATH]\n";
 
 const std::vector<std::pair<std::string, std::function<PartResult(const BenchConfig&)>>> kParts = {
     {"planner", benchPlanner}, {"engine", benchEngine}, {"simulator", benchSimulator}, {"sweep", benchSweep}, {"mechanics", benchMechanics},
-    {"orders", benchOrders}};
+    {"orders", benchOrders}, {"order-speed", benchOrderSpeed}};
 
 struct Options {
   BenchConfig config;

@@ -1,10 +1,12 @@
 // The default order (see move_orders.hpp): the paper's steps (paper_steps.hpp) while they can
 // move something, a greedy step (greedy_steps.hpp) where they are stuck, then the paper's paths
-// again — once with the paper's queue, once without — and the greedy order on its own. The plan
-// with the fewest hops plus queued moves wins (then the fewest moves, then the first).
+// again — once with the paper's queue, once without — and, on small pairs or where both refuse,
+// the greedy order on its own. The plan with the fewest hops plus queued moves wins (then the
+// fewest moves, then the first).
 #include <optional>
 #include <tuple>
 #include <variant>
+#include <vector>
 
 #include "planning/greedy_steps.hpp"
 #include "planning/move_order.hpp"
@@ -26,8 +28,8 @@ OrderOutcome paperThenGreedy(const Structure& source, const Matching& matching, 
   OrderOutcome out;
   const std::size_t limit = 8 * state.elementCount() + 16;
   for (std::size_t step = 0; step < limit && !state.finished(); ++step) {
+    if (!paper.advanceOne()) continue;
     const std::vector<char> bridge = state.bridges();
-    if (!paper.advanceOne(bridge)) continue;
     if (!greedy.step(bridge)) {
       out.ok = false;
       out.reason = state.blockedReason(bridge);
@@ -45,6 +47,10 @@ OrderOutcome paperThenGreedy(const Structure& source, const Matching& matching, 
   return out;
 }
 
+// The greedy order alone is a candidate up to this many bars in source and target together: it
+// re-examines every element at every step (quadratic); beyond, only where both others refuse.
+constexpr std::size_t kGreedyCandidateBars = 2000;
+
 // Hops travelled plus temporary stores (moves that retrieve an element), the order's objective.
 long hopsPlusQueued(const OrderOutcome& o) {
   long total = 0;
@@ -57,9 +63,11 @@ class DefaultOrder final : public MoveOrder {
   OrderOutcome order(const Structure& source, const Matching& matching,
                      const std::optional<mechanics::MechanicsChoice>& structural) const override {
     const Matching stable = withStableLeftovers(source, matching);
-    OrderOutcome candidates[] = {paperThenGreedy(source, stable, PaperSteps::Queue::allowed, structural),
-                                 paperThenGreedy(source, stable, PaperSteps::Queue::never, structural),
-                                 makeGreedyOrder()->order(source, matching, structural)};
+    std::vector<OrderOutcome> candidates;
+    candidates.push_back(paperThenGreedy(source, stable, PaperSteps::Queue::allowed, structural));
+    candidates.push_back(paperThenGreedy(source, stable, PaperSteps::Queue::never, structural));
+    const bool small = source.bars.size() + matching.placed.bars.size() <= kGreedyCandidateBars;
+    if (small || (!candidates[0].ok && !candidates[1].ok)) candidates.push_back(makeGreedyOrder()->order(source, matching, structural));
     const auto key = [](const OrderOutcome& o) { return std::tuple{!o.ok, hopsPlusQueued(o), o.moves.size()}; };
     OrderOutcome* best = &candidates[0];
     for (OrderOutcome& c : candidates) {

@@ -243,14 +243,18 @@ bool LiveStructure::changeAloneSound() const {
 // Whether present bars join node `from` to node `to`: one breadth_first_visit from both, which
 // grows the two sides in turn, level by level, and stops when an edge meets the other side; the
 // colours it set are reset after, through the list of the nodes it discovered.
-bool LiveStructure::joined(std::size_t from, std::size_t to) const {
+bool LiveStructure::joined(std::size_t from, std::size_t to, std::size_t excluded) const {
   struct PresentBar {
     const Graph* graph = nullptr;
     const char* present = nullptr;
-    bool operator()(const Graph::edge_descriptor& e) const { return present[(*graph)[e].bar] != 0; }
+    std::size_t excluded = 0;
+    bool operator()(const Graph::edge_descriptor& e) const {
+      const std::size_t bar = (*graph)[e].bar;
+      return present[bar] != 0 && bar != excluded;
+    }
   };
   using Present = boost::filtered_graph<Graph, PresentBar>;
-  const Present graph(graph_, PresentBar{&graph_, present_.data()});
+  const Present graph(graph_, PresentBar{&graph_, present_.data(), excluded});
   struct Sides : boost::default_bfs_visitor {
     std::vector<char>* side = nullptr;  // per discovered node: 0 reached from `from`, 1 from `to`
     std::vector<std::size_t>* discovered = nullptr;
@@ -338,8 +342,17 @@ Breach LiveStructure::without(std::span<const std::size_t> without, std::span<co
 }
 
 Breach LiveStructure::withoutBar(std::size_t bar, std::span<const char> bridges) const {
+  return withoutBarSplitting(bar, bridges[bar] != 0);
+}
+
+Breach LiveStructure::withoutBar(std::size_t bar) const {
   const auto [a, b] = ends_[bar];
-  if (count_ > 1 && bridges[bar] && degree_[a] > 1 && degree_[b] > 1) return {Breach::Kind::apart, bar};
+  return withoutBarSplitting(bar, count_ > 1 && degree_[a] > 1 && degree_[b] > 1 && !joined(a, b, bar));
+}
+
+Breach LiveStructure::withoutBarSplitting(std::size_t bar, bool splits) const {
+  const auto [a, b] = ends_[bar];
+  if (count_ > 1 && splits && degree_[a] > 1 && degree_[b] > 1) return {Breach::Kind::apart, bar};
   const std::size_t ends[] = {a, b};
   const Breach rules = ruleBreach(count_ - 1, grounded_ - static_cast<std::size_t>(groundBar_[bar]), {}, ends, {},
                                   [&](std::size_t n) { return degreeWithout(n, bar); });

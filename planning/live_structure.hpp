@@ -128,6 +128,11 @@ class LiveStructure {
   // without({bar}) for a present bar of a sound structure, in O(1): `bridges` has a non-zero
   // entry for each present bar whose removal splits the present bars (TrussGraph::bridges).
   Breach withoutBar(std::size_t bar, std::span<const char> bridges) const;
+  // The same without the bridges: the two ends of `bar` must stay joined through the other
+  // present bars (one breadth-first search from both ends until the sides meet, as check() after
+  // a remove), unless one is left bare. For a few questions between changes; many questions about
+  // one state are cheaper with the bridges.
+  Breach withoutBar(std::size_t bar) const;
 
   // Where an element leaves from: a present bar, or a node it was stored at (with its type).
   struct Leaving {
@@ -156,7 +161,10 @@ class LiveStructure {
 
   void changed(Change kind, std::size_t id);
   bool changeAloneSound() const;
-  bool joined(std::size_t from, std::size_t to) const;
+  // Whether present bars other than `excluded` join node `from` to node `to`.
+  bool joined(std::size_t from, std::size_t to, std::size_t excluded = static_cast<std::size_t>(-1)) const;
+  // withoutBar() once whether taking `bar` away splits the present bars is known.
+  Breach withoutBarSplitting(std::size_t bar, bool splits) const;
   template <class Excluded, class DegreeLeft>
   Breach fullPass(Excluded excluded, std::span<const std::size_t> touching, std::span<const std::size_t> nodes,
                   DegreeLeft degreeLeft) const;

@@ -13,8 +13,8 @@ namespace {
 
 constexpr std::array kMoveOrders{
     MoveOrderEntry{"default",
-                   "the paper's steps while they move something and a greedy step where they are stuck, or the "
-                   "greedy order alone: whichever plan has the fewest hops plus queued moves",
+                   "the paper's steps while they move something and a greedy step where they are stuck, or (on "
+                   "small pairs) the greedy order alone: whichever plan has the fewest hops plus queued moves",
                    makeDefaultOrder},
     MoveOrderEntry{"paper",
                    "Algorithm 2 as written: advance an element on no other path, else exchange and splice "

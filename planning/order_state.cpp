@@ -81,6 +81,8 @@ std::vector<std::size_t> OrderState::openTargets() const {
 void OrderState::exchangeTargets(std::size_t e, std::size_t u) {
   const std::size_t other = owner_[u];
   if (other == e) return;
+  elementChanges_.push_back(e);
+  if (other != none) elementChanges_.push_back(other);
   const std::size_t old = target_[e];
   remaining_ -= (done(e) ? 0 : 1) + (other != none && !done(other) ? 1 : 0);
   if (old != none) owner_[old] = other;
@@ -91,7 +93,25 @@ void OrderState::exchangeTargets(std::size_t e, std::size_t u) {
 }
 
 std::optional<std::string> OrderState::detachBlocker(std::size_t bar, const std::vector<char>& bridge) const {
-  const Breach b = live_.withoutBar(bar, bridge);
+  return describeDetach(live_.withoutBar(bar, bridge));
+}
+
+std::optional<std::string> OrderState::detachBlocker(std::size_t bar) const {
+  constexpr std::size_t kSearched = 1;  // questions per state answered by search before the bridges
+  if (bridgesVersion_ != presenceChanges_.size()) {
+    bridgesVersion_ = presenceChanges_.size();
+    bridges_.clear();
+    searched_ = 0;
+  }
+  if (bridges_.empty() && searched_ < kSearched) {
+    ++searched_;
+    return describeDetach(live_.withoutBar(bar));
+  }
+  if (bridges_.empty()) bridges_ = bridges();
+  return describeDetach(live_.withoutBar(bar, bridges_));
+}
+
+std::optional<std::string> OrderState::describeDetach(const Breach& b) const {
   switch (b.kind) {
     case Breach::Kind::none:
       return std::nullopt;
@@ -160,13 +180,24 @@ void OrderState::recordMove(std::size_t e, const std::vector<std::size_t>& path,
   moves_.push_back(std::move(m));
 }
 
+void OrderState::addBar(std::size_t bar) {
+  live_.add(bar);
+  presenceChanges_.push_back(bar);
+}
+
+void OrderState::removeBar(std::size_t bar) {
+  live_.remove(bar);
+  presenceChanges_.push_back(bar);
+}
+
 void OrderState::leave(std::size_t e) {
+  elementChanges_.push_back(e);
   Place& p = location_[e];
   if (p.stored) {
     live_.unstore(p.id, typeOfElement(e));
   } else {
     occupant_[p.id] = none;
-    live_.remove(p.id);
+    removeBar(p.id);
   }
 }
 
@@ -180,7 +211,7 @@ void OrderState::attach(std::size_t e, std::size_t bar, const std::vector<std::s
   leave(e);
   location_[e] = Place{bar, false};
   occupant_[bar] = e;
-  live_.add(bar);
+  addBar(bar);
   markPermanent(bar);
   remaining_ += (done(e) ? 0 : 1) - (wasDone ? 0 : 1);
 }

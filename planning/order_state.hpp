@@ -67,8 +67,12 @@ class OrderState {
 
   // The bridges of the present bars, for the questions below (valid until the next move).
   std::vector<char> bridges() const { return graph_.bridges(live_.presentMask()); }
-  // Why a bar cannot be detached right now (LiveStructure's answer, worded), or nullopt.
+  // Why a bar cannot be detached right now (LiveStructure's answer, worded), or nullopt: given
+  // the bridges, or without them — the first question about a state by LiveStructure's own
+  // search from the bar's ends, the rest with the state's bridges, computed once (a bridge costs
+  // that search a whole component).
   std::optional<std::string> detachBlocker(std::size_t bar, const std::vector<char>& bridge) const;
+  std::optional<std::string> detachBlocker(std::size_t bar) const;
   bool canLeave(std::size_t e, const std::vector<char>& bridge) const {
     return location_[e].stored || !detachBlocker(location_[e].id, bridge);
   }
@@ -99,8 +103,10 @@ class OrderState {
   template <class F>
   auto whileAway(std::size_t bar, F f) {
     live_.remove(bar);
+    bridgesVersion_ = none;
     auto result = f();
     live_.add(bar);
+    bridgesVersion_ = none;
     return result;
   }
 
@@ -114,6 +120,10 @@ class OrderState {
   void attach(std::size_t e, std::size_t bar, const std::vector<std::size_t>& path);
   void store(std::size_t e, std::size_t node, const std::vector<std::size_t>& path);
   std::size_t moveCount() const { return moves_.size(); }
+  // Append-only logs for incremental readers (paper_steps.hpp): every bar whose presence a move
+  // changed, and every element whose place or target changed, in order.
+  std::span<const std::size_t> presenceChanges() const { return presenceChanges_; }
+  std::span<const std::size_t> elementChanges() const { return elementChanges_; }
   std::vector<Move> takeMoves() { return std::move(moves_); }
 
   // "no valid order: ..." naming the first element that must move and cannot leave its bar (or,
@@ -125,6 +135,9 @@ class OrderState {
   OrderState(const Structure& source, const Matching& matching, const std::vector<Bar>& bars,
              const std::optional<mechanics::MechanicsChoice>& structural);
   LiveStructure::Leaving leavingOf(std::size_t e) const;
+  std::optional<std::string> describeDetach(const Breach& b) const;
+  void addBar(std::size_t bar);
+  void removeBar(std::size_t bar);
   void recordMove(std::size_t e, const std::vector<std::size_t>& path, Location to);
   void leave(std::size_t e);
   void markPermanent(std::size_t bar);
@@ -141,6 +154,13 @@ class OrderState {
   std::vector<Move> moves_;
   std::size_t remaining_ = 0;          // elements not done
   std::unique_ptr<StructuralRule> rule_;  // plan --structural: the rule live_ obeys
+  std::vector<std::size_t> presenceChanges_;
+  std::vector<std::size_t> elementChanges_;
+  // detachBlocker(bar)'s bridges of the state after presenceChanges_.size() changes, once asked
+  // for; how many questions it answered by search in that state.
+  mutable std::size_t bridgesVersion_ = none;
+  mutable std::vector<char> bridges_;
+  mutable std::size_t searched_ = 0;
 };
 
 }  // namespace trussmorph::planning

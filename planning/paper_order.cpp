@@ -26,7 +26,7 @@ class PaperOrder final : public MoveOrder {
     OrderOutcome out;
     const std::size_t limit = 4 * state.elementCount() + 16;
     for (std::size_t step = 0; step < limit && !state.finished(); ++step) {
-      if (const auto failure = paper.advanceOne(state.bridges())) {
+      if (const auto failure = paper.advanceOne()) {
         out.ok = false;
         out.reason = *failure;
         return out;
@@ -53,8 +53,21 @@ PaperSteps::PaperSteps(OrderState& state, Queue queue)
       unionSearch_(state.graph()),
       path_(state.elementCount()),
       users_(state.graph().barCount()),
-      pathTarget_(state.elementCount(), kNone) {
+      pathTarget_(state.elementCount(), kNone),
+      nodeTargets_(state.graph().nodeCount()),
+      key_(state.elementCount()),
+      touched_(state.elementCount(), 0),
+      staleMark_(state.elementCount(), 0),
+      barsSeen_(state.presenceChanges().size()),
+      elementsSeen_(state.elementChanges().size()) {
+  for (std::size_t bar = 0; bar < graph().barCount(); ++bar) {
+    if (!state_.isTarget(bar)) continue;
+    const auto [a, b] = graph().ends(bar);
+    nodeTargets_[a].push_back(bar);
+    nodeTargets_[b].push_back(bar);
+  }
   replan();
+  for (std::size_t e = 0; e < state_.elementCount(); ++e) touch(e);
 }
 
 void PaperSteps::replan() {
@@ -62,9 +75,58 @@ void PaperSteps::replan() {
 }
 
 void PaperSteps::replanStale() {
-  for (std::size_t e = 0; e < state_.elementCount(); ++e) {
+  sync();
+  std::vector<std::size_t> list;
+  list.swap(staleList_);
+  std::sort(list.begin(), list.end());
+  for (std::size_t e : list) {
+    staleMark_[e] = 0;
     if (stale(e)) planPath(e);
   }
+}
+
+void PaperSteps::touch(std::size_t e) {
+  if (touched_[e]) return;
+  touched_[e] = 1;
+  touchedList_.push_back(e);
+}
+
+// Reads OrderState's logs since the last sync: the elements whose path uses a bar that came or
+// went, the owners of the targets at its ends, and those whose place or target changed, are
+// refreshed together with those whose path was set here.
+void PaperSteps::sync() {
+  const auto bars = state_.presenceChanges();
+  for (; barsSeen_ < bars.size(); ++barsSeen_) {
+    const std::size_t bar = bars[barsSeen_];
+    for (std::size_t e : users_[bar]) touch(e);
+    const auto [a, b] = graph().ends(bar);
+    for (std::size_t n : {a, b}) {
+      for (std::size_t t : nodeTargets_[n]) {
+        if (state_.owner(t) != kNone) touch(state_.owner(t));
+      }
+    }
+  }
+  const auto elements = state_.elementChanges();
+  for (; elementsSeen_ < elements.size(); ++elementsSeen_) touch(elements[elementsSeen_]);
+  for (std::size_t e : touchedList_) {
+    touched_[e] = 0;
+    refresh(e);
+    if (!staleMark_[e]) {
+      staleMark_[e] = 1;
+      staleList_.push_back(e);
+    }
+  }
+  touchedList_.clear();
+}
+
+void PaperSteps::refresh(std::size_t e) {
+  if (key_[e]) {
+    ready_.erase(*key_[e]);
+    key_[e].reset();
+  }
+  if (state_.done(e) || path_[e].empty() || !mayAdvance(e)) return;
+  key_[e] = pickKey(e);
+  ready_.insert(*key_[e]);
 }
 
 bool PaperSteps::stale(std::size_t e) const {
@@ -107,12 +169,14 @@ std::size_t PaperSteps::barBetween(std::size_t u, std::size_t v) const {
 
 void PaperSteps::setPath(std::size_t e, std::vector<std::size_t> nodes) {
   clearPath(e);
+  touch(e);
   pathTarget_[e] = state_.target(e);
   for (std::size_t k = 0; k + 1 < nodes.size(); ++k) users_[barBetween(nodes[k], nodes[k + 1])].push_back(e);
   path_[e] = std::move(nodes);
 }
 
 void PaperSteps::clearPath(std::size_t e) {
+  touch(e);
   const std::vector<std::size_t>& nodes = path_[e];
   for (std::size_t k = 0; k + 1 < nodes.size(); ++k) std::erase(users_[barBetween(nodes[k], nodes[k + 1])], e);
   path_[e].clear();
@@ -139,13 +203,22 @@ bool PaperSteps::pathPresent(std::size_t e) const {
   return true;
 }
 
+// The part of line 7's condition that only changes with the bars of e's path and at its
+// target's ends: its target then touches the structure and its path runs over present bars.
+bool PaperSteps::mayAdvance(std::size_t e) const {
+  const std::size_t leaving = state_.leavingBar(e);
+  if (!state_.attachable(state_.target(e), leaving) || !pathPresent(e)) return false;
+  const std::vector<std::size_t>& nodes = path_[e];
+  return !(state_.degreeWithout(nodes.front(), leaving) == 0 && nodes.size() == 1);
+}
+
 // Line 7's condition, with the soundness the paper takes for granted: e may leave its place,
 // its target then touches the structure, its path runs over present bars, and the structure
-// stands once it is there (the structural rule, when attached). Empty when e
-// qualifies, else why not.
-std::string PaperSteps::unready(std::size_t e, const std::vector<char>& bridge) const {
+// stands once it is there (the structural rule, when attached). Empty when e qualifies, else
+// why not.
+std::string PaperSteps::unready(std::size_t e) const {
   if (!state_.location(e).stored) {
-    if (const auto blocker = state_.detachBlocker(state_.location(e).id, bridge)) return *blocker;
+    if (const auto blocker = state_.detachBlocker(state_.location(e).id)) return *blocker;
   }
   const std::size_t leaving = state_.leavingBar(e);
   const std::size_t t = state_.target(e);
@@ -158,7 +231,7 @@ std::string PaperSteps::unready(std::size_t e, const std::vector<char>& bridge) 
 }
 
 // Build from the bottom: the lowest target first, queued elements before others, then by index.
-std::tuple<int, int, std::size_t> PaperSteps::pickKey(std::size_t e) const {
+PaperSteps::Key PaperSteps::pickKey(std::size_t e) const {
   const Bar& t = graph().bar(state_.target(e));
   return {std::min(t.a.z, t.b.z), state_.location(e).stored ? 0 : 1, e};
 }
@@ -170,36 +243,39 @@ std::string PaperSteps::describe(std::size_t e) const {
 }
 
 // One pass of the outer loop (lines 7-32); nullopt when something moved, else why nothing can.
-std::optional<std::string> PaperSteps::advanceOne(const std::vector<char>& bridge) {
-  std::vector<std::size_t> candidates;
-  std::optional<std::pair<std::size_t, std::string>> firstRefusal;
-  for (std::size_t e = 0; e < state_.elementCount(); ++e) {
-    if (state_.done(e)) continue;
-    std::string why = unready(e, bridge);
-    if (why.empty()) {
-      candidates.push_back(e);
-    } else if (!firstRefusal) {
-      firstRefusal.emplace(e, std::move(why));
-    }
-  }
-  std::sort(candidates.begin(), candidates.end(), [&](std::size_t a, std::size_t b) { return pickKey(a) < pickKey(b); });
+// The candidates are tried in pickKey order; a select that failed may have exchanged targets, so
+// the candidates are brought up to date before the next one is taken.
+std::optional<std::string> PaperSteps::advanceOne() {
+  sync();
   std::string lastFailure;
-  for (std::size_t i : candidates) {
-    const auto failure = select(i, bridge);
+  std::optional<Key> after;
+  for (;;) {
+    const auto it = after ? ready_.upper_bound(*after) : ready_.begin();
+    if (it == ready_.end()) break;
+    after = *it;
+    const std::size_t i = std::get<2>(*it);
+    if (!unready(i).empty()) continue;
+    const auto failure = select(i);
     if (!failure) return std::nullopt;
     if (lastFailure.empty()) lastFailure = *failure;
+    sync();
   }
   if (!lastFailure.empty()) return "paper order: no element can advance; " + lastFailure;
+  std::optional<std::pair<std::size_t, std::string>> firstRefusal;
+  for (std::size_t e = 0; e < state_.elementCount() && !firstRefusal; ++e) {
+    if (state_.done(e)) continue;
+    if (std::string why = unready(e); !why.empty()) firstRefusal.emplace(e, std::move(why));
+  }
   return "paper order: no element can advance: no element's target touches the structure through present bars" +
          (firstRefusal ? "; first blocking " + describe(firstRefusal->first) + ": " + firstRefusal->second : std::string());
 }
 
 // Lines 9-32 for a picked element i; nullopt when something moved.
-std::optional<std::string> PaperSteps::select(std::size_t i, const std::vector<char>& bridge) {
+std::optional<std::string> PaperSteps::select(std::size_t i) {
   for (std::size_t round = 0; round <= state_.elementCount(); ++round) {
     const std::vector<std::size_t> on = pathsThrough(i);
     if (on.empty() || state_.location(i).stored) {  // line 10
-      if (const std::string why = unready(i, bridge); !why.empty()) return describe(i) + " cannot advance: " + why;
+      if (const std::string why = unready(i); !why.empty()) return describe(i) + " cannot advance: " + why;
       moveAlong(i);
       return std::nullopt;
     }
@@ -210,7 +286,7 @@ std::optional<std::string> PaperSteps::select(std::size_t i, const std::vector<c
       i = *same;
       continue;
     }
-    return advancePredecessor(on.front(), bridge);  // lines 24-29
+    return advancePredecessor(on.front());  // lines 24-29
   }
   return "a cycle of exchanges through " + describe(i);
 }
@@ -244,7 +320,7 @@ void PaperSteps::moveAlong(std::size_t i) {
 // Lines 24-29: the deepest predecessor k of j (following "k's path runs over the previous
 // one's bar" until an element on no other path) advances along its path: to its target when it
 // can, else to the farthest node its path reaches over present bars, where it is queued.
-std::optional<std::string> PaperSteps::advancePredecessor(std::size_t j, const std::vector<char>& bridge) {
+std::optional<std::string> PaperSteps::advancePredecessor(std::size_t j) {
   std::vector<char> seen(state_.elementCount(), 0);
   std::size_t k = j;
   for (;;) {
@@ -255,12 +331,12 @@ std::optional<std::string> PaperSteps::advancePredecessor(std::size_t j, const s
     if (next == before.end()) return "the paths form a cycle through " + describe(k) + " and " + describe(before.front());
     k = *next;
   }
-  if (unready(k, bridge).empty()) {
+  if (unready(k).empty()) {
     moveAlong(k);
     return std::nullopt;
   }
   if (!state_.location(k).stored) {
-    if (const auto blocker = state_.detachBlocker(state_.location(k).id, bridge)) {
+    if (const auto blocker = state_.detachBlocker(state_.location(k).id)) {
       return "the deepest predecessor " + describe(k) + " cannot leave: " + *blocker;
     }
   }
@@ -278,7 +354,7 @@ std::optional<std::string> PaperSteps::advancePredecessor(std::size_t j, const s
     if (reach == 0) return "the deepest predecessor " + describe(k) + " has no node to wait at";
     --reach;
   }
-  if (state_.location(k).stored && reach == 0) return "the queued " + describe(k) + " cannot advance: " + unready(k, bridge);
+  if (state_.location(k).stored && reach == 0) return "the queued " + describe(k) + " cannot advance: " + unready(k);
   std::vector<std::size_t> travelled(nodes.begin(), nodes.begin() + static_cast<std::ptrdiff_t>(reach + 1));
   std::vector<std::size_t> rest(nodes.begin() + static_cast<std::ptrdiff_t>(reach), nodes.end());
   planningLog().debug("paper order: element {} queued at {}", k, toString(graph().node(nodes[reach])));

@@ -226,8 +226,9 @@ TEST_CASE("without() and a removal series answer as a full recompute does", "[li
   }
 }
 
-// withoutBar() with the bridges of TrussGraph, for every present bar of sound structures.
-TEST_CASE("withoutBar() answers as a full recompute does on a sound structure", "[live]") {
+// withoutBar() with the bridges of TrussGraph and without (its own search from both ends), for
+// every present bar of sound structures.
+TEST_CASE("withoutBar() with or without the bridges answers as a full recompute does on a sound structure", "[live]") {
   std::mt19937_64 rng(3);
   std::map<Kind, std::size_t> answers;
   for (int round = 0; round < 200; ++round) {
@@ -248,6 +249,7 @@ TEST_CASE("withoutBar() answers as a full recompute does on a sound structure", 
       const Breach got = live.withoutBar(bar, bridges);
       INFO("round " << round << " bar " << bar << ": got " << show(got) << ", expected " << show(expected));
       REQUIRE(same(got, expected, false));
+      REQUIRE(same(live.withoutBar(bar), expected, false));
       ++answers[expected.kind];
     }
   }
