@@ -1,7 +1,6 @@
 // The default order (see move_orders.hpp): the paper's steps (paper_steps.hpp) while they can
 // move something, a greedy step (greedy_steps.hpp) where they are stuck, then the paper's paths
-// again — once with the paper's queue, once without — and, on small pairs or where both refuse,
-// the greedy order on its own. The plan with the fewest hops plus queued moves wins (then the
+// again; and, on small pairs or where that refuses, the greedy order on its own. The plan with the fewest hops plus queued moves wins (then the
 // fewest moves, then the first).
 #include <optional>
 #include <tuple>
@@ -20,10 +19,10 @@ namespace {
 
 // The paper's steps while they move something; where they are stuck, one greedy step and the
 // stale paths planned again. Where the paper order alone plans the pair, this is its plan.
-OrderOutcome paperThenGreedy(const Structure& source, const Matching& matching, PaperSteps::Queue queue,
+OrderOutcome paperThenGreedy(const Structure& source, const Matching& matching,
                              const std::optional<mechanics::MechanicsChoice>& structural) {
   OrderState state(source, matching, structural);
-  PaperSteps paper(state, queue);
+  PaperSteps paper(state);
   GreedySteps greedy(state);
   OrderOutcome out;
   const std::size_t limit = 8 * state.elementCount() + 16;
@@ -48,7 +47,7 @@ OrderOutcome paperThenGreedy(const Structure& source, const Matching& matching, 
 }
 
 // The greedy order alone is a candidate up to this many bars in source and target together: it
-// re-examines every element at every step (quadratic); beyond, only where both others refuse.
+// re-examines every element at every step (quadratic); beyond, only where the other refuses.
 constexpr std::size_t kGreedyCandidateBars = 2000;
 
 // Hops travelled plus temporary stores (moves that retrieve an element), the order's objective.
@@ -64,10 +63,9 @@ class DefaultOrder final : public MoveOrder {
                      const std::optional<mechanics::MechanicsChoice>& structural) const override {
     const Matching stable = withStableLeftovers(source, matching);
     std::vector<OrderOutcome> candidates;
-    candidates.push_back(paperThenGreedy(source, stable, PaperSteps::Queue::allowed, structural));
-    candidates.push_back(paperThenGreedy(source, stable, PaperSteps::Queue::never, structural));
+    candidates.push_back(paperThenGreedy(source, stable, structural));
     const bool small = source.bars.size() + matching.placed.bars.size() <= kGreedyCandidateBars;
-    if (small || (!candidates[0].ok && !candidates[1].ok)) candidates.push_back(makeGreedyOrder()->order(source, matching, structural));
+    if (small || !candidates[0].ok) candidates.push_back(makeGreedyOrder()->order(source, matching, structural));
     const auto key = [](const OrderOutcome& o) { return std::tuple{!o.ok, hopsPlusQueued(o), o.moves.size()}; };
     OrderOutcome* best = &candidates[0];
     for (OrderOutcome& c : candidates) {

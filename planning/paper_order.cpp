@@ -47,9 +47,8 @@ class PaperOrder final : public MoveOrder {
 
 std::unique_ptr<MoveOrder> makePaperOrder() { return std::make_unique<PaperOrder>(); }
 
-PaperSteps::PaperSteps(OrderState& state, Queue queue)
+PaperSteps::PaperSteps(OrderState& state)
     : state_(state),
-      queue_(queue),
       unionSearch_(state.graph()),
       path_(state.elementCount()),
       users_(state.graph().barCount()),

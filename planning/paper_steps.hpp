@@ -19,11 +19,8 @@ namespace trussmorph::planning {
 
 class PaperSteps {
  public:
-  enum class Queue { allowed, never };
-  // P: for every element not done, a shortest path in G1 u G2 from its place to its target. With
-  // Queue::never a deepest predecessor that cannot reach its target is not stored on its way:
-  // advanceOne says why nothing moved instead.
-  explicit PaperSteps(OrderState& state, Queue queue = Queue::allowed);
+  // P: for every element not done, a shortest path in G1 u G2 from its place to its target.
+  explicit PaperSteps(OrderState& state);
 
   // One pass of the outer loop (lines 7-32): nullopt when an element moved, else why none can.
   // The candidates of line 7 are kept incrementally: an element's standing as a candidate is
@@ -62,7 +59,6 @@ class PaperSteps {
   std::optional<std::string> advancePredecessor(std::size_t j);
 
   OrderState& state_;
-  Queue queue_;
   TrussSearch unionSearch_;
   std::vector<std::vector<std::size_t>> path_;   // per element: its remaining path, node ids
   std::vector<std::vector<std::size_t>> users_;  // per bar: the elements whose paths run over it
