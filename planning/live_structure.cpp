@@ -21,22 +21,33 @@ Sets nodeSets(std::vector<std::size_t>& rank, std::vector<std::size_t>& parent) 
   return Sets(NodeMap(rank.data()), NodeMap(parent.data()));
 }
 
-// The queue of a breadth-first search that a visitor can stop: once stopped it takes nothing in
-// and reads as empty, so breadth_first_visit returns after the edge it is on.
-class StoppableQueue {
+// The queue of joined()'s breadth-first search from two nodes: a FIFO per side (`side` says
+// which side a node was reached from), the side with fewer nodes waiting served first, so that a
+// side cut off from the other is used up after about as many visits as it has nodes. It reads as
+// empty once a side has no node left to visit (all of that side is found: the two are not joined)
+// or once a visitor stopped it; stopped, it takes nothing in.
+class SidedQueue {
  public:
-  explicit StoppableQueue(std::vector<std::size_t>& buffer) : items_(buffer) { items_.clear(); }
-  void push(std::size_t v) {
-    if (!stopped_) items_.push_back(v);
+  SidedQueue(std::vector<std::size_t>& first, std::vector<std::size_t>& second, const std::vector<char>& side)
+      : items_{&first, &second}, side_(side) {
+    first.clear();
+    second.clear();
   }
-  std::size_t top() const { return items_[head_]; }
-  void pop() { ++head_; }
-  bool empty() const { return stopped_ || head_ == items_.size(); }
+  void push(std::size_t v) {
+    if (!stopped_) items_[side_[v]]->push_back(v);
+  }
+  std::size_t top() const { return (*items_[next()])[head_[next()]]; }
+  void pop() { ++head_[next()]; }
+  bool empty() const { return stopped_ || waiting(0) == 0 || waiting(1) == 0; }
   void stop() { stopped_ = true; }
 
  private:
-  std::vector<std::size_t>& items_;
-  std::size_t head_ = 0;
+  std::size_t waiting(std::size_t s) const { return items_[s]->size() - head_[s]; }
+  std::size_t next() const { return waiting(1) < waiting(0) ? 1 : 0; }
+
+  std::array<std::vector<std::size_t>*, 2> items_;
+  const std::vector<char>& side_;
+  std::array<std::size_t, 2> head_{0, 0};
   bool stopped_ = false;
 };
 
@@ -237,13 +248,15 @@ bool LiveStructure::changeAloneSound() const {
   if (lastKind_ == Change::removed || lastKind_ == Change::stored) bared = std::span(ends, barChange ? 2 : 1);
   if (ruleBreach(count_, grounded_, {}, bared, {}, [&](std::size_t n) { return degree_[n]; })) return false;
   // A removed bar with a bare end took nothing else with it.
-  return lastKind_ != Change::removed || degree_[a] == 0 || degree_[b] == 0 || joined(a, b);
+  return lastKind_ != Change::removed || degree_[a] == 0 || degree_[b] == 0 || *joined(a, b);
 }
 
-// Whether present bars join node `from` to node `to`: one breadth_first_visit from both, which
-// grows the two sides in turn, level by level, and stops when an edge meets the other side; the
-// colours it set are reset after, through the list of the nodes it discovered.
-bool LiveStructure::joined(std::size_t from, std::size_t to, std::size_t excluded) const {
+// Whether present bars other than `excluded` join node `from` to node `to`: one
+// breadth_first_visit from both, which grows the side with fewer nodes waiting (SidedQueue) and
+// stops when an edge meets the other side (joined) or a side is used up (not joined); nullopt
+// when it discovers more than `reach` nodes first. The colours it set are reset after, through
+// the list of the nodes it discovered.
+std::optional<bool> LiveStructure::joined(std::size_t from, std::size_t to, std::size_t excluded, std::size_t reach) const {
   struct PresentBar {
     const Graph* graph = nullptr;
     const char* present = nullptr;
@@ -258,9 +271,16 @@ bool LiveStructure::joined(std::size_t from, std::size_t to, std::size_t exclude
   struct Sides : boost::default_bfs_visitor {
     std::vector<char>* side = nullptr;  // per discovered node: 0 reached from `from`, 1 from `to`
     std::vector<std::size_t>* discovered = nullptr;
-    StoppableQueue* queue = nullptr;
+    SidedQueue* queue = nullptr;
     bool* met = nullptr;
-    void discover_vertex(std::size_t v, const Present&) const { discovered->push_back(v); }
+    bool* beyondReach = nullptr;
+    std::size_t reach = 0;
+    void discover_vertex(std::size_t v, const Present&) const {
+      discovered->push_back(v);
+      if (discovered->size() <= reach) return;
+      *beyondReach = true;
+      queue->stop();
+    }
     void tree_edge(const Graph::edge_descriptor& e, const Present& g) const {
       (*side)[boost::target(e, g)] = (*side)[boost::source(e, g)];
     }
@@ -270,21 +290,26 @@ bool LiveStructure::joined(std::size_t from, std::size_t to, std::size_t exclude
       queue->stop();
     }
   };
-  StoppableQueue queue(queue_);
-  bool met = false;
-  touchedNodes_.clear();
   side_[from] = 0;
   side_[to] = 1;
+  SidedQueue queue(queue_, otherQueue_, side_);
+  bool met = false;
+  bool beyondReach = false;
+  touchedNodes_.clear();
   Sides visitor;
   visitor.side = &side_;
   visitor.discovered = &touchedNodes_;
   visitor.queue = &queue;
   visitor.met = &met;
+  visitor.beyondReach = &beyondReach;
+  visitor.reach = std::max<std::size_t>(reach, 2);
   const auto colour = boost::make_iterator_property_map(colour_.begin(), boost::typed_identity_property_map<std::size_t>());
   const std::size_t sources[] = {from, to};
   boost::breadth_first_visit(graph, sources, sources + 2, queue, visitor, colour);
   for (std::size_t n : touchedNodes_) colour_[n] = boost::white_color;
-  return met;
+  if (met) return true;
+  if (beyondReach) return std::nullopt;
+  return false;  // a side was used up
 }
 
 Breach LiveStructure::breach() const {
@@ -345,9 +370,14 @@ Breach LiveStructure::withoutBar(std::size_t bar, std::span<const char> bridges)
   return withoutBarSplitting(bar, bridges[bar] != 0);
 }
 
-Breach LiveStructure::withoutBar(std::size_t bar) const {
+Breach LiveStructure::withoutBar(std::size_t bar) const { return *withoutBarNear(bar, unlimited); }
+
+std::optional<Breach> LiveStructure::withoutBarNear(std::size_t bar, std::size_t reach) const {
   const auto [a, b] = ends_[bar];
-  return withoutBarSplitting(bar, count_ > 1 && degree_[a] > 1 && degree_[b] > 1 && !joined(a, b, bar));
+  if (count_ < 2 || degree_[a] < 2 || degree_[b] < 2) return withoutBarSplitting(bar, false);
+  const std::optional<bool> join = joined(a, b, bar, reach);
+  if (!join) return std::nullopt;
+  return withoutBarSplitting(bar, !*join);
 }
 
 Breach LiveStructure::withoutBarSplitting(std::size_t bar, bool splits) const {

@@ -130,9 +130,13 @@ class LiveStructure {
   Breach withoutBar(std::size_t bar, std::span<const char> bridges) const;
   // The same without the bridges: the two ends of `bar` must stay joined through the other
   // present bars (one breadth-first search from both ends until the sides meet, as check() after
-  // a remove), unless one is left bare. For a few questions between changes; many questions about
-  // one state are cheaper with the bridges.
+  // a remove, grown from the side with fewer nodes waiting, so a side cut off costs about its own
+  // size), unless one is left bare.
   Breach withoutBar(std::size_t bar) const;
+  // withoutBar(bar) when that search settles (the sides meet, or one is used up) within `reach`
+  // discovered nodes, else nullopt: for callers with the bridges to fall back on.
+  std::optional<Breach> withoutBarNear(std::size_t bar, std::size_t reach) const;
+  static constexpr std::size_t unlimited = static_cast<std::size_t>(-1);
 
   // Where an element leaves from: a present bar, or a node it was stored at (with its type).
   struct Leaving {
@@ -161,8 +165,10 @@ class LiveStructure {
 
   void changed(Change kind, std::size_t id);
   bool changeAloneSound() const;
-  // Whether present bars other than `excluded` join node `from` to node `to`.
-  bool joined(std::size_t from, std::size_t to, std::size_t excluded = static_cast<std::size_t>(-1)) const;
+  // Whether present bars other than `excluded` join node `from` to node `to`; nullopt when the
+  // search discovers more than `reach` nodes before it knows.
+  std::optional<bool> joined(std::size_t from, std::size_t to, std::size_t excluded = static_cast<std::size_t>(-1),
+                             std::size_t reach = unlimited) const;
   // withoutBar() once whether taking `bar` away splits the present bars is known.
   Breach withoutBarSplitting(std::size_t bar, bool splits) const;
   template <class Excluded, class DegreeLeft>
@@ -209,6 +215,7 @@ class LiveStructure {
   mutable std::vector<boost::default_color_type> colour_;
   mutable std::vector<std::size_t> touchedNodes_;
   mutable std::vector<std::size_t> queue_;
+  mutable std::vector<std::size_t> otherQueue_;
   mutable std::vector<char> side_;
   mutable std::vector<std::size_t> rank_;
   mutable std::vector<std::size_t> parent_;

@@ -97,17 +97,15 @@ std::optional<std::string> OrderState::detachBlocker(std::size_t bar, const std:
 }
 
 std::optional<std::string> OrderState::detachBlocker(std::size_t bar) const {
-  constexpr std::size_t kSearched = 1;  // questions per state answered by search before the bridges
+  // Nodes LiveStructure's search may discover before the question goes to the state's bridges:
+  // a bar of a lattice closes a cycle within a few hops, and a bar whose removal cuts off a few
+  // bars costs about as many; only a cut between two large parts needs the bridges.
+  constexpr std::size_t kReach = 512;
+  if (const auto b = live_.withoutBarNear(bar, kReach)) return describeDetach(*b);
   if (bridgesVersion_ != presenceChanges_.size()) {
     bridgesVersion_ = presenceChanges_.size();
-    bridges_.clear();
-    searched_ = 0;
+    bridges_ = bridges();
   }
-  if (bridges_.empty() && searched_ < kSearched) {
-    ++searched_;
-    return describeDetach(live_.withoutBar(bar));
-  }
-  if (bridges_.empty()) bridges_ = bridges();
   return describeDetach(live_.withoutBar(bar, bridges_));
 }
 

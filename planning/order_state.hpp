@@ -68,9 +68,8 @@ class OrderState {
   // The bridges of the present bars, for the questions below (valid until the next move).
   std::vector<char> bridges() const { return graph_.bridges(live_.presentMask()); }
   // Why a bar cannot be detached right now (LiveStructure's answer, worded), or nullopt: given
-  // the bridges, or without them — the first question about a state by LiveStructure's own
-  // search from the bar's ends, the rest with the state's bridges, computed once (a bridge costs
-  // that search a whole component).
+  // the bridges, or without them — by LiveStructure's own search from the bar's ends while it
+  // settles within a few hundred nodes, else with the state's bridges, computed once per state.
   std::optional<std::string> detachBlocker(std::size_t bar, const std::vector<char>& bridge) const;
   std::optional<std::string> detachBlocker(std::size_t bar) const;
   bool canLeave(std::size_t e, const std::vector<char>& bridge) const {
@@ -156,11 +155,9 @@ class OrderState {
   std::unique_ptr<StructuralRule> rule_;  // plan --structural: the rule live_ obeys
   std::vector<std::size_t> presenceChanges_;
   std::vector<std::size_t> elementChanges_;
-  // detachBlocker(bar)'s bridges of the state after presenceChanges_.size() changes, once asked
-  // for; how many questions it answered by search in that state.
+  // detachBlocker(bar)'s bridges of the state after presenceChanges_.size() changes, once asked for.
   mutable std::size_t bridgesVersion_ = none;
   mutable std::vector<char> bridges_;
-  mutable std::size_t searched_ = 0;
 };
 
 }  // namespace trussmorph::planning

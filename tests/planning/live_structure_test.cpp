@@ -226,11 +226,13 @@ TEST_CASE("without() and a removal series answer as a full recompute does", "[li
   }
 }
 
-// withoutBar() with the bridges of TrussGraph and without (its own search from both ends), for
-// every present bar of sound structures.
+// withoutBar() with the bridges of TrussGraph and without (its own search from both ends), and
+// withoutBarNear() within a few nodes (an answer when it settles, else none), for every present
+// bar of sound structures.
 TEST_CASE("withoutBar() with or without the bridges answers as a full recompute does on a sound structure", "[live]") {
   std::mt19937_64 rng(3);
   std::map<Kind, std::size_t> answers;
+  std::map<bool, std::size_t> settled;  // withoutBarNear(bar, 6) answered, per whether the bar splits
   for (int round = 0; round < 200; ++round) {
     const std::vector<Bar> universe = testing::randomBarStructure(rng, 1 + round % 12, 3).bars;
     LiveStructure live(universe);
@@ -250,6 +252,11 @@ TEST_CASE("withoutBar() with or without the bridges answers as a full recompute 
       INFO("round " << round << " bar " << bar << ": got " << show(got) << ", expected " << show(expected));
       REQUIRE(same(got, expected, false));
       REQUIRE(same(live.withoutBar(bar), expected, false));
+      if (const std::optional<Breach> near = live.withoutBarNear(bar, 6)) {
+        REQUIRE(same(*near, expected, false));
+        ++settled[bridges[bar] != 0];
+      }
+      REQUIRE(same(*live.withoutBarNear(bar, LiveStructure::unlimited), expected, false));
       ++answers[expected.kind];
     }
   }
@@ -257,6 +264,13 @@ TEST_CASE("withoutBar() with or without the bridges answers as a full recompute 
     INFO("kind " << static_cast<int>(k));
     CHECK(answers[k] > 5);
   }
+  // Within 6 nodes the search settles for bars that close a short cycle and for bars that cut
+  // off a few bars, and not for every bar.
+  CHECK(settled[false] > 20);
+  CHECK(settled[true] > 5);
+  std::size_t asked = 0;
+  for (const auto& [kind, count] : answers) asked += count;
+  CHECK(settled[false] + settled[true] < asked);
 }
 
 TEST_CASE("presence is a property map and stored nodes come in coordinate order", "[live]") {
