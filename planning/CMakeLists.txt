@@ -21,6 +21,7 @@ add_library(trussmorph_planning
   structural_rule.cpp
   live_structure.cpp
   order_state.cpp
+  order_steps.cpp
   default_order.cpp
   paper_order.cpp
   greedy_order.cpp

@@ -9,6 +9,7 @@
 
 #include "planning/greedy_steps.hpp"
 #include "planning/move_order.hpp"
+#include "planning/order_steps.hpp"
 #include "planning/paper_steps.hpp"
 
 namespace trussmorph::planning {
@@ -18,32 +19,14 @@ std::unique_ptr<MoveOrder> makeGreedyOrder();  // greedy_order.cpp
 namespace {
 
 // The paper's steps while they move something; where they are stuck, one greedy step and the
-// stale paths planned again. Where the paper order alone plans the pair, this is its plan.
+// stale paths planned again (order_steps.hpp). Where the paper order alone plans the pair, this is
+// its plan.
 OrderOutcome paperThenGreedy(const Structure& source, const Matching& matching,
                              const std::optional<mechanics::MechanicsChoice>& structural) {
   OrderState state(source, matching, structural);
   PaperSteps paper(state);
   GreedySteps greedy(state);
-  OrderOutcome out;
-  const std::size_t limit = 8 * state.elementCount() + 16;
-  for (std::size_t step = 0; step < limit && !state.finished(); ++step) {
-    if (!paper.advanceOne()) continue;
-    const std::vector<char> bridge = state.bridges();
-    if (!greedy.step(bridge)) {
-      out.ok = false;
-      out.reason = state.blockedReason(bridge);
-      return out;
-    }
-    paper.replanStale();
-  }
-  if (!state.finished()) {
-    out.ok = false;
-    out.reason = "internal limit on ordering steps reached";
-    return out;
-  }
-  out.moves = state.takeMoves();
-  out.exchanges = paper.exchanges() + greedy.exchanges();
-  return out;
+  return runSteps(state, {.paper = &paper, .greedy = &greedy, .stepsPerElement = 8});
 }
 
 // The greedy order alone is a candidate up to this many bars in source and target together: it

@@ -8,6 +8,7 @@
 #include "planning/greedy_steps.hpp"
 #include "planning/log.hpp"
 #include "planning/move_order.hpp"
+#include "planning/order_steps.hpp"
 
 namespace trussmorph::planning {
 
@@ -42,23 +43,7 @@ class GreedyOrder final : public MoveOrder {
                      const std::optional<mechanics::MechanicsChoice>& structural) const override {
     OrderState state(source, withStableLeftovers(source, matching), structural);
     GreedySteps greedy(state);
-    OrderOutcome out;
-    const std::size_t limit = 4 * state.elementCount() + 16;
-    for (std::size_t iteration = 0; iteration < limit; ++iteration) {
-      if (state.finished()) {
-        out.moves = state.takeMoves();
-        out.exchanges = greedy.exchanges();
-        return out;
-      }
-      const std::vector<char> bridge = state.bridges();
-      if (greedy.step(bridge)) continue;
-      out.ok = false;
-      out.reason = state.blockedReason(bridge);
-      return out;
-    }
-    out.ok = false;
-    out.reason = "internal limit on ordering steps reached";
-    return out;
+    return runSteps(state, {.greedy = &greedy, .stepsPerElement = 4});
   }
 };
 

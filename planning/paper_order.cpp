@@ -9,6 +9,7 @@
 
 #include "planning/log.hpp"
 #include "planning/move_order.hpp"
+#include "planning/order_steps.hpp"
 #include "planning/paper_steps.hpp"
 
 namespace trussmorph::planning {
@@ -23,23 +24,7 @@ class PaperOrder final : public MoveOrder {
                      const std::optional<mechanics::MechanicsChoice>& structural) const override {
     OrderState state(source, withStableLeftovers(source, matching), structural);
     PaperSteps paper(state);
-    OrderOutcome out;
-    const std::size_t limit = 4 * state.elementCount() + 16;
-    for (std::size_t step = 0; step < limit && !state.finished(); ++step) {
-      if (const auto failure = paper.advanceOne()) {
-        out.ok = false;
-        out.reason = *failure;
-        return out;
-      }
-    }
-    if (!state.finished()) {
-      out.ok = false;
-      out.reason = "paper order: no progress after " + std::to_string(limit) + " steps (exchanges without a move)";
-      return out;
-    }
-    out.moves = state.takeMoves();
-    out.exchanges = paper.exchanges();
-    return out;
+    return runSteps(state, {.paper = &paper, .stepsPerElement = 4});
   }
 };
 
