@@ -20,8 +20,8 @@ struct SpeedPair {
   bool quick = false;  // also in --quick
 };
 
-// The ~100,000-bar pair (box:48x32x8 -> box:32x32x12) is not here: the orders still ask for the
-// bridges once per state, so it would take about half an hour (docs/performance.md).
+// The ~100,000-bar pair (box:48x32x8 -> box:32x32x12) is not here: its matching alone ran for
+// more than 397 s CPU (docs/performance.md).
 const SpeedPair kPairs[] = {
     {"box:12x8x2", "box:8x8x3", true},
     {"box:24x16x4", "box:16x16x6", false},
