@@ -36,12 +36,12 @@ install_missing() {
   fi
 }
 
-# A 3D replay page of SOURCE -> TARGET with 4 robots (parallel dispatch) in DIR; prints its path.
+# A 3D replay page of SOURCE -> TARGET with 4 robots (the default policy) in DIR; prints its path.
 replay() {
   local t=./build/release/experiments/trussmorph name="$1-$2"
   mkdir -p "$3"
   "$t" plan "$1" "$2" -o "$3/plan-$name.json" >&2 || return
-  "$t" simulate "$3/plan-$name.json" --robots 4 --policy parallel --trace "$3/trace-$name-K4.csv" >&2 || return
+  "$t" simulate "$3/plan-$name.json" --robots 4 --trace "$3/trace-$name-K4.csv" >&2 || return
   "$t" view "$3/plan-$name.json" --trace "$3/trace-$name-K4.csv" -o "$3/replay-$name.html"
 }
 

@@ -13,7 +13,8 @@ add_library(trussmorph_agents
   dispatch_policy.cpp
   dispatch_policies.cpp
   sequential_policy.cpp
-  parallel_policy.cpp
+  critical_path_policy.cpp
+  window_policy.cpp
   executor.cpp
   summary.cpp
   check_trace.cpp

@@ -5,17 +5,22 @@
 namespace trussmorph::agents {
 
 // A new policy: its own file defining its factory, the declaration here and a line in the table.
-std::unique_ptr<DispatchPolicy> makeSequentialPolicy();  // sequential_policy.cpp
-std::unique_ptr<DispatchPolicy> makeParallelPolicy();    // parallel_policy.cpp
+std::unique_ptr<DispatchPolicy> makeCriticalPathPolicy();  // critical_path_policy.cpp
+std::unique_ptr<DispatchPolicy> makeSequentialPolicy();    // sequential_policy.cpp
+std::unique_ptr<DispatchPolicy> makeWindowPolicy();        // window_policy.cpp
 
 namespace {
 
 constexpr std::array kPolicies{
+    DispatchPolicyEntry{"critical-path",
+                        "moves start as soon as the plan's dependency graph allows, longest remaining chain first, "
+                        "each with the robot that can start it earliest",
+                        makeCriticalPathPolicy},
     DispatchPolicyEntry{"sequential", "one move in flight at a time, in plan order", makeSequentialPolicy},
-    DispatchPolicyEntry{"parallel",
-                        "independent moves overlap, also ahead of plan order, while the structure stays connected "
-                        "and grounded",
-                        makeParallelPolicy},
+    DispatchPolicyEntry{"window",
+                        "independent moves among the next 4K (at most 64) overlap, also ahead of plan order, while "
+                        "the structure stays connected and grounded (called parallel before)",
+                        makeWindowPolicy},
 };
 
 }  // namespace

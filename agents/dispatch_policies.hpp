@@ -1,6 +1,6 @@
 // The registry of dispatch policies: {name, summary, factory} for each; the CLI's help texts,
 // its error messages and sweep-spec validation take the names and summaries from here.
-//   const DispatchPolicyEntry* entry = findDispatchPolicy("parallel");   // nullptr if unknown
+//   const DispatchPolicyEntry* entry = findDispatchPolicy("window");   // nullptr if unknown
 //   for (const DispatchPolicyEntry& e : dispatchPolicies()) e.make()->lookahead(4);
 #pragma once
 

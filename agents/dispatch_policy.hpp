@@ -1,6 +1,7 @@
-// A dispatch policy: which plan moves may start while others are in flight (which robot takes a
-// move is the executor's choice). Each policy is one file; dispatch_policies.hpp lists them.
-//   std::unique_ptr<DispatchPolicy> policy = findDispatchPolicy("parallel")->make();
+// A dispatch policy: which plan moves may start while others are in flight, in which order the
+// executor tries them, and how it picks their robots. Each policy is one file;
+// dispatch_policies.hpp lists them.
+//   std::unique_ptr<DispatchPolicy> policy = findDispatchPolicy("window")->make();
 //   std::string why = policy->admission(move, pending, structure);   // "" = may start
 #pragma once
 
@@ -9,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "agents/bar_index.hpp"
+#include "agents/hinge_timing.hpp"
 #include "planning/live_structure.hpp"
 #include "agents/task.hpp"
 
@@ -21,19 +24,60 @@ struct Pending {
   bool detached = false;  // its element has left its source location
 };
 
+// What a policy sees of the run before it starts.
+struct DispatchSetup {
+  std::span<const Task> tasks;              // the plan's moves, in plan order
+  const BarIndex* index = nullptr;
+  const planning::LiveStructure* source = nullptr;  // the structure at the start
+  const HingeTiming* timing = nullptr;
+  std::size_t robots = 1;
+};
+
+// How the executor assigns robots for a policy.
+struct Assignment {
+  std::size_t candidates = 1;  // robots timed exactly per move, nearest by route estimate first
+  bool waitless = false;       // start a move only when its robot can set off at once; else retry then
+  bool evictForAll = false;    // send idle robots out of the way of every blocked move, not only the first
+  bool byPriority = false;     // admit all offered moves first, then give robots in prioritize() order
+  std::size_t robotsUsed = 0;  // robots [0, robotsUsed) work; the others stay in (or go to) the depot
+};
+
 class DispatchPolicy {
  public:
   virtual ~DispatchPolicy() = default;
 
-  // How many not-yet-started moves, from the first one on, the executor offers (at least 1).
+  // Called once before the run; returns how the executor assigns robots. The default: one
+  // candidate (the nearest), whole itineraries booked ahead, every robot used.
+  virtual Assignment prepare(const DispatchSetup& setup);
+
+  // How many not-yet-started moves, from the first one on, the default offer() gives (at least 1).
   virtual std::size_t lookahead(std::size_t robots) const = 0;
 
+  // The unstarted moves the executor tries now, in that order. The default: the first
+  // lookahead(robots) unstarted moves in plan order from `first` (the first unstarted one).
+  virtual std::vector<const Task*> offer(std::span<const Task> tasks, std::span<const char> started, std::size_t first,
+                                         std::size_t robots) const;
+
   // Empty when `move` may start now; otherwise why not, naming the move it waits for.
-  // `pending` holds every move in flight and every unstarted move before `move`; `structure` the
-  // present bars and stored elements, prepared for pendingDetaches() of the attempt.
+  // `pending` holds every move in flight and every offered unstarted move before `move`;
+  // `structure` the present bars and stored elements, prepared for pendingDetaches() of the attempt.
   virtual std::string admission(const Task& move, std::span<const Pending> pending,
                                 planning::RemovalSeries& structure) const = 0;
+
+  // Sorts admitted moves into the order robots are given to them (with Assignment::byPriority).
+  virtual void prioritize(std::vector<const Task*>&) const {}
+
+  // Told when a move has finished (its attach or store ended).
+  virtual void finished(const Task&) {}
 };
+
+// The rule of the window and critical-path policies (docs/simulator.md): empty when `next` is
+// independent of every pending move (no shared element; nobody removes or fills a bar location
+// another travels over, removes or fills) and the structure stays connected and grounded under
+// every order of the detaches and attaches of all pending moves and `next`; else why not.
+std::string independentAndSafe(const Task& next, std::span<const Pending> pending, planning::RemovalSeries& structure);
+// Its second half alone: the structure's part.
+std::string safeWithPending(const Task& next, std::span<const Pending> pending, planning::RemovalSeries& structure);
 
 // The bars whose removal admission() may ask about for the moves of one dispatch attempt, in the
 // order it asks: the source bars of `pending` moves whose element is still there, then those of

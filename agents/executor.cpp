@@ -21,6 +21,10 @@ namespace trussmorph::agents {
 namespace {
 
 using planning::Bar;
+
+// How many admitted moves in a row a priority dispatch tries that cannot start (no robot is
+// free on a way to them, or theirs would wait) before it leaves the rest to the next dispatch.
+constexpr std::size_t kMaxFailedStarts = 8;
 using planning::Node;
 
 
@@ -47,6 +51,8 @@ struct Robot {
   std::optional<std::size_t> task;     // index into tasks while working
   std::optional<std::size_t> carrying;
   bool sentHome = false;               // idle, asked to climb down to the depot
+  bool benched = false;                // not used by the policy: stays in (or goes to) the depot
+  bool claimed = false;                // the best robot of a move that waits for its way (this dispatch)
 };
 
 // A timed itinerary for one robot: its actions from a start time t0 on, and the bars and nodes
@@ -80,10 +86,13 @@ class Executor {
         started_(tasks_.size(), 0),
         idleOn_(index_.size()),
         idleAt_(index_.nodeCount()) {
+    assignment_ = policy_->prepare(DispatchSetup{tasks_, &index_, &structure_, &timing_, starts.size()});
     robots_.resize(starts.size());
     for (std::size_t r = 0; r < robots_.size(); ++r) {
       Robot& robot = robots_[r];
       robot.id = r;
+      robot.benched = r >= assignment_.robotsUsed;
+      robot.sentHome = robot.benched && starts[r].has_value();
       TraceRow row{r, Action::start, 0, 0, std::nullopt, std::nullopt, std::nullopt};
       if (starts[r]) {
         const std::size_t bar = index_.id(*starts[r]);
@@ -352,16 +361,24 @@ class Executor {
            });
   }
 
-  // The way from the nearest available robot (an idle one, or one climbing on from the depot)
-  // to task t, found by one search outwards from where the task starts; the route ends there.
-  std::optional<std::pair<std::optional<std::size_t>, Route>> nearestApproach(const Task& t) const {
+  // A robot the policy may give a move: idle and not benched.
+  bool usable(const Robot& r) const { return idle(r.id) && !r.benched && !r.claimed; }
+
+  // The way from the nearest available robot (an idle one not in `excluded`, or one climbing on
+  // from the depot when `depot`) to task t, found by one search outwards from where the task
+  // starts; the route ends there.
+  std::optional<std::pair<std::optional<std::size_t>, Route>> nearestApproach(const Task& t,
+                                                                              std::span<const std::size_t> excluded,
+                                                                              bool depot) const {
     if (!taskOpen(t, false)) return std::nullopt;
+    const auto candidate = [&](const Robot& r) {
+      return usable(r) && std::find(excluded.begin(), excluded.end(), r.id) == excluded.end();
+    };
     for (const Robot& r : robots_) {
-      if (!idle(r.id)) continue;
+      if (!candidate(r)) continue;
       idleOn_[index_.id(r.pose->bar)] = r.id;
       idleAt_[index_.nodeId(r.pose->node)] = r.id;
     }
-    const bool depot = firstInDepot().has_value();
     const auto idleAt = [&](const RouteState& s) { return idleAt_[index_.endNode(s.bar, s.end)]; };
     // An idle robot's bar and the node its hinge is at are goals, never a way through: at its
     // node it steps onto the route's bar, elsewhere on its bar it translates first.
@@ -386,7 +403,7 @@ class Executor {
       approach.emplace(robot, std::move(*found));
     }
     for (const Robot& r : robots_) {
-      if (!idle(r.id)) continue;
+      if (!candidate(r)) continue;
       idleOn_[index_.id(r.pose->bar)].reset();
       idleAt_[index_.nodeId(r.pose->node)].reset();
     }
@@ -404,79 +421,135 @@ class Executor {
   std::optional<std::size_t> firstInDepot() const {
     std::optional<std::size_t> best;
     for (const Robot& r : robots_) {
-      if (r.mode != Mode::idle || r.pose) continue;
+      if (r.mode != Mode::idle || r.pose || r.benched || r.claimed) continue;
       if (!best || tieKey(r.id) < tieKey(*best)) best = r.id;
     }
     return best;
   }
 
+  // The itinerary for task t of the robot, among the policy's number of candidates nearest by
+  // route estimate, that stands ready to start it earliest (ties: the nearer); the candidates
+  // after one that can set off at once are not tried.
   std::optional<Itinerary> itineraryFor(const Task& t) const {
-    const auto approach = nearestApproach(t);
-    if (!approach) return std::nullopt;
-    const auto& [robot, route] = *approach;
-    Itinerary it;
-    it.robot = robot ? *robot : *firstInDepot();
-    Pose pose = robot ? *robots_[*robot].pose : Pose{};
-    it.ops = routeOps(route, !robot, pose);
-    const double arrival = seconds(it.ops);
-    taskOps(it.ops, t, pose);
-    if (!schedule(it, robot)) return std::nullopt;
-    it.ready = it.t0 + arrival;
-    return it;
+    std::optional<Itinerary> best;
+    std::vector<std::size_t> tried;
+    bool depot = firstInDepot().has_value();
+    const auto left = [&] {
+      return depot || std::any_of(robots_.begin(), robots_.end(), [&](const Robot& r) {
+               return usable(r) && std::find(tried.begin(), tried.end(), r.id) == tried.end();
+             });
+    };
+    for (std::size_t c = 0; c < assignment_.candidates && left(); ++c) {
+      const auto approach = nearestApproach(t, tried, depot);
+      if (!approach) break;
+      const auto& [robot, route] = *approach;
+      if (robot) {
+        tried.push_back(*robot);
+      } else {
+        depot = false;
+      }
+      Itinerary it;
+      it.robot = robot ? *robot : *firstInDepot();
+      Pose pose = robot ? *robots_[*robot].pose : Pose{};
+      it.ops = routeOps(route, !robot, pose);
+      const double arrival = seconds(it.ops);
+      taskOps(it.ops, t, pose);
+      if (!schedule(it, robot)) {
+        if (assignment_.candidates == 1) break;
+        continue;
+      }
+      it.ready = it.t0 + arrival;
+      const bool now = it.t0 <= sim_.now() + Reservations::kMargin;
+      if (!best || it.ready < best->ready) best = std::move(it);
+      if (now) break;  // farther robots, by the estimate, would not be ready sooner
+    }
+    return best;
   }
 
   // ---- dispatch -------------------------------------------------------------------------
 
-  // The first `window` unstarted moves, the ones dispatch() may offer.
-  std::vector<const Task*> offerable(std::size_t window) const {
-    std::vector<const Task*> moves;
-    for (std::size_t m = nextMove_; m < tasks_.size() && moves.size() < window; ++m) {
-      if (!started_[m]) moves.push_back(&tasks_[m]);
-    }
-    return moves;
-  }
-
   bool robotAvailable() const {
-    return std::any_of(robots_.begin(), robots_.end(), [](const Robot& r) { return r.mode == Mode::idle; });
+    return std::any_of(robots_.begin(), robots_.end(),
+                       [](const Robot& r) { return r.mode == Mode::idle && !r.benched && !r.claimed; });
   }
 
-  // Offers the policy the first unstarted moves in plan order and starts each it admits and a
-  // robot can be scheduled for; runs after every change that can unblock one (a robot idle,
-  // a bar gone or added).
+  // Dispatch again at time t (a move whose robot could set off only then, for a waitless policy).
+  void wakeAt(double t) {
+    if (t >= wakeAt_) return;
+    wakeAt_ = t;
+    sim_.scheduleAt(t, [this] {
+      if (sim_.now() >= wakeAt_) wakeAt_ = kForever;
+      changed_ = true;
+      dispatch();
+    });
+  }
+
+  // Offers the policy's moves (by default the first unstarted ones in plan order) and starts
+  // each it admits and a robot can be scheduled for; runs after every change that can unblock
+  // one (a robot idle, a bar gone or added).
   void dispatch() {
     if (!changed_) return;
     changed_ = false;
     sendHome();
     std::vector<Pending> pending;
     for (const InFlight& f : inFlight_) pending.push_back(Pending{f.task, true, f.detached});
-    const std::size_t window = policy_->lookahead(robots_.size());
-    const std::vector<const Task*> offer = offerable(window);
+    const std::vector<const Task*> offer = policy_->offer(tasks_, started_, nextMove_, robots_.size());
     planning::RemovalSeries structure(structure_, pendingDetaches(pending, offer));
+    std::vector<const Task*> admitted;
     for (const Task* move : offer) {
-      if (!robotAvailable()) break;
+      if (!assignment_.byPriority && !robotAvailable()) break;
       const Task& t = *move;
       const std::size_t m = t.move;
+      const bool evicts = m == nextMove_ || assignment_.evictForAll;
       const bool open = taskOpen(t, false);
       std::string why = open ? policy_->admission(t, pending, structure)
                              : "waits: its element or a bar of its path is held";
-      if (!open && m == nextMove_) evictFor(t);
-      if (why.empty()) {
-        if (auto it = itineraryFor(t)) {
-          begin(t, std::move(*it));
+      if (!open && evicts) evictFor(t);
+      if (why.empty() && assignment_.byPriority) {
+        admitted.push_back(&t);
+      } else if (why.empty()) {
+        why = start(t);
+        if (why.empty()) {
           pending.push_back(Pending{&t, true, false});
           continue;
         }
-        why = "cannot start: idle robots or elements about to move stand on every way to it";
-        if (m == nextMove_) evictFor(t);
       }
-      if (m == nextMove_) blocked_ = why;
+      if (m == nextMove_ && !why.empty()) blocked_ = why;
       pending.push_back(Pending{&t, false, false});
     }
+    policy_->prioritize(admitted);
+    // Robots go to the admitted moves in priority order; a move whose best robot would have to
+    // wait claims that robot until the next dispatch, so no lower one takes it meanwhile.
+    std::size_t failed = 0;
+    for (const Task* t : admitted) {
+      if (!robotAvailable() || failed > kMaxFailedStarts) break;
+      const std::string why = start(*t);
+      if (t->move == nextMove_ && !why.empty()) blocked_ = why;
+      failed += why.empty() ? 0 : 1;
+    }
+    for (Robot& r : robots_) r.claimed = false;
     if (nextMove_ < tasks_.size()) return;
     for (Robot& r : robots_) {
       if (idle(r.id)) r.sentHome = true;
     }
     sendHome();
+  }
+
+  // Starts admitted task t with the robot that can be ready for it first; else why not (a
+  // waitless policy's move whose robot would have to wait dispatches again when it could go).
+  std::string start(const Task& t) {
+    auto it = itineraryFor(t);
+    if (!it) {
+      if (t.move == nextMove_ || assignment_.evictForAll) evictFor(t);
+      return "cannot start: idle robots or elements about to move stand on every way to it";
+    }
+    if (assignment_.waitless && it->t0 > sim_.now() + Reservations::kMargin) {
+      wakeAt(it->t0);
+      robots_[it->robot].claimed = true;
+      return "waits for its robot's way to clear";
+    }
+    begin(t, std::move(*it));
+    return {};
   }
 
   // Idle robots on some way to task t (on its bars or nodes) go home.
@@ -657,6 +730,7 @@ class Executor {
                                    [&](const InFlight& f) { return f.task->move == *r.task; }),
                     inFlight_.end());
     ++done_;
+    policy_->finished(tasks_[*r.task]);
     makespan_ = sim_.now();
     changed_ = true;
   }
@@ -704,7 +778,8 @@ class Executor {
 
   const planning::Plan& plan_;
   const SimOptions& options_;
-  const std::unique_ptr<const DispatchPolicy> policy_;
+  const std::unique_ptr<DispatchPolicy> policy_;
+  Assignment assignment_;
   const HingeTiming& timing_;
   BarIndex index_;
   planning::LiveStructure structure_;  // over index_'s bar and node ids
@@ -724,6 +799,7 @@ class Executor {
   double makespan_ = 0;
   std::uint64_t cap_ = 0;
   bool changed_ = true;
+  double wakeAt_ = kForever;  // the earliest dispatch wakeAt() has scheduled
   std::string blocked_;
   std::string failure_;
 };

@@ -10,6 +10,7 @@ add_executable(trussmorph-bench
   planner_bench.cpp
   engine_bench.cpp
   simulator_bench.cpp
+  scaling_bench.cpp
   sweep_bench.cpp
   mechanics_bench.cpp
 )

@@ -31,6 +31,12 @@ from diff_outputs import generated_pairs
 PARTS = ("builtin", "1k", "10k", "simulate", "engine")
 
 
+def window_name(binary):
+    """The window policy's name in that build: `parallel` before #10 renamed it."""
+    help_text = subprocess.run([binary, "simulate", "--help"], capture_output=True, text=True).stdout
+    return "window" if "window" in help_text else "parallel"
+
+
 def cpu_run(commands):
     """Runs the commands one after the other; returns (CPU seconds, largest peak RSS in MiB)."""
     cpu, peak = 0.0, 0.0
@@ -117,7 +123,7 @@ def main():
                     plans[who] = os.path.join(work, f"plan-10k-box-{who}.json")
                     (a, b), = pairs
                     subprocess.run([binary[who], "plan", a, b, "-o", plans[who]], check=True, stdout=subprocess.DEVNULL)
-                sim = {who: [[binary[who], "simulate", plans[who], "--robots", "64", "--policy", "parallel"]]
+                sim = {who: [[binary[who], "simulate", plans[who], "--robots", "64", "--policy", window_name(binary[who])]]
                        for who in builds}
                 cases.append(("10k box, K = 64", "simulate", sim))
         for label, kind, commands in cases:

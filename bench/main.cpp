@@ -15,6 +15,7 @@
 #include "bench/machine.hpp"
 #include "bench/mechanics_bench.hpp"
 #include "bench/planner_bench.hpp"
+#include "bench/scaling_bench.hpp"
 #include "bench/simulator_bench.hpp"
 #include "bench/sweep_bench.hpp"
 #include "core/errors.hpp"
@@ -25,11 +26,11 @@ using trussmorph::UsageError;
 using namespace trussmorph::bench;
 
 constexpr const char* kUsage =
-    "usage: trussmorph-bench [--quick] [--out DIR] [--parts planner,engine,simulator,sweep,mechanics] [--repetitions N] "
+    "usage: trussmorph-bench [--quick] [--out DIR] [--parts planner,engine,simulator,scaling,sweep,mechanics] [--repetitions N] "
     "[--trussmorph PATH]\n";
 
 const std::vector<std::pair<std::string, std::function<PartResult(const BenchConfig&)>>> kParts = {
-    {"planner", benchPlanner}, {"engine", benchEngine}, {"simulator", benchSimulator}, {"sweep", benchSweep}, {"mechanics", benchMechanics}};
+    {"planner", benchPlanner}, {"engine", benchEngine}, {"simulator", benchSimulator}, {"scaling", benchScaling}, {"sweep", benchSweep}, {"mechanics", benchMechanics}};
 
 struct Options {
   BenchConfig config;

@@ -18,7 +18,7 @@ constexpr int kRobotCounts[] = {1, 4, 16, 64};
 std::vector<double> simulateOnce(const planning::Plan& plan, int robots) {
   agents::SimOptions options;
   options.robots = robots;
-  options.policy = agents::findDispatchPolicy("parallel");
+  options.policy = agents::findDispatchPolicy("window");
   const agents::SimResult r = agents::simulate(plan, options);
   return {static_cast<double>(r.events), r.makespan, static_cast<double>(r.status), static_cast<double>(r.movesDone)};
 }
@@ -27,7 +27,7 @@ class SimulatorBench {
  public:
   explicit SimulatorBench(const BenchConfig& config)
       : config_(config),
-        result_{Table("simulator: parallel dispatch, self-check on (the defaults but the policy)",
+        result_{Table("simulator: window dispatch, self-check on (the defaults but the policy)",
                       {"pair", "bars", "moves", "robots", "runs", "wall_s", "cpu_s", "events", "events_per_cpu_s",
                        "makespan_s", "status"}),
                 {}} {}

@@ -13,7 +13,7 @@ namespace trussmorph::bench {
 namespace {
 
 std::vector<std::string> sweepCommand(const BenchConfig& config, unsigned jobs, const std::string& csv) {
-  return {config.trussmorph, "sweep",  "--pair",  "all-builtin", "--policies", "sequential,parallel",
+  return {config.trussmorph, "sweep",  "--pair",  "all-builtin", "--policies", "sequential,window",
           "--robots",        "1,2,4,8", "-j",      std::to_string(jobs),        "-o", csv,
           "--overwrite",     "--quiet"};
 }

@@ -10,4 +10,5 @@ trussmorph_add_test(agents_tests
     cli_test.cpp
     dispatch_policies_test.cpp
     move_dependencies_test.cpp
+    critical_path_policy_test.cpp
   LIBS trussmorph::agents)

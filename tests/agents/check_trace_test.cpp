@@ -14,7 +14,7 @@ namespace {
 // A good multi-robot trace to corrupt.
 const Trace& goodTrace() {
   static const Trace trace = [] {
-    const CheckedRun run = simulateChecked(builtinPlan("G1", "G3"), 4, "parallel");
+    const CheckedRun run = simulateChecked(builtinPlan("G1", "G3"), 4, "window");
     requireGoodRun(run, builtinPlan("G1", "G3"));
     return run.result.trace;
   }();

@@ -31,13 +31,13 @@ void expectFailure(const std::vector<std::string>& args, int status, const std::
 TEST_CASE("simulate writes a trace that check-trace accepts and the same inputs give the same bytes", "[cli][agents]") {
   ScratchDir dir;
   REQUIRE(runTrussmorph({"plan", "G1", "G2", "-o", dir.file("plan.json")}).status == 0);
-  const CliRun a = runTrussmorph({"simulate", dir.file("plan.json"), "--robots", "4", "--policy", "parallel", "--seed",
+  const CliRun a = runTrussmorph({"simulate", dir.file("plan.json"), "--robots", "4", "--policy", "window", "--seed",
                                   "3", "--check", "--trace", dir.file("a.csv")});
   INFO(a.err);
   REQUIRE(a.status == 0);
   CHECK_THAT(a.out, Catch::Contains("status      completed"));
   CHECK_THAT(a.out, Catch::Contains("makespan"));
-  const CliRun b = runTrussmorph({"simulate", dir.file("plan.json"), "--robots", "4", "--policy", "parallel", "--seed",
+  const CliRun b = runTrussmorph({"simulate", dir.file("plan.json"), "--robots", "4", "--policy", "window", "--seed",
                                   "3", "--check", "--trace", dir.file("b.csv")});
   CHECK(readWholeFile(dir.file("a.csv")) == readWholeFile(dir.file("b.csv")));
   CHECK(withoutWallTime(a.out) == withoutWallTime(b.out));
@@ -62,7 +62,7 @@ TEST_CASE("check-trace checks durations against the timing the trace was simulat
 }
 
 TEST_CASE("simulate SOURCE TARGET --json prints one JSON object", "[cli][agents]") {
-  const CliRun run = runTrussmorph({"simulate", "G2", "G3", "--robots", "2", "--policy", "parallel", "--json"});
+  const CliRun run = runTrussmorph({"simulate", "G2", "G3", "--robots", "2", "--policy", "window", "--json"});
   INFO(run.err);
   REQUIRE(run.status == 0);
   const auto doc = nlohmann::json::parse(run.out);
@@ -115,7 +115,7 @@ TEST_CASE("bad robots and start positions: message and exit status", "[cli][agen
   expectFailure({"simulate", "G2", "G3", "--robots=0"}, 64, "--robots must be at least 1, got 0");
   expectFailure({"simulate", "G2", "G3", "--robots=-3"}, 64, "--robots must be at least 1, got -3");
   expectFailure({"simulate", "G2", "G3", "--robots", "many"}, 64, "--robots: expected an integer");
-  expectFailure({"simulate", "G2", "G3", "--policy", "chaos"}, 64, "--policy: expected sequential or parallel");
+  expectFailure({"simulate", "G2", "G3", "--policy", "chaos"}, 64, "--policy: expected critical-path, sequential or window");
   expectFailure({"simulate", "G2", "G3", "--starts", data("starts_missing_bar.txt")}, 65, "is not in the source structure");
   expectFailure({"simulate", "G2", "G3", "--starts", data("starts_not_ground.txt")}, 65, "does not touch the ground");
   expectFailure({"simulate", "G2", "G3", "--robots", "2", "--starts", data("starts_twice.txt")}, 65,

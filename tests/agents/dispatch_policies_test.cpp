@@ -14,7 +14,8 @@ TEST_CASE("every registered dispatch policy is found by its name and nothing els
   trussmorph::testing::requireWellFormedRegistry(dispatchPolicies(), [](std::string_view n) { return findDispatchPolicy(n); });
   CHECK(findDispatchPolicy("Parallel") == nullptr);
   CHECK(&defaultDispatchPolicy() == &dispatchPolicies().front());
-  CHECK(defaultDispatchPolicy().name == "sequential");
+  CHECK(defaultDispatchPolicy().name == "critical-path");
+  CHECK(findDispatchPolicy("parallel") == nullptr);  // renamed window (docs/decisions.md, #10)
   CHECK(SimOptions{}.policy == &defaultDispatchPolicy());
 }
 
@@ -34,12 +35,12 @@ TEST_CASE("every registered dispatch policy's factory gives a policy that runs a
   }
 }
 
-TEST_CASE("the sequential policy offers one move at a time and parallel 4 per robot, at most 64",
+TEST_CASE("the sequential policy offers one move at a time and window 4 per robot, at most 64",
           "[dispatch][registry]") {
   const std::unique_ptr<DispatchPolicy> sequential = findDispatchPolicy("sequential")->make();
-  const std::unique_ptr<DispatchPolicy> parallel = findDispatchPolicy("parallel")->make();
+  const std::unique_ptr<DispatchPolicy> window = findDispatchPolicy("window")->make();
   CHECK(sequential->lookahead(8) == 1);
-  CHECK(parallel->lookahead(1) == 4);
-  CHECK(parallel->lookahead(8) == 32);
-  CHECK(parallel->lookahead(64) == 64);
+  CHECK(window->lookahead(1) == 4);
+  CHECK(window->lookahead(8) == 32);
+  CHECK(window->lookahead(64) == 64);
 }

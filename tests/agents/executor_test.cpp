@@ -78,7 +78,7 @@ TEST_CASE("a move without hops is done from a bar at the shared node", "[executo
   const planning::Plan plan =
       handPlan(cube, {move(cube, bar({0, 1, 1}, {1, 1, 1}), bar({1, 1, 1}, {2, 1, 1}), {{1, 1, 1}})});
   for (int k : {1, 2}) {
-    const CheckedRun run = simulateChecked(plan, k, "parallel");
+    const CheckedRun run = simulateChecked(plan, k, "window");
     requireGoodRun(run, plan);
     CHECK(loadedHops(run.result.trace) == 0);
   }
@@ -119,7 +119,8 @@ TEST_CASE("every built-in pair, K in {1,2,4,8,16}, every policy: completes, chec
   }
 }
 
-TEST_CASE("with K = 1 moves run in plan order and loaded hops equal the plan's cost", "[executor][builtin]") {
+TEST_CASE("with K = 1 loaded hops equal the plan's cost, and sequential and window run the moves in plan order",
+          "[executor][builtin]") {
   for (const auto& [s, t] : std::vector<std::pair<std::string, std::string>>{{"G1", "G2"}, {"G2", "G6"}, {"G4", "G5"}}) {
     const planning::Plan& plan = builtinPlan(s, t);
     std::vector<std::size_t> planOrder;
@@ -129,21 +130,21 @@ TEST_CASE("with K = 1 moves run in plan order and loaded hops equal the plan's c
       const CheckedRun run = simulateChecked(plan, 1, policy.name);
       requireGoodRun(run, plan);
       CHECK(static_cast<long>(loadedHops(run.result.trace)) == plan.summary.cost);
-      CHECK(pickUpOrder(run.result.trace) == planOrder);
+      if (policy.name != "critical-path") CHECK(pickUpOrder(run.result.trace) == planOrder);
     }
   }
 }
 
-TEST_CASE("the parallel policy beats sequential on makespan for every built-in pair at K = 4", "[executor][builtin]") {
+TEST_CASE("the window policy beats sequential on makespan for every built-in pair at K = 4", "[executor][builtin]") {
   const std::vector<std::string> names = planning::builtinNames();
   for (std::size_t i = 0; i < names.size(); ++i) {
     for (std::size_t j = i + 1; j < names.size(); ++j) {
       const planning::Plan& plan = builtinPlan(names[i], names[j]);
       const CheckedRun sequential = simulateChecked(plan, 4, "sequential");
-      const CheckedRun parallel = simulateChecked(plan, 4, "parallel");
-      INFO(names[i] << "->" << names[j] << ": sequential " << sequential.result.makespan << " s, parallel "
-                    << parallel.result.makespan << " s");
-      CHECK(parallel.result.makespan < sequential.result.makespan);
+      const CheckedRun window = simulateChecked(plan, 4, "window");
+      INFO(names[i] << "->" << names[j] << ": sequential " << sequential.result.makespan << " s, window "
+                    << window.result.makespan << " s");
+      CHECK(window.result.makespan < sequential.result.makespan);
     }
   }
 }
@@ -151,8 +152,8 @@ TEST_CASE("the parallel policy beats sequential on makespan for every built-in p
 TEST_CASE("same plan, options and seed give the identical trace", "[executor][determinism]") {
   const planning::Plan& plan = builtinPlan("G1", "G3");
   for (std::uint64_t seed : {0u, 5u}) {
-    const CheckedRun a = simulateChecked(plan, 8, "parallel", seed);
-    const CheckedRun b = simulateChecked(plan, 8, "parallel", seed);
+    const CheckedRun a = simulateChecked(plan, 8, "window", seed);
+    const CheckedRun b = simulateChecked(plan, 8, "window", seed);
     CHECK(traceCsv(a.result.trace) == traceCsv(b.result.trace));
     CHECK(toJson(summarize(a.result, SimOptions{}, 0)) == toJson(summarize(b.result, SimOptions{}, 0)));
   }
@@ -218,7 +219,7 @@ TEST_CASE("a robot starting on the bar to detach is sent out of the way", "[exec
   const planning::Plan plan = handPlan(cube, {move(cube, ground, bar({1, 0, 1}, {2, 0, 1}), {{1, 0, 0}, {1, 0, 1}})});
   SimOptions options;
   options.robots = 2;
-  options.policy = findDispatchPolicy("parallel");
+  options.policy = findDispatchPolicy("window");
   options.starts = StartPositions{ground, bar({0, 1, 0}, {1, 1, 0})};
   const SimResult result = simulate(plan, options);
   INFO(result.reason);

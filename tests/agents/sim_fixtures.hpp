@@ -1,7 +1,7 @@
 // Plans for the agents tests: hand-made ones on a single cube and the planner's built-in pairs,
 // plus a helper that simulates a plan and checks its trace with the independent checker.
 //   planning::Plan p = handPlan(planning::fromCubes("cube", cube), {oneHopMove()});
-//   CheckedRun run = simulateChecked(p, 4, "parallel");   // a policy of agents/dispatch_policies.hpp
+//   CheckedRun run = simulateChecked(p, 4, "window");   // a policy of agents/dispatch_policies.hpp
 #pragma once
 
 #include <map>

@@ -51,7 +51,7 @@ std::vector<std::pair<std::string, std::string>> documentedColumns() {
 // A sweep with ok, livelock and input_error runs: every kind of empty field appears.
 std::string mixedSweep(const ScratchDir& dir) {
   const CliRun sweep = runTrussmorph({"sweep", "--pair", "G1->G2", "--pair", "G2->no-such-file.json", "--robots", "1,2",
-                                      "--policies", "sequential,parallel", "--max-events", "400", "-o",
+                                      "--policies", "sequential,window", "--max-events", "400", "-o",
                                       dir.file("runs.csv"), "-q"});
   INFO(sweep.err);
   REQUIRE(sweep.status == 0);

@@ -90,7 +90,7 @@ TEST_CASE("sweep --list prints the numbered runs without running them, flags ove
   CHECK_THAT(list.out, Catch::StartsWith("run_id\tpair\ttiming\tpolicy\trobots\treplicate\tseed\n0\tG1->G3\tdefault\tsequential\t1\t0\t"));
   CHECK(std::count(list.out.begin(), list.out.end(), '\n') == 1 + 3 * 3 * 2);
   CHECK_FALSE(std::filesystem::exists(dir.file("runs.csv")));
-  const CliRun flags = runTrussmorph({"sweep", "--pair", "all-builtin", "--policies", "sequential,parallel", "--list"});
+  const CliRun flags = runTrussmorph({"sweep", "--pair", "all-builtin", "--policies", "sequential,window", "--list"});
   CHECK(std::count(flags.out.begin(), flags.out.end(), '\n') == 1 + 15 * 2);
 }
 

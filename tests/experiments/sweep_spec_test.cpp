@@ -30,7 +30,7 @@ std::string errorOf(const json& doc) {
 
 TEST_CASE("a sweep expands into runs in the documented order, seeds mixed from base seed and run id") {
   const SweepSpec spec = parse({{"pairs", {"G1->G2", "G3->G4"}},
-                                {"policies", {"sequential", "parallel"}},
+                                {"policies", {"sequential", "window"}},
                                 {"robots", {1, 4}},
                                 {"replicates", 2},
                                 {"base_seed", 5}});
@@ -42,7 +42,7 @@ TEST_CASE("a sweep expands into runs in the documented order, seeds mixed from b
   }
   CHECK(runs[1].replicate == 1);
   CHECK(runs[2].robots == 4);
-  CHECK(runs[4].policy->name == "parallel");
+  CHECK(runs[4].policy->name == "window");
   CHECK(runs[8].pair == 1);
   std::set<std::uint64_t> seeds;
   for (const SweepRun& r : runs) seeds.insert(r.seed);

@@ -29,7 +29,7 @@ for pair in "box:2x1x1 tower:2" "tower:3 random:cubes=3,seed=2"; do
   read -r s t <<<"$pair"
   name=$(echo "$s-$t" | tr ':=,' '---')
   "$cli" plan "$s" "$t" -o "$out/plan_json_fuzz/$name.json" >/dev/null
-  "$cli" simulate "$out/plan_json_fuzz/$name.json" --robots 2 --policy parallel \
+  "$cli" simulate "$out/plan_json_fuzz/$name.json" --robots 2 --policy window \
     --trace "$out/trace_csv_fuzz/$name.csv" >/dev/null
 done
 cp "$data"/hostile/plan-top-level-array.json "$out/plan_json_fuzz/"
@@ -51,7 +51,7 @@ printf '\002depot\n(0,0,0)-(1,0,0)\n(1,0,0)-(2,0,0)\n' >"$out/start_file_fuzz/tw
 
 # Sweep specs and the meta file of a small sweep.
 cp "$data"/sweeps/*.json "$out/sweep_spec_fuzz/"
-printf '{"pairs":["G1->G2","random:cubes=4,count=2,seed=3",{"source":"box:2x1x1","target":"tower:2"}],"robots":[1,3],"policies":["sequential","parallel"],"replicates":1,"base_seed":5,"timings":[{"name":"slow","set":{"grip_s":4}}]}\n' \
+printf '{"pairs":["G1->G2","random:cubes=4,count=2,seed=3",{"source":"box:2x1x1","target":"tower:2"}],"robots":[1,3],"policies":["sequential","window"],"replicates":1,"base_seed":5,"timings":[{"name":"slow","set":{"grip_s":4}}]}\n' \
   >"$out/sweep_spec_fuzz/every-key.json"
 "$cli" sweep --pair 'G1->G2' --robots 1,2 -o "$scratch/runs.csv" -j 1 --quiet >/dev/null
 cp "$scratch/runs.meta.json" "$out/sweep_meta_fuzz/one-pair.json"

@@ -349,7 +349,7 @@ export TRUSSMORPH=$TRUSSMORPH_BIN
 # 4 s of one core per shard, long enough to interrupt a task in mid-run.
 cat >"$WORK/sweep.json" <<'EOF'
 {"pairs": ["random:cubes=20,count=10,seed=3"], "robots": [1, 2, 4, 8],
- "policies": ["sequential", "parallel"], "replicates": 4, "base_seed": 11}
+ "policies": ["sequential", "window"], "replicates": 4, "base_seed": 11}
 EOF
 RUNS=$("$TRUSSMORPH_BIN" sweep "$WORK/sweep.json" --list | tail -n +2 | wc -l)
 PER_SHARD=$((RUNS / SHARDS))

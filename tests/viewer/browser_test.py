@@ -271,7 +271,7 @@ class Case:
     def trace_page(self, source, target, robots, name):
         plan, trace, page = self.path(name + ".plan.json"), self.path(name + ".trace.csv"), self.path(name + ".html")
         run([self.bin, "plan", source, target, "-o", plan])
-        run([self.bin, "simulate", plan, "--robots", str(robots), "--policy", "parallel", "--trace", trace])
+        run([self.bin, "simulate", plan, "--robots", str(robots), "--policy", "window", "--trace", trace])
         printed = run([self.bin, "view", plan, "--trace", trace, "-o", page])
         check(printed.strip() == page, "view printed %r, not the page's path" % printed)
         with open(plan) as f:

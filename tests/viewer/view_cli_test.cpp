@@ -28,7 +28,7 @@ std::set<std::string> filesIn(const ScratchDir& dir) {
 void planAndTrace(const ScratchDir& dir, const std::string& target, int robots) {
   REQUIRE(runTrussmorph({"plan", "G1", target, "-o", dir.file("plan-" + target + ".json")}).status == 0);
   REQUIRE(runTrussmorph({"simulate", dir.file("plan-" + target + ".json"), "--robots", std::to_string(robots), "--policy",
-                         "parallel", "--trace", dir.file("trace-" + target + ".csv")})
+                         "window", "--trace", dir.file("trace-" + target + ".csv")})
               .status == 0);
 }
 

@@ -1,0 +1,162 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <map>
+#include <random>
+#include <set>
+
+#include "agents/bar_index.hpp"
+#include "agents/start_positions.hpp"
+#include "agents/task.hpp"
+#include "sim_fixtures.hpp"
+
+using namespace trussmorph;
+using namespace trussmorph::agents;
+using namespace trussmorph::agents::testing;
+
+namespace {
+
+// Each move's interval in a trace: from the grip before its detach (or its retrieve) to the end
+// of its attach (or store); the k-th pick-up of an element is its k-th move in plan order.
+struct Interval {
+  double start = 0;
+  double end = 0;
+  std::size_t robot = 0;
+};
+std::vector<Interval> moveIntervals(const Trace& trace, const planning::Plan& plan) {
+  std::map<std::size_t, std::vector<std::size_t>> byElement;
+  for (std::size_t m = plan.moves.size(); m-- > 0;) byElement[plan.moves[m].element].push_back(m);
+  std::vector<Interval> out(plan.moves.size());
+  std::map<std::size_t, double> lastStart;   // robot -> start of its previous row
+  std::map<std::size_t, std::size_t> carrying;  // robot -> move
+  for (const TraceRow& r : trace) {
+    if (r.action == Action::detach || r.action == Action::retrieve) {
+      std::vector<std::size_t>& left = byElement[*r.element];
+      REQUIRE(!left.empty());
+      const std::size_t m = left.back();
+      left.pop_back();
+      carrying[r.robot] = m;
+      out[m].start = r.action == Action::detach ? lastStart[r.robot] : r.start;
+      out[m].robot = r.robot;
+    }
+    if (r.action == Action::attach || r.action == Action::store) out[carrying.at(r.robot)].end = r.end;
+    lastStart[r.robot] = r.start;
+  }
+  return out;
+}
+
+// Plain recompute of the order the policy must respect: i before j (i < j in plan order) when
+// they depend on each other (dependency(): same element, or a bar location one removes or fills
+// that the other removes, fills or travels over). The structure's soundness, the other half of
+// admission, is what checkTrace replays.
+std::vector<std::pair<std::size_t, std::size_t>> plainOrder(const planning::Plan& plan) {
+  const BarIndex index(plan);
+  const std::vector<Task> tasks = tasksFromPlan(plan, index);
+  std::vector<std::pair<std::size_t, std::size_t>> before;
+  for (std::size_t j = 0; j < tasks.size(); ++j) {
+    for (std::size_t i = 0; i < j; ++i) {
+      if (dependency(tasks[i], tasks[j])) before.emplace_back(i, j);
+    }
+  }
+  return before;
+}
+
+void requireRespectsOrder(const CheckedRun& run, const planning::Plan& plan) {
+  const std::vector<Interval> intervals = moveIntervals(run.result.trace, plan);
+  for (const auto& [i, j] : plainOrder(plan)) {
+    INFO("move " << i << " ends at " << intervals[i].end << " s, move " << j << " starts at " << intervals[j].start);
+    REQUIRE(intervals[j].start >= intervals[i].end - 1e-9);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("critical-path: on random pairs and robot counts every move starts after the earlier moves it depends on, above the lower bound",
+          "[critical_path][property]") {
+  std::mt19937_64 rng(31);
+  int runs = 0;
+  for (int attempt = 0; runs < 30 && attempt < 300; ++attempt) {
+    const auto [source, target] = randomPair(rng, attempt);
+    const planning::PlanOutcome out = planning::plan(source, target);
+    if (out.status != planning::PlanStatus::ok || out.plan.moves.size() < 2) continue;
+    const int k = std::uniform_int_distribution<int>(1, 24)(rng);
+    INFO("attempt " << attempt << " K=" << k);
+    const CheckedRun run = simulateChecked(out.plan, k, "critical-path", rng());
+    requireGoodRun(run, out.plan);
+    requireRespectsOrder(run, out.plan);
+    CHECK(run.result.makespan >= run.result.bound.seconds - 1e-9);
+    ++runs;
+  }
+  CHECK(runs == 30);
+}
+
+TEST_CASE("critical-path with one robot runs the moves in an order that is itself a plan that checks",
+          "[critical_path][builtin]") {
+  for (const auto& [s, t] : std::vector<std::pair<std::string, std::string>>{{"G1", "G4"}, {"G2", "G6"}, {"G4", "G5"}}) {
+    const planning::Plan& plan = builtinPlan(s, t);
+    const CheckedRun run = simulateChecked(plan, 1, "critical-path");
+    requireGoodRun(run, plan);
+    const std::vector<Interval> intervals = moveIntervals(run.result.trace, plan);
+    std::vector<std::size_t> order(plan.moves.size());
+    for (std::size_t m = 0; m < order.size(); ++m) order[m] = m;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return intervals[a].start < intervals[b].start; });
+    planning::Plan ran = plan;
+    ran.moves.clear();
+    for (std::size_t m : order) ran.moves.push_back(plan.moves[m]);
+    INFO(s << "->" << t);
+    CHECK(planning::checkPlan(ran).ok);
+    CHECK_FALSE(std::is_sorted(order.begin(), order.end()));  // it does reorder
+    CHECK(static_cast<long>(run.check.loadedHops) == plan.summary.cost);
+  }
+}
+
+TEST_CASE("critical-path keeps a robot that cannot help in the depot", "[critical_path]") {
+  // One move: the graph can never run two at once, so of four robots only one works and the
+  // others climb down at the start.
+  const planning::Structure cube = unitCube();
+  const planning::Plan plan = handPlan(
+      cube, {move(cube, bar({0, 0, 1}, {0, 1, 1}), bar({1, 0, 1}, {2, 0, 1}), {{0, 0, 1}, {1, 0, 1}})});
+  const CheckedRun run = simulateChecked(plan, 4, "critical-path");
+  requireGoodRun(run, plan);
+  std::set<std::size_t> working;
+  std::map<std::size_t, double> leftAt;
+  for (const TraceRow& r : run.result.trace) {
+    if (r.action == Action::detach) working.insert(r.robot);
+    if (r.action == Action::release) leftAt[r.robot] = r.end;
+  }
+  CHECK(working == std::set<std::size_t>{0});
+  for (std::size_t robot = 1; robot < 4; ++robot) {
+    INFO("robot " << robot);
+    REQUIRE(leftAt.count(robot) == 1);
+    CHECK(leftAt[robot] <= HingeTiming{}.release_s + 1e-9);
+  }
+}
+
+TEST_CASE("the checker rejects a critical-path trace with a shortened detach or two hinges at one node",
+          "[critical_path][check_trace]") {
+  const planning::Plan& plan = builtinPlan("G1", "G4");
+  const CheckedRun run = simulateChecked(plan, 8, "critical-path");
+  requireGoodRun(run, plan);
+  SECTION("a detach of 1 s") {
+    Trace t = run.result.trace;
+    const auto d = std::find_if(t.begin(), t.end(), [](const TraceRow& r) { return r.action == Action::detach; });
+    REQUIRE(d != t.end());
+    d->end = d->start + 1;
+    CHECK_THAT(checkTrace(t, plan, HingeTiming{}).violation, Catch::Contains("lasts 1 s"));
+  }
+  SECTION("a second robot starting with its hinge where the first robot's is") {
+    Trace t = run.result.trace;
+    const auto first = std::find_if(t.begin(), t.end(), [](const TraceRow& r) { return r.action == Action::start && r.a; });
+    const auto second = std::find_if(first + 1, t.end(), [](const TraceRow& r) { return r.action == Action::start && r.a; });
+    REQUIRE(second != t.end());
+    // Robot `second` starts with its hinge at robot `first`'s node, on a bar there.
+    std::optional<Bar> other;
+    for (const Bar& b : plan.source.bars) {
+      if (b != bar(*first->a, *first->b) && planning::touchesGround(b) && startNode(b) == *first->a) other = b;
+    }
+    REQUIRE(other);
+    second->a = *first->a;
+    second->b = otherEnd(*other, *first->a);
+    CHECK_THAT(checkTrace(t, plan, HingeTiming{}).violation, Catch::Contains("node_capacity 1"));
+  }
+}
