@@ -13,6 +13,7 @@
 #include "planning/check_plan.hpp"
 #include "planning/plan_io.hpp"
 #include "planning/matchers.hpp"
+#include "planning/move_orders.hpp"
 #include "planning/planner.hpp"
 #include "planning/structural_check.hpp"
 #include "planning/structure_ref.hpp"
@@ -50,6 +51,10 @@ std::string describeStep(const planning::StructuralStep& s) {
   return text;
 }
 
+// Threads of a structural check (check --structural, and plan --structural's own check) unless
+// --threads says otherwise: the machines we run on have at least two cores.
+constexpr unsigned kCheckThreads = 2;
+
 // check --structural: the analysis after every detach and attach, steps.csv, the worst step.
 int checkStructurally(const planning::Plan& plan, const po::variables_map& vm, const std::string& path, std::ostream& out) {
   const mechanics::MechanicsChoice choice = mechanicsFrom(vm);
@@ -60,7 +65,10 @@ int checkStructurally(const planning::Plan& plan, const po::variables_map& vm, c
   } else {
     changes = planning::planChanges(plan);
   }
-  const planning::StructuralReport r = planning::checkStructural(plan, changes, choice.params, choice.model);
+  const unsigned threads = vm["threads"].as<unsigned>();
+  if (threads == 0 || threads > 256) throw UsageError("--threads: expected 1 to 256, got " + std::to_string(threads));
+  const planning::StructuralReport r =
+      planning::checkStructural(plan, changes, choice.params, choice.model, planning::SolveReuse::update, threads);
   const std::string stepsPath = vm["steps"].as<std::string>();
   core::writeFileAtomically(stepsPath, stepsCsv(r));
   out << path << ": structural check, model " << mechanics::toString(choice.model)
@@ -77,14 +85,16 @@ int checkStructurally(const planning::Plan& plan, const po::variables_map& vm, c
 
 int runPlanCommand(const Args& args, std::ostream& out) {
   const std::string synopsis = "plan SOURCE TARGET [-o PLAN.json] [--matcher " + core::joinedNames(planning::matchers(), "|") +
-                               "] [--structural [--model frame|pin] [--mechanics FILE] [--set KEY=VALUE]...]";
+                               "] [--order " + core::joinedNames(planning::moveOrders(), "|") + "] [--structural [--model frame|pin] [--mechanics FILE] [--set KEY=VALUE]...]";
   po::options_description options("plan options");
   options.add_options()("source", po::value<std::string>(), ("source structure: " + planning::structureRefGrammar()).c_str())(
       "target", po::value<std::string>(), "target structure, the same forms")(
       "output,o", po::value<std::string>(), "write the plan file here")(
       "matcher", po::value<std::string>()->default_value(std::string(planning::defaultMatcher().name)),
       ("matcher: " + core::described(planning::matchers())).c_str())(
-      "structural", "order the moves so that every intermediate state is free of mechanisms and within the limits, "
+      "order", po::value<std::string>()->default_value(std::string(planning::defaultMoveOrder().name)),
+      ("move order: " + core::described(planning::moveOrders())).c_str())(
+            "structural", "order the moves so that every intermediate state is free of mechanisms and within the limits, "
                     "or refuse naming the first element that cannot move (docs/mechanics.md)");
   addMechanicsOptions(options);
   po::positional_options_description positional;
@@ -102,9 +112,12 @@ int runPlanCommand(const Args& args, std::ostream& out) {
   const std::string matcherName = (*vm)["matcher"].as<std::string>();
   const planning::MatcherEntry* matcher = planning::findMatcher(matcherName);
   if (!matcher) throw UsageError("--matcher: expected " + core::alternatives(planning::matchers()) + ", got '" + matcherName + "'");
+  const std::string orderName = (*vm)["order"].as<std::string>();
+  const planning::MoveOrderEntry* order = planning::findMoveOrder(orderName);
+  if (!order) throw UsageError("--order: expected " + core::alternatives(planning::moveOrders()) + ", got '" + orderName + "'");
   const planning::Structure source = structureArg(sourceName, "source");
   const planning::Structure target = structureArg(targetName, "target");
-  const planning::PlanOutcome outcome = planning::plan(source, target, planning::PlanOptions{matcher, structural});
+  const planning::PlanOutcome outcome = planning::plan(source, target, planning::PlanOptions{matcher, order, structural});
   if (outcome.status != planning::PlanStatus::ok) {
     std::cerr << "trussmorph plan: " << source.name << " -> " << target.name << ": " << outcome.reason << "\n";
     return 1;
@@ -112,7 +125,8 @@ int runPlanCommand(const Args& args, std::ostream& out) {
   if (structural) {
     const auto changes = planning::planChanges(outcome.plan);
     const planning::StructuralReport r =
-        planning::checkStructural(outcome.plan, changes, structural->params, structural->model);
+        planning::checkStructural(outcome.plan, changes, structural->params, structural->model,
+                                  planning::SolveReuse::update, kCheckThreads);
     if (r.firstUnsound) {
       throw std::logic_error("the structural order left an unsound state, which check --structural finds at " +
                              describeStep(r.steps[*r.firstUnsound]));
@@ -132,13 +146,17 @@ int runPlanCommand(const Args& args, std::ostream& out) {
 
 int runCheckCommand(const Args& args, std::ostream& out) {
   const std::string synopsis =
-      "check PLAN.json [--structural [--trace TRACE] [--steps steps.csv] [--model frame|pin] [--mechanics FILE] "
-      "[--set KEY=VALUE]...]";
+      "check PLAN.json [--structural [--trace TRACE] [--steps steps.csv] [--threads N] [--model frame|pin] "
+      "[--mechanics FILE] [--set KEY=VALUE]...]";
   po::options_description options("check options");
   options.add_options()("plan", po::value<std::string>(), "the plan file to replay")(
       "structural", "also analyse the structure after every detach and attach (docs/mechanics.md)")(
       "trace", po::value<std::string>(), "with --structural: the robots' positions and loads from this simulation trace")(
-      "steps", po::value<std::string>()->default_value("steps.csv"), "with --structural: write the per-step CSV here");
+      "steps", po::value<std::string>()->default_value("steps.csv"), "with --structural: write the per-step CSV here")(
+      "threads", po::value<unsigned>()->default_value(kCheckThreads),
+      "with --structural: solve runs of at least 500 consecutive steps on this many threads at once (the output "
+      "is the same byte for byte for the same count, and up to round-off and the mode named for a mechanism for "
+      "any)");
   addMechanicsOptions(options);
   po::positional_options_description positional;
   positional.add("plan", 1);

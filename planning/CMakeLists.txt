@@ -20,7 +20,11 @@ add_library(trussmorph_planning
   matchers.cpp
   structural_rule.cpp
   live_structure.cpp
-  move_order.cpp
+  order_state.cpp
+  default_order.cpp
+  paper_order.cpp
+  greedy_order.cpp
+  move_orders.cpp
   planner.cpp
   check_plan.cpp
   plan_io.cpp
@@ -29,5 +33,7 @@ add_library(trussmorph_planning
 )
 add_library(trussmorph::planning ALIAS trussmorph_planning)
 target_include_directories(trussmorph_planning PUBLIC ${PROJECT_SOURCE_DIR})
+find_package(Threads REQUIRED)
 target_link_libraries(trussmorph_planning
-  PUBLIC trussmorph::core trussmorph::mechanics nlohmann_json::nlohmann_json spdlog::spdlog Boost::headers)
+  PUBLIC trussmorph::core trussmorph::mechanics nlohmann_json::nlohmann_json spdlog::spdlog Boost::headers
+  PRIVATE Threads::Threads)

@@ -1,5 +1,5 @@
 // The planner: optimal matching (Algorithm 1) plus a connectivity-preserving move order (Algorithm 2).
-//   PlanOutcome out = plan(loadStructure("G1"), loadStructure("G2"), PlanOptions{});
+//   PlanOutcome out = plan(loadStructure("G1"), loadStructure("G2"), PlanOptions{});  // or {matcher, order, structural}
 //   if (out.status == PlanStatus::ok) writePlan(out.plan, "plan.json");
 #pragma once
 
@@ -7,6 +7,7 @@
 #include <string>
 
 #include "planning/matchers.hpp"
+#include "planning/move_orders.hpp"
 #include "planning/plan.hpp"
 #include "planning/structural_rule.hpp"
 #include "planning/structure.hpp"
@@ -15,6 +16,7 @@ namespace trussmorph::planning {
 
 struct PlanOptions {
   const MatcherEntry* matcher = &defaultMatcher();  // never null: an entry of matchers()
+  const MoveOrderEntry* order = &defaultMoveOrder();  // never null: an entry of moveOrders()
   // plan --structural: the order keeps every state standing under this mechanics (move_order.hpp)
   std::optional<mechanics::MechanicsChoice> structural;
 };

@@ -66,7 +66,7 @@ PlannedPair planPair(const SweepPair& pair, const planning::MatcherEntry* matche
   }
   try {
     const auto start = Clock::now();
-    planned.outcome = planning::plan(*planned.source, *planned.target, planning::PlanOptions{matcher, std::nullopt});
+    planned.outcome = planning::plan(*planned.source, *planned.target, planning::PlanOptions{matcher, &planning::defaultMoveOrder(), std::nullopt});
     planned.wallSeconds = secondsSince(start);
     if (planned.outcome->status != planning::PlanStatus::ok) {
       planned.status = RunStatus::infeasible;

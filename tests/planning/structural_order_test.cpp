@@ -12,6 +12,7 @@
 #include "planning/builtin.hpp"
 #include "planning/check_plan.hpp"
 #include "planning/live_structure.hpp"
+#include "planning/move_orders.hpp"
 #include "planning/planner.hpp"
 #include "planning/structural_check.hpp"
 #include "planning/structural_members.hpp"
@@ -148,25 +149,35 @@ TEST_CASE("a dangling bar is a mechanism for the pin rule and stands for the fra
   }
 }
 
-TEST_CASE("the structural order of G4 -> G6 keeps every state within the limits where the plain order overloads a bar",
+TEST_CASE("every move order of G4 -> G6 under the structural rule keeps every state within the limits where a plain order overloads a bar",
           "[structural][order]") {
   const Structure source = builtinStructure("G4").value();
   const Structure target = builtinStructure("G6").value();
   const mech::MechanicsChoice frame;
-  const PlanOutcome plain = plan(source, target, PlanOptions{&defaultMatcher(), std::nullopt});
-  REQUIRE(plain.status == PlanStatus::ok);
-  const StructuralReport before = checkStructural(plain.plan, planChanges(plain.plan), frame.params, frame.model, SolveReuse::scratch);
-  REQUIRE(before.overLimit > 0);
-
-  const PlanOutcome sound = plan(source, target, PlanOptions{&defaultMatcher(), frame});
-  REQUIRE(sound.status == PlanStatus::ok);
-  CHECK(checkPlan(sound.plan).ok);
-  CHECK(sound.plan.summary.matchingCost == plain.plan.summary.matchingCost);
-  const StructuralReport after = checkStructural(sound.plan, planChanges(sound.plan), frame.params, frame.model, SolveReuse::scratch);
-  CHECK(after.mechanisms == 0);
-  CHECK(after.overLimit == 0);
-  CHECK_FALSE(after.firstUnsound);
-  CHECK(after.maxUtilisation <= 1);
+  std::size_t overloadedPlain = 0;
+  std::size_t planned = 0;
+  for (const MoveOrderEntry& order : moveOrders()) {
+    INFO(order.name);
+    const PlanOutcome plain = plan(source, target, PlanOptions{&defaultMatcher(), &order, std::nullopt});
+    if (plain.status == PlanStatus::ok) {
+      overloadedPlain += checkStructural(plain.plan, planChanges(plain.plan), frame.params, frame.model, SolveReuse::scratch).overLimit > 0;
+    }
+    const PlanOutcome sound = plan(source, target, PlanOptions{&defaultMatcher(), &order, frame});
+    if (sound.status != PlanStatus::ok) {
+      CHECK(plain.status != PlanStatus::ok);  // on this pair only an order that refuses it plainly refuses under the rule
+      continue;
+    }
+    ++planned;
+    CHECK(checkPlan(sound.plan).ok);
+    if (plain.status == PlanStatus::ok) CHECK(sound.plan.summary.matchingCost == plain.plan.summary.matchingCost);
+    const StructuralReport after = checkStructural(sound.plan, planChanges(sound.plan), frame.params, frame.model, SolveReuse::scratch);
+    CHECK(after.mechanisms == 0);
+    CHECK(after.overLimit == 0);
+    CHECK_FALSE(after.firstUnsound);
+    CHECK(after.maxUtilisation <= 1);
+  }
+  CHECK(overloadedPlain > 0);  // the greedy order's plain plan has steps over the hub limit
+  CHECK(planned >= 2);
 }
 
 TEST_CASE("random plans under a structural rule stand at every step or are refused naming the blocking element",
@@ -182,7 +193,7 @@ TEST_CASE("random plans under a structural rule stand at every step or are refus
       choice.params.hub_moment_limit_nm = 0.5 + static_cast<double>(rng() % 100) / 10.0;
       INFO(pair[0] << " -> " << pair[1] << ", " << mech::toString(model) << ", hub limit " << choice.params.hub_moment_limit_nm);
       const PlanOutcome out = plan(builtinStructure(pair[0]).value(), builtinStructure(pair[1]).value(),
-                                   PlanOptions{&defaultMatcher(), choice});
+                                   PlanOptions{&defaultMatcher(), &defaultMoveOrder(), choice});
       if (out.status != PlanStatus::ok) {
         ++refused;
         CHECK(out.reason.find("first blocking element") != std::string::npos);
@@ -207,11 +218,11 @@ TEST_CASE("a cantilever over the hub limit is never attached: the structural ord
   const Structure target{"cantilever", {*makeBar({0, 0, 0}, {0, 0, 1}), *makeBar({0, 0, 1}, {1, 0, 1})}};
   mech::MechanicsChoice choice;
   choice.params.hub_moment_limit_nm = 0.2;
-  const PlanOutcome plain = plan(source, target, PlanOptions{&defaultMatcher(), std::nullopt});
+  const PlanOutcome plain = plan(source, target, PlanOptions{});
   REQUIRE(plain.status == PlanStatus::ok);
   CHECK(checkStructural(plain.plan, planChanges(plain.plan), choice.params, choice.model, SolveReuse::scratch).overLimit > 0);
 
-  const PlanOutcome refused = plan(source, target, PlanOptions{&defaultMatcher(), choice});
+  const PlanOutcome refused = plan(source, target, PlanOptions{&defaultMatcher(), &defaultMoveOrder(), choice});
   REQUIRE(refused.status == PlanStatus::infeasible);
   CHECK(refused.reason.find("first blocking element 1 (side)") != std::string::npos);
   CHECK(refused.reason.find("would be over its limits") != std::string::npos);
