@@ -28,15 +28,9 @@ import subprocess
 import sys
 import tempfile
 
-from diff_outputs import generated_pairs
+from diff_outputs import generated_pairs, known_policies
 
 PARTS = ("builtin", "1k", "10k", "simulate", "mechanics", "engine")
-
-
-def window_name(binary):
-    """The window policy's name in that build: `parallel` before #10 renamed it."""
-    help_text = subprocess.run([binary, "simulate", "--help"], capture_output=True, text=True).stdout
-    return "window" if "window" in help_text else "parallel"
 
 
 def cpu_run(commands):
@@ -127,7 +121,7 @@ def main():
                     plans[who] = os.path.join(work, f"plan-10k-box-{who}.json")
                     (a, b), = pairs
                     subprocess.run([binary[who], "plan", a, b, "-o", plans[who]], check=True, stdout=subprocess.DEVNULL)
-                sim = {who: [[binary[who], "simulate", plans[who], "--robots", "64", "--policy", window_name(binary[who])]]
+                sim = {who: [[binary[who], "simulate", plans[who], "--robots", "64", "--policy", known_policies(binary[who])["window"]]]
                        for who in builds}
                 cases.append(("10k box, K = 64", "simulate", sim))
         if "mechanics" in parts:

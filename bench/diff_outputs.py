@@ -2,12 +2,13 @@
 """Diffs the plans and traces of two trussmorph binaries (before/after a change) on the bench's pairs.
 
     bench/diff_outputs.py OLD_TRUSSMORPH NEW_TRUSSMORPH [--sizes builtin,random,1k,10k] [--pairs NAME,...] [--robots 1,4,16,64]
-                          [--policies sequential,parallel] [-j 2] [--work DIR] [--reuse-old]
+                          [--policies sequential,window,critical-path] [-j 2] [--work DIR] [--reuse-old]
 
 Pairs: the 15 built-in pairs Gi->Gj (i<j), 32 random polycube pairs (6..21 cubes, seeds 2k+1 ->
 2k+2), and bench/pairs.cpp's box, tower and random pairs of ~1,000 and ~10,000 bars. Each binary
 plans each pair (its own plan file); then simulates its plan with K in {1, 4, 16, 64} (--robots) robots under
-both policies (sequential, parallel; --policies), writing the trace and the JSON summary.
+each dispatch policy both binaries know (--policies; a binary from before #10 knows `window` as `parallel`
+and has no `critical-path`), writing the trace and the JSON summary.
 
 Verdict per case: "same" when the plan files, traces and summaries (less wall_time_s) are
 byte-identical; "equal" when the bytes differ but placement, matching cost, plan cost and makespan
@@ -18,12 +19,14 @@ import argparse
 import concurrent.futures
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
 
 ROBOTS = (1, 4, 16, 64)
-POLICIES = ("sequential", "parallel")
+# The policy names a binary from before #10 knew by another name.
+OLD_NAMES = {"window": "parallel"}
 # bench/pairs.cpp: per size class (box from, box to, tower height, random cubes).
 SIZE_CLASSES = {"1k": ((8, 8, 2), (8, 4, 4), 80, 110), "10k": ((24, 16, 4), (16, 16, 6), 768, 1150)}
 
@@ -102,12 +105,22 @@ def plan_case(binaries, work, name, source, target, reuse_old=False):
     return "DIFFERENT", f"(rotation, translation, matching cost, cost) old {a} new {b}", True
 
 
-def simulate_case(binaries, work, name, robots, policy):
+def known_policies(binary):
+    """The dispatch policies `binary` knows, by today's names (its usage line's --policy a|b|c)."""
+    usage = subprocess.run([binary, "simulate", "--help"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True).stdout
+    found = re.search(r"--policy ([\w|-]+)\]", usage)
+    if not found:
+        raise RuntimeError(f"{binary} simulate --help: no --policy list in its usage line")
+    renamed = {old: new for new, old in OLD_NAMES.items()}
+    return {renamed.get(name, name): name for name in found.group(1).split("|")}
+
+
+def simulate_case(binaries, work, name, robots, policy, names):
     outputs = []
     for tag, binary in binaries.items():
         plan = os.path.join(work, f"{name}.{tag}.plan.json")
         trace = os.path.join(work, f"{name}.{tag}.k{robots}.{policy}.csv")
-        summary = json.loads(run([binary, "simulate", plan, "--robots", str(robots), "--policy", policy,
+        summary = json.loads(run([binary, "simulate", plan, "--robots", str(robots), "--policy", names[tag][policy],
                                   "--trace", trace, "--json"]))
         summary.pop("wall_time_s", None)
         outputs.append((read(trace), summary))
@@ -129,8 +142,7 @@ def main():
     parser.add_argument("--pairs", help="comma list of pair names to keep (G1-G2, random0, box-10k, tower-1k...; default: all)")
     parser.add_argument("--robots", default=",".join(map(str, ROBOTS)),
                         help="comma list of robot counts to simulate (default: 1,4,16,64)")
-    parser.add_argument("--policies", default=",".join(POLICIES),
-                        help="comma list of dispatch policies to simulate (default: sequential,parallel)")
+    parser.add_argument("--policies", help="comma list of dispatch policies to simulate (default: every one both binaries know)")
     parser.add_argument("-j", "--jobs", type=int, default=2)
     parser.add_argument("--work", help="directory for the plans and structures (default: a temporary one)")
     parser.add_argument("--reuse-old", action="store_true",
@@ -152,10 +164,12 @@ def main():
         pairs = [p for p in pairs if p[0] in keep]
 
     robots = [int(k) for k in args.robots.split(",")]
-    policies = args.policies.split(",")
-    unknown = set(policies) - set(POLICIES)
+    names = {tag: known_policies(binary) for tag, binary in binaries.items()}
+    common = [policy for policy in names["new"] if policy in names["old"]]
+    policies = args.policies.split(",") if args.policies else common
+    unknown = set(policies) - set(common)
     if unknown:
-        parser.error(f"--policies: unknown {', '.join(sorted(unknown))}")
+        parser.error(f"--policies: {', '.join(sorted(unknown))} not known to both binaries (both know {', '.join(common)})")
     counts = {"same": 0, "equal": 0, "DIFFERENT": 0, "failed": 0}
 
     def report(label, future):
@@ -173,7 +187,7 @@ def main():
         for name, future in plans.items():
             if report(f"plan {name}", future):
                 planned.append(name)
-        sims = [(f"simulate {name} K={k} {policy}", pool.submit(simulate_case, binaries, work, name, k, policy))
+        sims = [(f"simulate {name} K={k} {policy}", pool.submit(simulate_case, binaries, work, name, k, policy, names))
                 for name in planned for k in robots for policy in policies]
         for label, future in sims:
             report(label, future)
