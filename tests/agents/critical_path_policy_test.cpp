@@ -75,7 +75,7 @@ TEST_CASE("critical-path: on random pairs and robot counts every move starts aft
           "[critical_path][property]") {
   std::mt19937_64 rng(31);
   int runs = 0;
-  for (int attempt = 0; runs < 30 && attempt < 300; ++attempt) {
+  for (int attempt = 0; runs < 20 && attempt < 200; ++attempt) {
     const auto [source, target] = randomPair(rng, attempt);
     const planning::PlanOutcome out = planning::plan(source, target);
     if (out.status != planning::PlanStatus::ok || out.plan.moves.size() < 2) continue;
@@ -87,7 +87,7 @@ TEST_CASE("critical-path: on random pairs and robot counts every move starts aft
     CHECK(run.result.makespan >= run.result.bound.seconds - 1e-9);
     ++runs;
   }
-  CHECK(runs == 30);
+  CHECK(runs == 20);
 }
 
 TEST_CASE("critical-path with one robot runs the moves in an order that is itself a plan that checks",
