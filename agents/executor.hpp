@@ -1,6 +1,6 @@
 // The executor: K hinge robots carry out a plan on the discrete-event engine, moving in plan
 // order under a dispatch policy, on routes that lock their bars, checking the rules as it goes.
-//   SimOptions o;  o.robots = 4;  o.policy = findDispatchPolicy("parallel");
+//   SimOptions o;  o.robots = 4;  o.policy = findDispatchPolicy("window");
 //   SimResult r = simulate(plan, o);   // r.status, r.makespan, r.trace
 #pragma once
 

@@ -13,7 +13,7 @@ each build's own trussmorph-bench (CPU ns per event for a hold on queues of 10 .
 Cases (the pairs of bench/pairs.cpp):
   builtin   `plan Gi Gj` for the 15 built-in pairs, one figure for all 15
   1k, 10k   `plan` of the box, tower and random pairs of ~1,000 and ~10,000 bars
-  simulate  `simulate --robots 64 --policy parallel` of the 10k box pair's plan (each build's own)
+  simulate  `simulate --robots 64 --policy window` (`parallel` in builds before #10) of the 10k box pair's plan (each build's own)
   mechanics `analyse box:24x16x4` (frame), and `check --structural` (frame) of one plan file of
             box:8x8x2 -> box:8x4x4 made by the new build, so both builds solve the same steps
   engine    trussmorph-bench --parts engine
@@ -28,7 +28,7 @@ import subprocess
 import sys
 import tempfile
 
-from diff_outputs import generated_pairs
+from diff_outputs import generated_pairs, known_policies
 
 PARTS = ("builtin", "1k", "10k", "simulate", "mechanics", "engine")
 
@@ -121,7 +121,7 @@ def main():
                     plans[who] = os.path.join(work, f"plan-10k-box-{who}.json")
                     (a, b), = pairs
                     subprocess.run([binary[who], "plan", a, b, "-o", plans[who]], check=True, stdout=subprocess.DEVNULL)
-                sim = {who: [[binary[who], "simulate", plans[who], "--robots", "64", "--policy", "parallel"]]
+                sim = {who: [[binary[who], "simulate", plans[who], "--robots", "64", "--policy", known_policies(binary[who])["window"]]]
                        for who in builds}
                 cases.append(("10k box, K = 64", "simulate", sim))
         if "mechanics" in parts:

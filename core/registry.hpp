@@ -1,7 +1,7 @@
 // A registry of named variants (dispatch policies, matchers): a constant table of {name, summary,
 // factory}; lookups, "expected one of" messages and help texts all come from it.
-//   const auto* entry = core::findEntry(dispatchPolicies(), "parallel");   // nullptr if unknown
-//   core::alternatives(dispatchPolicies()) == "sequential or parallel"
+//   const auto* entry = core::findEntry(dispatchPolicies(), "window");   // nullptr if unknown
+//   core::alternatives(dispatchPolicies()) == "critical-path, sequential or window"
 #pragma once
 
 #include <cstddef>
