@@ -10,12 +10,12 @@ namespace trussmorph::agents {
 
 namespace {
 
-struct RobotState {
+struct RobotLoad {
   std::optional<planning::Node> node;  // hinge node, once known
   std::optional<std::size_t> carrying;
 };
 
-mechanics::LoadCase robotLoads(const std::map<std::size_t, RobotState>& robots, const planning::Plan& plan,
+mechanics::LoadCase robotLoads(const std::map<std::size_t, RobotLoad>& robots, const planning::Plan& plan,
                                const mechanics::MechanicsParams& params) {
   mechanics::LoadCase loads;
   for (const auto& [id, r] : robots) {
@@ -34,11 +34,11 @@ std::vector<planning::StructuralChange> traceChanges(const planning::Plan& plan,
   std::map<std::size_t, std::vector<std::size_t>> movesOf;  // element -> its moves in plan order
   for (std::size_t i = 0; i < plan.moves.size(); ++i) movesOf[plan.moves[i].element].push_back(i);
   std::map<std::size_t, std::size_t> started;  // element -> moves begun
-  std::map<std::size_t, RobotState> robots;
+  std::map<std::size_t, RobotLoad> robots;
   std::vector<planning::StructuralChange> out;
   for (std::size_t line = 0; line < trace.size(); ++line) {
     const TraceRow& row = trace[line];
-    RobotState& robot = robots[row.robot];
+    RobotLoad& robot = robots[row.robot];
     if (row.a) robot.node = row.a;
     const bool begins = row.action == Action::detach || row.action == Action::retrieve;
     const bool ends = row.action == Action::attach || row.action == Action::store;

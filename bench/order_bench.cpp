@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "planning/builtin.hpp"
+#include "bench/pairs.hpp"
 #include "planning/check_plan.hpp"
 #include "planning/move_orders.hpp"
 #include "planning/planner.hpp"
@@ -14,33 +14,16 @@ namespace trussmorph::bench {
 
 namespace {
 
-struct Pair {
-  planning::Structure source;
-  planning::Structure target;
-};
-
-// The 15 built-in pairs Gi -> Gj, i < j.
-std::vector<Pair> builtinPairs() {
-  std::vector<Pair> pairs;
-  const auto names = planning::builtinNames();
-  for (std::size_t a = 0; a < names.size(); ++a) {
-    for (std::size_t b = a + 1; b < names.size(); ++b) {
-      pairs.push_back({*planning::builtinStructure(names[a]), *planning::builtinStructure(names[b])});
-    }
-  }
-  return pairs;
-}
-
 // Polycubes of 1..8 cubes with random face diagonals (seeded), source and target of different
 // bar counts.
-std::vector<Pair> randomPairs(std::size_t count) {
+std::vector<BenchPair> randomPairs(std::size_t count) {
   std::mt19937_64 rng(2009);
-  std::vector<Pair> pairs;
+  std::vector<BenchPair> pairs;
   while (pairs.size() < count) {
     planning::Structure s = planning::testing::randomDiagonalPolycube(rng, 1 + static_cast<int>(rng() % 8), 3);
     planning::Structure t = planning::testing::randomDiagonalPolycube(rng, 1 + static_cast<int>(rng() % 8), 3);
     if (s.bars.size() == t.bars.size()) continue;
-    pairs.push_back({std::move(s), std::move(t)});
+    pairs.push_back({"random", 0, std::move(s), std::move(t)});
   }
   return pairs;
 }
@@ -66,13 +49,13 @@ PartResult benchOrders(const BenchConfig& config) {
                           {"pairs", "order", "planned", "refused", "total cost / matching", "median", "p90", "max",
                            "pairs queued", "queued", "parked", "worse than paper"}),
                     {}};
-  const std::vector<std::pair<std::string, std::vector<Pair>>> sets = {
+  const std::vector<std::pair<std::string, std::vector<BenchPair>>> sets = {
       {"built-in", builtinPairs()}, {"random", randomPairs(config.quick ? 20 : 240)}};
   for (const auto& [setName, pairs] : sets) {
     std::vector<std::vector<Outcome>> byOrder;
     for (const planning::MoveOrderEntry& order : planning::moveOrders()) {
       std::vector<Outcome> outcomes;
-      for (const Pair& p : pairs) {
+      for (const BenchPair& p : pairs) {
         const planning::PlanOutcome out =
             planning::plan(p.source, p.target, planning::PlanOptions{&planning::defaultMatcher(), &order, std::nullopt});
         Outcome o;

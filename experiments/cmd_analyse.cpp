@@ -18,7 +18,7 @@ namespace trussmorph::experiments {
 
 namespace {
 
-const std::string kSynopsis =
+const std::string kAnalyseSynopsis =
     "analyse STRUCTURE [--model frame|pin] [--mechanics FILE] [--set KEY=VALUE]... [--load X,Y,Z:FX,FY,FZ]... "
     "[--forces forces.csv] [--json] [--print-mechanics]";
 
@@ -84,14 +84,14 @@ int runAnalyseCommand(const Args& args, std::ostream& out) {
   addMechanicsOptions(options);
   po::positional_options_description positional;
   positional.add("structure", 1);
-  const auto vm = parseCommandLine(args, options, positional, kSynopsis, out);
+  const auto vm = parseCommandLine(args, options, positional, kAnalyseSynopsis, out);
   if (!vm) return 0;
   const mechanics::MechanicsChoice choice = mechanicsFrom(*vm);
   if (vm->count("print-mechanics")) {
     out << mechanics::mechanicsToIni(choice.params);
     return 0;
   }
-  const planning::Structure structure = structureArg(requiredArg(*vm, "structure", kSynopsis), "structure");
+  const planning::Structure structure = structureArg(requiredArg(*vm, "structure", kAnalyseSynopsis), "structure");
   mechanics::LoadCase loads;
   if (vm->count("load")) {
     for (const std::string& item : (*vm)["load"].as<std::vector<std::string>>()) loads.forces.push_back(parseLoad(item));

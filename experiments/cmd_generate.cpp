@@ -12,20 +12,20 @@ namespace {
 
 using planning::Structure;
 
-const std::string kSynopsis =
+const std::string kGenerateSynopsis =
     "generate (box WxDxH | tower H | random --cubes N [--seed S] | box:WxDxH | tower:H | random:cubes=N,seed=S) "
     "[-o FILE]";
 
 // The generator reference the arguments spell: "box 3x2x2" is box:3x2x2, "tower 4" is tower:4,
 // "random --cubes 40 --seed 7" is random:cubes=40,seed=7; a generator reference stands for itself.
 std::string generatorRef(const po::variables_map& vm) {
-  const std::string kind = requiredArg(vm, "kind", kSynopsis);
+  const std::string kind = requiredArg(vm, "kind", kGenerateSynopsis);
   const bool random = kind == "random";
   if (random && vm.count("size")) throw UsageError("random takes --cubes N, not a size");
   if (!random && (vm.count("cubes") || !vm["seed"].defaulted())) throw UsageError("--cubes and --seed apply to random only");
-  if (kind == "box" || kind == "tower") return kind + ":" + requiredArg(vm, "size", kSynopsis);
+  if (kind == "box" || kind == "tower") return kind + ":" + requiredArg(vm, "size", kGenerateSynopsis);
   if (random) {
-    if (!vm.count("cubes")) throw UsageError("random needs --cubes N (usage: trussmorph " + kSynopsis + ")");
+    if (!vm.count("cubes")) throw UsageError("random needs --cubes N (usage: trussmorph " + kGenerateSynopsis + ")");
     return "random:cubes=" + vm["cubes"].as<std::string>() + ",seed=" + vm["seed"].as<std::string>();
   }
   if (vm.count("size")) throw UsageError("a generator reference '" + kind + "' takes no size");
@@ -50,7 +50,7 @@ int runGenerateCommand(const Args& args, std::ostream& out) {
       "output,o", po::value<std::string>()->default_value("-"), "the structure file to write, - for stdout");
   po::positional_options_description positional;
   positional.add("kind", 1).add("size", 1);
-  const auto vm = parseCommandLine(args, options, positional, kSynopsis, out);
+  const auto vm = parseCommandLine(args, options, positional, kGenerateSynopsis, out);
   if (!vm) return 0;
 
   const Structure structure = structureArg(generatorRef(*vm), "generate");

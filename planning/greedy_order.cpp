@@ -14,7 +14,6 @@ namespace trussmorph::planning {
 
 namespace {
 
-constexpr std::size_t kNone = OrderState::none;
 // How many ready elements (in preference order) a direct step tries for a path without excess, and
 // how many detachable elements an exchange step weighs against each other. Each try is one BFS, so
 // large structures (more than kWideLimit bars in source and target) get the narrow widths.
@@ -175,10 +174,10 @@ bool GreedySteps::exchange(const std::vector<char>& bridge) {
       const std::size_t other = state_.owner(u);
       const std::size_t own = state_.target(e);
       long rise = hops;
-      if (own != kNone) rise -= unionDistance(e, own);
-      if (other != kNone && other != e) {
+      if (own != OrderState::none) rise -= unionDistance(e, own);
+      if (other != OrderState::none && other != e) {
         rise -= unionDistance(other, u);
-        if (own != kNone) rise += unionDistance(other, own);
+        if (own != OrderState::none) rise += unionDistance(other, own);
       }
       const auto candidate = std::make_tuple(rise, preference(e, u), e, u);
       if ((!best || candidate < *best) && state_.canAttach(e, u)) best = candidate;
@@ -190,7 +189,7 @@ bool GreedySteps::exchange(const std::vector<char>& bridge) {
   const std::size_t other = state_.owner(u);
   if (other != e) {
     planningLog().debug("exchange: element {} takes {} from {}", e, toString(graph().bar(u)),
-                        other == kNone ? std::string("nobody") : std::to_string(other));
+                        other == OrderState::none ? std::string("nobody") : std::to_string(other));
     state_.exchangeTargets(e, u);
     ++exchanges_;
   }
@@ -209,7 +208,7 @@ bool GreedySteps::buffer(const std::vector<char>& bridge) {
   }
   if (candidates.empty()) return false;
   candidates = firstBy(candidates, candidates.size(),
-                       [&](std::size_t e) { return std::make_tuple(state_.target(e) == kNone, fromPreference(e)); });
+                       [&](std::size_t e) { return std::make_tuple(state_.target(e) == OrderState::none, fromPreference(e)); });
   const auto unblocking = std::find_if(candidates.begin(), candidates.end(), [&](std::size_t e) { return unblocks(e); });
   if (unblocking != candidates.end()) std::rotate(candidates.begin(), unblocking, unblocking + 1);
   for (std::size_t chosen : candidates) {
@@ -218,7 +217,7 @@ bool GreedySteps::buffer(const std::vector<char>& bridge) {
     for (std::size_t n = 0; n < graph().nodeCount(); ++n) {
       const int hops = search_.distance(n);
       if (hops == TrussGraph::unreachable || state_.degreeWithout(n, state_.location(chosen).id) == 0) continue;
-      const int toGoal = state_.target(chosen) == kNone ? 0 : targetDistances(state_.target(chosen))[n];
+      const int toGoal = state_.target(chosen) == OrderState::none ? 0 : targetDistances(state_.target(chosen))[n];
       const auto key = std::make_tuple(state_.permanent(n) ? 0 : 1, toGoal, hops, n);
       if ((!bestNode || key < *bestNode) && state_.canStore(chosen, n)) bestNode = key;
     }

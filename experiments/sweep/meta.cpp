@@ -17,7 +17,7 @@ namespace trussmorph::experiments {
 
 namespace {
 
-constexpr std::string_view kFormat = "trussmorph.sweep-meta";
+constexpr std::string_view kMetaFormat = "trussmorph.sweep-meta";
 
 }  // namespace
 
@@ -50,7 +50,7 @@ SweepMeta newMeta(const SweepSpec& spec, const Shard& shard, std::size_t runsTot
 }
 
 nlohmann::json toJson(const SweepMeta& meta) {
-  return {{"format", kFormat},
+  return {{"format", kMetaFormat},
           {"version", 1},
           {"spec", meta.spec},
           {"spec_id", meta.specId},
@@ -76,7 +76,7 @@ SweepMeta metaFromJson(const nlohmann::json& doc, const std::string& origin) {
   SweepMeta meta;
   try {
     if (!doc.is_object()) throw DataError(origin + ": not a sweep meta file: expected an object, got " + core::excerpt(doc));
-    if (doc.at("format") != kFormat) throw DataError(origin + ": format: expected \"trussmorph.sweep-meta\"");
+    if (doc.at("format") != kMetaFormat) throw DataError(origin + ": format: expected \"trussmorph.sweep-meta\"");
     meta.spec = doc.at("spec");
     meta.specId = doc.at("spec_id").get<std::string>();
     const nlohmann::json& shard = doc.at("shard");

@@ -19,7 +19,7 @@ namespace {
 
 using nlohmann::json;
 
-constexpr std::string_view kFormat = "trussmorph.sweep";
+constexpr std::string_view kSpecFormat = "trussmorph.sweep";
 constexpr int kVersion = 1;
 
 const std::set<std::string> kKeys = {"format",     "version",   "pairs",   "timings", "policies",   "robots",
@@ -177,7 +177,7 @@ SweepSpec parseSweepSpec(const json& doc, const std::string& origin, const std::
     }
   }
   SweepSpec spec;
-  if (doc.contains("format") && doc["format"] != kFormat) fail(origin + ": format", "expected \"trussmorph.sweep\"");
+  if (doc.contains("format") && doc["format"] != kSpecFormat) fail(origin + ": format", "expected \"trussmorph.sweep\"");
   if (doc.contains("version") && doc["version"] != kVersion) fail(origin + ": version", "expected 1");
   if (!doc.contains("pairs")) fail(origin, "missing \"pairs\"");
   const json& pairs = arrayAt(doc["pairs"], origin + ": pairs");
@@ -254,7 +254,7 @@ json toJson(const SweepSpec& spec) {
   }
   json policies = json::array();
   for (const agents::DispatchPolicyEntry* p : spec.policies) policies.push_back(std::string(p->name));
-  json doc = {{"format", kFormat},         {"version", kVersion},
+  json doc = {{"format", kSpecFormat},         {"version", kVersion},
               {"pairs", pairs},            {"timings", timings},
               {"policies", policies},      {"robots", spec.robots},
               {"replicates", spec.replicates}, {"base_seed", spec.baseSeed},

@@ -3,15 +3,13 @@
 #include "agents/hinge_timing.hpp"
 #include "agents/robot.hpp"
 #include "core/errors.hpp"
+#include "sim_fixtures.hpp"
 
 using namespace trussmorph;
 using namespace trussmorph::agents;
+using agents::testing::bar;
 using planning::Bar;
 using planning::Node;
-
-namespace {
-Bar bar(Node p, Node q) { return *planning::makeBar(p, q); }
-}  // namespace
 
 TEST_CASE("the defaults are valid and durations follow the geometry", "[timing]") {
   const HingeTiming t;

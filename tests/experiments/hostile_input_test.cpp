@@ -23,7 +23,7 @@ using trussmorph::testing::writeWholeFile;
 
 namespace {
 
-const std::string data = std::string(TRUSSMORPH_TEST_DATA) + "/hostile/";
+const std::string kHostile = std::string(TRUSSMORPH_TEST_DATA) + "/hostile/";
 
 // `trussmorph args...` with stdout into /dev/full; the exit status.
 int statusWithFullStdout(const std::vector<std::string>& args) {
@@ -45,13 +45,13 @@ void planAndTrace(const ScratchDir& dir) {
 TEST_CASE("#1 coordinates near 2^30 are refused with 65 by plan, simulate and sweep, which still finishes") {
   for (const char* file : {"coordinate-near-2p30.json", "coordinate-minus-2p30.json"}) {
     INFO(file);
-    const CliRun asTarget = runTrussmorph({"plan", "G1", data + file, "-o", "/dev/null"});
+    const CliRun asTarget = runTrussmorph({"plan", "G1", kHostile + file, "-o", "/dev/null"});
     CHECK(asTarget.status == 65);
     CHECK_THAT(asTarget.err, Catch::Contains(file) && Catch::Contains("out of range"));
-    CHECK(runTrussmorph({"plan", data + file, "G1", "-o", "/dev/null"}).status == 65);
-    CHECK(runTrussmorph({"simulate", data + file, "G1"}).status == 65);
+    CHECK(runTrussmorph({"plan", kHostile + file, "G1", "-o", "/dev/null"}).status == 65);
+    CHECK(runTrussmorph({"simulate", kHostile + file, "G1"}).status == 65);
     ScratchDir dir;
-    const CliRun sweep = runTrussmorph({"sweep", "--pair", data + file + "->G1", "-o", dir.file("runs.csv"), "-q"});
+    const CliRun sweep = runTrussmorph({"sweep", "--pair", kHostile + file + "->G1", "-o", dir.file("runs.csv"), "-q"});
     CHECK(sweep.status == 0);
     CHECK_THAT(sweep.out, Catch::Contains("1 input_error"));
   }
@@ -59,7 +59,7 @@ TEST_CASE("#1 coordinates near 2^30 are refused with 65 by plan, simulate and sw
 
 TEST_CASE("#1 structures at the edge of the coordinate range plan, check and simulate both ways") {
   ScratchDir dir;
-  const std::string edge = data + "coordinate-edge.json";
+  const std::string edge = kHostile + "coordinate-edge.json";
   for (const auto& [source, target] : {std::pair{edge, std::string("G1")}, std::pair{std::string("G1"), edge}}) {
     REQUIRE(runTrussmorph({"plan", source, target, "-o", dir.file("plan.json")}).status == 0);
     CHECK(runTrussmorph({"check", dir.file("plan.json")}).status == 0);
@@ -105,7 +105,7 @@ TEST_CASE("#3 check-trace refuses robot ids 2^64-1, 2^32 and 10^10 against the t
 }
 
 TEST_CASE("#4 integers out of range are refused, never wrapped, in structure, plan, trace, start and meta files") {
-  const CliRun coordinate = runTrussmorph({"plan", data + "coordinate-2p64-minus-1.json", "G1", "-o", "/dev/null"});
+  const CliRun coordinate = runTrussmorph({"plan", kHostile + "coordinate-2p64-minus-1.json", "G1", "-o", "/dev/null"});
   CHECK(coordinate.status == 65);
   CHECK_THAT(coordinate.err, Catch::Contains("18446744073709551615 is out of range"));
   ScratchDir dir;
@@ -134,7 +134,7 @@ TEST_CASE("#4 integers out of range are refused, never wrapped, in structure, pl
 }
 
 TEST_CASE("#5 bytes after a NUL are not ignored in structure and plan files") {
-  const CliRun structure = runTrussmorph({"plan", data + "nul-then-garbage.json", "G1", "-o", "/dev/null"});
+  const CliRun structure = runTrussmorph({"plan", kHostile + "nul-then-garbage.json", "G1", "-o", "/dev/null"});
   CHECK(structure.status == 65);
   CHECK_THAT(structure.err, Catch::Contains("NUL byte"));
   ScratchDir dir;
@@ -178,7 +178,7 @@ TEST_CASE("#8 timing values that would overflow later are refused with 65 naming
                                   std::pair{"timing-tiny-translate-speed.ini", "translate_speed_m_s"},
                                   std::pair{"timing-huge-grip.ini", "grip_s"}}) {
     INFO(file);
-    const CliRun run = runTrussmorph({"simulate", "G1", "G3", "--timing", data + file});
+    const CliRun run = runTrussmorph({"simulate", "G1", "G3", "--timing", kHostile + file});
     CHECK(run.status == 65);
     CHECK_THAT(run.err, Catch::Contains(file) && Catch::Contains(key) && Catch::Contains("out of range"));
   }
@@ -203,7 +203,7 @@ TEST_CASE("#9 inputs that ask for unbounded work are refused at once: runs_total
 
 TEST_CASE("#10 a sweep resumes and merges whether its spec's paths are spelled relative or absolute") {
   ScratchDir dir;
-  std::filesystem::copy_file(data + "coordinate-edge.json", dir.file("edge.json"));
+  std::filesystem::copy_file(kHostile + "coordinate-edge.json", dir.file("edge.json"));
   writeWholeFile(dir.file("spec.json"), R"({"pairs": ["edge.json->G1"], "robots": [1, 2]})");
   const std::string relative = "cd " + shellQuote(dir.path().string()) + " && " + shellQuote(TRUSSMORPH_CLI) +
                                " sweep spec.json --shard 0/2 -o part.csv -q >/dev/null 2>&1";
@@ -249,7 +249,7 @@ TEST_CASE("#11 simulate names a plan file that does not check, and check-trace c
 }
 
 TEST_CASE("#11 a plan whose top level is an array says it expected an object, and demo -j 0 is refused") {
-  const CliRun array = runTrussmorph({"check", data + "plan-top-level-array.json"});
+  const CliRun array = runTrussmorph({"check", kHostile + "plan-top-level-array.json"});
   CHECK(array.status == 65);
   CHECK_THAT(array.err, Catch::Contains("expected an object"));
   CHECK_THAT(array.err, !Catch::Contains("unknown key"));
@@ -259,14 +259,14 @@ TEST_CASE("#11 a plan whose top level is an array says it expected an object, an
 }
 
 TEST_CASE("a timing file line that holds Boost's placeholder %invalid_line% is refused with 65 at once, not a hang (found by timing_ini_fuzz)") {
-  const CliRun run = runTrussmorph({"simulate", "G1", "G3", "--timing", data + "timing-placeholder-line.ini"});
+  const CliRun run = runTrussmorph({"simulate", "G1", "G3", "--timing", kHostile + "timing-placeholder-line.ini"});
   CHECK(run.status == 65);
   CHECK_THAT(run.err, Catch::Contains("timing-placeholder-line.ini: expected 'key = value'") &&
                           Catch::Contains("got '%invalid_line%'"));
 }
 
 TEST_CASE("a mechanics file line that holds Boost's placeholder %invalid_line% is refused with 65 at once, not a hang") {
-  const CliRun run = runTrussmorph({"analyse", "G1", "--mechanics", data + "mechanics-placeholder-line.ini"});
+  const CliRun run = runTrussmorph({"analyse", "G1", "--mechanics", kHostile + "mechanics-placeholder-line.ini"});
   CHECK(run.status == 65);
   CHECK_THAT(run.err, Catch::Contains("mechanics-placeholder-line.ini: expected 'key = value'") &&
                           Catch::Contains("got '%invalid_line%'"));
@@ -274,7 +274,7 @@ TEST_CASE("a mechanics file line that holds Boost's placeholder %invalid_line% i
 
 TEST_CASE("a sweep pair whose file path holds a NUL byte is refused with 65, not resolved to another file (found by structure_ref_fuzz)") {
   ScratchDir dir;
-  const CliRun run = runTrussmorph({"sweep", "--spec", data + "sweep-pair-path-with-nul.json", "-o", dir.file("runs.csv"), "-q"});
+  const CliRun run = runTrussmorph({"sweep", "--spec", kHostile + "sweep-pair-path-with-nul.json", "-o", dir.file("runs.csv"), "-q"});
   CHECK(run.status == 65);
   CHECK_THAT(run.err, Catch::Contains("sweep-pair-path-with-nul.json") && Catch::Contains("holds a NUL byte") &&
                           Catch::Contains("\\x00"));

@@ -9,13 +9,12 @@
 #include "run_cli.hpp"
 
 using trussmorph::testing::CliRun;
+using trussmorph::testing::kTestData;
 using trussmorph::testing::readWholeFile;
 using trussmorph::testing::runTrussmorph;
 using trussmorph::testing::ScratchDir;
 
 namespace {
-
-const std::string data = TRUSSMORPH_TEST_DATA;
 
 std::size_t lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
 
@@ -41,10 +40,10 @@ TEST_CASE("analyse --json reports the reaction balancing the load and writes one
 }
 
 TEST_CASE("a single post is a mechanism in pin (status 1, the moving node named) and a cantilever in frame", "[mechanics]") {
-  const CliRun pin = runTrussmorph({"analyse", data + "/post.json", "--model", "pin"});
+  const CliRun pin = runTrussmorph({"analyse", kTestData + "/post.json", "--model", "pin"});
   CHECK(pin.status == 1);
   CHECK_THAT(pin.out, Catch::Contains("mechanism   yes: a zero-energy mode moves (0,0,1)"));
-  const CliRun frame = runTrussmorph({"analyse", data + "/post.json", "--json"});
+  const CliRun frame = runTrussmorph({"analyse", kTestData + "/post.json", "--json"});
   CHECK(frame.status == 0);
   CHECK(nlohmann::json::parse(frame.out)["mechanism"] == false);
 }

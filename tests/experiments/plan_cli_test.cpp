@@ -9,15 +9,10 @@
 #include "run_cli.hpp"
 
 using trussmorph::testing::CliRun;
+using trussmorph::testing::kTestData;
 using trussmorph::testing::readWholeFile;
 using trussmorph::testing::runTrussmorph;
 using trussmorph::testing::ScratchDir;
-
-namespace {
-
-const std::string data = TRUSSMORPH_TEST_DATA;
-
-}  // namespace
 
 TEST_CASE("plan writes a plan file that check accepts") {
   ScratchDir dir;
@@ -69,7 +64,7 @@ TEST_CASE("check of a missing plan file exits 66") {
 
 TEST_CASE("a pair with no valid order exits 1 with the reason and writes no plan") {
   ScratchDir dir;
-  const CliRun run = runTrussmorph({"plan", data + "/one-bar.json", data + "/post.json", "-o", dir.file("p.json")});
+  const CliRun run = runTrussmorph({"plan", kTestData + "/one-bar.json", kTestData + "/post.json", "-o", dir.file("p.json")});
   REQUIRE(run.status == 1);
   REQUIRE_THAT(run.err, Catch::Contains("no valid order") && Catch::Contains("first blocking element 0"));
   REQUIRE_FALSE(std::filesystem::exists(dir.file("p.json")));

@@ -21,6 +21,8 @@
 
 namespace trussmorph::testing {
 
+inline const std::string kTestData = TRUSSMORPH_TEST_DATA;  // tests/data
+
 // A fresh empty directory under the system temp directory, removed with its contents.
 class ScratchDir {
  public:

@@ -8,12 +8,6 @@
 using namespace trussmorph::testing;
 using nlohmann::json;
 
-namespace {
-
-const std::string kSmall = kSweepData + "/small.json";
-
-}  // namespace
-
 TEST_CASE("sweep -j 1 and -j 2 write identical rows, same spec, same bytes apart from wall times") {
   ScratchDir dir;
   const CliRun one = runTrussmorph({"sweep", kSmall, "-o", dir.file("a/runs.csv"), "-j", "1", "--quiet"});

@@ -8,8 +8,6 @@ using namespace trussmorph::testing;
 
 namespace {
 
-const std::string kSmall = kSweepData + "/small.json";
-
 std::string part(const ScratchDir& dir, int i) { return dir.file("runs.shard-" + std::to_string(i) + "-of-3.csv"); }
 
 void runShards(const ScratchDir& dir, const std::string& spec) {

@@ -28,6 +28,7 @@ namespace trussmorph::testing {
 using core::CsvRecord;
 
 inline const std::string kSweepData = std::string(TRUSSMORPH_TEST_DATA) + "/sweeps";
+inline const std::string kSmall = kSweepData + "/small.json";  // a small sweep file
 
 inline std::string writeSpec(const ScratchDir& dir, const std::string& name, const nlohmann::json& spec) {
   const std::string path = dir.file(name);

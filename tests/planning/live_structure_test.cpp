@@ -16,8 +16,6 @@ using namespace trussmorph::planning;
 
 namespace {
 
-using Kind = Breach::Kind;
-
 std::size_t anyOf(std::mt19937_64& rng, std::size_t count) { return static_cast<std::size_t>(rng() % count); }
 
 // The plain recompute LiveStructure is checked against: an adjacency_list of the bars left (every
@@ -42,7 +40,7 @@ Breach recompute(const LiveStructure& s, const std::set<std::size_t>& without, c
   std::map<std::size_t, std::size_t> barsIn;
   for (std::size_t id : left) ++barsIn[component[s.ends(id).first]];
   if (barsIn.size() > 1) {
-    Breach b{Kind::apart};
+    Breach b{Breach::Kind::apart};
     b.components = barsIn.size();
     for (const auto& [c, n] : barsIn) b.largest = std::max(b.largest, n);
     for (std::size_t id : left) {
@@ -53,10 +51,10 @@ Breach recompute(const LiveStructure& s, const std::set<std::size_t>& without, c
     }
     return b;
   }
-  if (left.empty()) return {Kind::empty};
-  if (!grounded) return {Kind::ungrounded};
+  if (left.empty()) return {Breach::Kind::empty};
+  if (!grounded) return {Breach::Kind::ungrounded};
   for (std::size_t bar : touching) {
-    if (!onLeft.count(s.ends(bar).first) && !onLeft.count(s.ends(bar).second)) return {Kind::barOff, bar};
+    if (!onLeft.count(s.ends(bar).first) && !onLeft.count(s.ends(bar).second)) return {Breach::Kind::barOff, bar};
   }
   // stored nodes in coordinate order
   std::vector<std::size_t> storedNodes;
@@ -65,10 +63,10 @@ Breach recompute(const LiveStructure& s, const std::set<std::size_t>& without, c
   }
   std::sort(storedNodes.begin(), storedNodes.end(), [&](std::size_t x, std::size_t y) { return s.node(x) < s.node(y); });
   for (std::size_t node : storedNodes) {
-    if (!onLeft.count(node)) return {Kind::storedOff, node};
+    if (!onLeft.count(node)) return {Breach::Kind::storedOff, node};
   }
   for (std::size_t node : nodes) {
-    if (!onLeft.count(node)) return {Kind::nodeOff, node};
+    if (!onLeft.count(node)) return {Breach::Kind::nodeOff, node};
   }
   return {};
 }
@@ -80,9 +78,9 @@ std::string show(const Breach& b) {
 
 bool same(const Breach& got, const Breach& expected, bool details) {
   if (got.kind != expected.kind) return false;
-  if (got.kind == Kind::none || got.kind == Kind::empty || got.kind == Kind::ungrounded) return true;
+  if (got.kind == Breach::Kind::none || got.kind == Breach::Kind::empty || got.kind == Breach::Kind::ungrounded) return true;
   if (got.at != expected.at) return false;
-  return !details || got.kind != Kind::apart || (got.components == expected.components && got.largest == expected.largest);
+  return !details || got.kind != Breach::Kind::apart || (got.components == expected.components && got.largest == expected.largest);
 }
 
 // A universe: a connected, grounded structure (its first `whole` bars: a polycube, or a sparse
@@ -93,14 +91,14 @@ struct Universe {
 };
 Universe randomUniverse(std::mt19937_64& rng, int round) {
   Universe u;
-  u.bars = round % 2 == 0 ? testing::randomDiagonalPolycube(rng, 1 + round % 10, 3).bars
-                          : testing::randomBarStructure(rng, 4 + round % 20, 3).bars;
+  u.bars = round % 2 == 0 ? trussmorph::planning::testing::randomDiagonalPolycube(rng, 1 + round % 10, 3).bars
+                          : trussmorph::planning::testing::randomBarStructure(rng, 4 + round % 20, 3).bars;
   u.whole = u.bars.size();
   auto addNew = [&](Bar b) {
     if (std::find(u.bars.begin(), u.bars.end(), b) == u.bars.end()) u.bars.push_back(b);
   };
-  for (const Bar& b : testing::randomBarStructure(rng, 8, 5).bars) addNew(b);
-  for (Bar b : testing::randomBarStructure(rng, 3, 2).bars) {
+  for (const Bar& b : trussmorph::planning::testing::randomBarStructure(rng, 8, 5).bars) addNew(b);
+  for (Bar b : trussmorph::planning::testing::randomBarStructure(rng, 3, 2).bars) {
     b.a.x += 10;
     b.b.x += 10;
     addNew(b);
@@ -181,7 +179,7 @@ TEST_CASE("check() answers as a full recompute does after random changes, also f
 // too) against the recompute, on structures sound or not, with stored elements.
 TEST_CASE("without() and a removal series answer as a full recompute does", "[live]") {
   std::mt19937_64 rng(12);
-  std::map<Kind, std::size_t> answers;
+  std::map<Breach::Kind, std::size_t> answers;
   for (int round = 0; round < 300; ++round) {
     const Universe u = randomUniverse(rng, round);
     const std::vector<Bar>& universe = u.bars;
@@ -220,7 +218,7 @@ TEST_CASE("without() and a removal series answer as a full recompute does", "[li
       ++answers[expected.kind];
     }
   }
-  for (Kind k : {Kind::none, Kind::apart, Kind::ungrounded, Kind::barOff, Kind::storedOff, Kind::nodeOff}) {
+  for (Breach::Kind k : {Breach::Kind::none, Breach::Kind::apart, Breach::Kind::ungrounded, Breach::Kind::barOff, Breach::Kind::storedOff, Breach::Kind::nodeOff}) {
     INFO("kind " << static_cast<int>(k));
     CHECK(answers[k] > 20);
   }
@@ -231,10 +229,10 @@ TEST_CASE("without() and a removal series answer as a full recompute does", "[li
 // bar of sound structures.
 TEST_CASE("withoutBar() with or without the bridges answers as a full recompute does on a sound structure", "[live]") {
   std::mt19937_64 rng(3);
-  std::map<Kind, std::size_t> answers;
+  std::map<Breach::Kind, std::size_t> answers;
   std::map<bool, std::size_t> settled;  // withoutBarNear(bar, 6) answered, per whether the bar splits
   for (int round = 0; round < 200; ++round) {
-    const std::vector<Bar> universe = testing::randomBarStructure(rng, 1 + round % 12, 3).bars;
+    const std::vector<Bar> universe = trussmorph::planning::testing::randomBarStructure(rng, 1 + round % 12, 3).bars;
     LiveStructure live(universe);
     for (std::size_t id = 0; id < universe.size(); ++id) live.add(id);
     std::map<std::size_t, int> stored;
@@ -247,7 +245,7 @@ TEST_CASE("withoutBar() with or without the bridges answers as a full recompute 
     const std::vector<char> bridges = graph.bridges(live.presentMask());
     for (std::size_t bar = 0; bar < universe.size(); ++bar) {
       Breach expected = recompute(live, {bar}, {}, stored, {});
-      if (expected.kind == Kind::apart) expected = Breach{Kind::apart, bar};
+      if (expected.kind == Breach::Kind::apart) expected = Breach{Breach::Kind::apart, bar};
       const Breach got = live.withoutBar(bar, bridges);
       INFO("round " << round << " bar " << bar << ": got " << show(got) << ", expected " << show(expected));
       REQUIRE(same(got, expected, false));
@@ -260,7 +258,7 @@ TEST_CASE("withoutBar() with or without the bridges answers as a full recompute 
       ++answers[expected.kind];
     }
   }
-  for (Kind k : {Kind::none, Kind::apart, Kind::empty, Kind::ungrounded, Kind::storedOff}) {
+  for (Breach::Kind k : {Breach::Kind::none, Breach::Kind::apart, Breach::Kind::empty, Breach::Kind::ungrounded, Breach::Kind::storedOff}) {
     INFO("kind " << static_cast<int>(k));
     CHECK(answers[k] > 5);
   }
@@ -289,6 +287,6 @@ TEST_CASE("presence is a property map and stored nodes come in coordinate order"
   CHECK(!live.check());
   live.remove(0);  // (2,0,1) loses its only bar while it holds an element
   const Breach b = live.check();
-  CHECK(b.kind == Kind::storedOff);
+  CHECK(b.kind == Breach::Kind::storedOff);
   CHECK(live.node(b.at) == Node{2, 0, 1});
 }

@@ -43,18 +43,18 @@ Reference plainBfs(const TrussGraph& g, std::vector<std::size_t> from, const std
 TEST_CASE("a reused, early-stopping TrussSearch agrees with a plain full BFS") {
   std::mt19937_64 rng(99);
   for (int trial = 0; trial < 200; ++trial) {
-    const Structure s = testing::randomBarStructure(rng, testing::pick(rng, 2, 30), 3);
+    const Structure s = trussmorph::planning::testing::randomBarStructure(rng, trussmorph::planning::testing::pick(rng, 2, 30), 3);
     const TrussGraph g(s.bars);
     TrussSearch search(g);
     const int nodes = static_cast<int>(g.nodeCount());
     for (int query = 0; query < 10; ++query) {
       std::vector<char> present(g.barCount());
-      for (char& p : present) p = testing::pick(rng, 0, 4) != 0;
-      std::vector<std::size_t> from(static_cast<std::size_t>(testing::pick(rng, 1, 3)));
-      for (std::size_t& n : from) n = static_cast<std::size_t>(testing::pick(rng, 0, nodes - 1));
-      std::vector<std::size_t> to(static_cast<std::size_t>(testing::pick(rng, 0, 3)));
-      for (std::size_t& n : to) n = static_cast<std::size_t>(testing::pick(rng, 0, nodes - 1));
-      const int maxHops = testing::pick(rng, 0, 1) == 0 ? TrussSearch::unlimited : testing::pick(rng, 0, 4);
+      for (char& p : present) p = trussmorph::planning::testing::pick(rng, 0, 4) != 0;
+      std::vector<std::size_t> from(static_cast<std::size_t>(trussmorph::planning::testing::pick(rng, 1, 3)));
+      for (std::size_t& n : from) n = static_cast<std::size_t>(trussmorph::planning::testing::pick(rng, 0, nodes - 1));
+      std::vector<std::size_t> to(static_cast<std::size_t>(trussmorph::planning::testing::pick(rng, 0, 3)));
+      for (std::size_t& n : to) n = static_cast<std::size_t>(trussmorph::planning::testing::pick(rng, 0, nodes - 1));
+      const int maxHops = trussmorph::planning::testing::pick(rng, 0, 1) == 0 ? TrussSearch::unlimited : trussmorph::planning::testing::pick(rng, 0, 4);
       search.run(from, present, to, maxHops);
 
       const Reference ref = plainBfs(g, from, present);
@@ -84,10 +84,10 @@ TEST_CASE("a reused, early-stopping TrussSearch agrees with a plain full BFS") {
 TEST_CASE("bridges are exactly the present bars whose removal disconnects their two ends") {
   std::mt19937_64 rng(7);
   for (int trial = 0; trial < 200; ++trial) {
-    const Structure s = testing::randomBarStructure(rng, testing::pick(rng, 1, 40), 3);
+    const Structure s = trussmorph::planning::testing::randomBarStructure(rng, trussmorph::planning::testing::pick(rng, 1, 40), 3);
     const TrussGraph g(s.bars);
     std::vector<char> present(g.barCount());
-    for (char& p : present) p = testing::pick(rng, 0, 5) != 0;
+    for (char& p : present) p = trussmorph::planning::testing::pick(rng, 0, 5) != 0;
     const std::vector<char> bridge = g.bridges(present);
     INFO("trial " << trial);
     REQUIRE(bridge.size() == g.barCount());
