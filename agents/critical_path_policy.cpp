@@ -2,10 +2,13 @@
 // unfinished epochs of the plan's dependency graph (agents/move_dependencies.hpp) are offered in
 // plan order and admitted by the window policy's rule (independentAndSafe()); the admitted ones get
 // robots longest remaining chain first, each the robot that can start it earliest, never one that
-// would have to wait for its way. Robots beyond the most moves the dependency graph runs at once
-// (each as early as it allows, at its minimum duration) stay in the depot (docs/simulator.md).
+// would have to wait for its way. Robots beyond those its own estimate finds helpful (a list
+// schedule of the graph at minimum durations, estimate()) stay in the depot (docs/simulator.md).
 #include <algorithm>
+#include <functional>
 #include <memory>
+#include <queue>
+#include <set>
 #include <utility>
 
 #include <boost/graph/topological_sort.hpp>
@@ -30,21 +33,17 @@ class CriticalPathPolicy final : public DispatchPolicy {
     std::vector<std::size_t> reversed;
     reversed.reserve(n);
     boost::topological_sort(g, std::back_inserter(reversed));
-    // tail: the longest chain from a vertex on, its own duration included; begin: the earliest
-    // start with unlimited robots at minimum durations.
+    // tail: the longest chain from a vertex on, its own duration included.
     tail_.assign(n, 0.0);
     for (std::size_t v : reversed) {
       double after = 0;
       for (const auto e : boost::make_iterator_range(boost::out_edges(v, g))) after = std::max(after, tail_[boost::target(e, g)]);
       tail_[v] = duration(v) + after;
     }
-    std::vector<double> begin(n, 0.0);
     waiting_.assign(n, 0);
-    for (auto v = reversed.rbegin(); v != reversed.rend(); ++v) {
-      for (const auto e : boost::make_iterator_range(boost::out_edges(*v, g))) {
-        const std::size_t w = boost::target(e, g);
-        begin[w] = std::max(begin[w], begin[*v] + duration(*v));
-        if (g[e].kind != DependencyEdge::Kind::structural) ++waiting_[w];
+    for (std::size_t v = 0; v < n; ++v) {
+      for (const auto e : boost::make_iterator_range(boost::out_edges(v, g))) {
+        if (g[e].kind != DependencyEdge::Kind::structural) ++waiting_[boost::target(e, g)];
       }
     }
     epochOf_.assign(deps_.moves, 0);
@@ -57,11 +56,11 @@ class CriticalPathPolicy final : public DispatchPolicy {
     a.candidates = 4;
     a.waitless = true;
     a.evictForAll = true;
-    const std::size_t peak = peakConcurrency(begin, seconds);
-    a.robotsUsed = std::min(setup.robots, std::max<std::size_t>(1, peak));
-    agentsLog().debug("critical-path: {} moves in {} epochs, longest chain {} s, at most {} at once: {} of {} robots work",
+    const auto [used, estimate] = robotsThatHelp(seconds, setup.robots);
+    a.robotsUsed = used;
+    agentsLog().debug("critical-path: {} moves in {} epochs, longest chain {} s; estimate {} s with {} of {} robots working",
                       deps_.moves, deps_.epochStart.size(), n > 0 ? *std::max_element(tail_.begin(), tail_.end()) : 0.0,
-                      peak, a.robotsUsed, setup.robots);
+                      estimate, a.robotsUsed, setup.robots);
     return a;
   }
 
@@ -100,25 +99,70 @@ class CriticalPathPolicy final : public DispatchPolicy {
 
  private:
   static constexpr std::size_t kEpochs = 2;  // how many unfinished epochs are offered
+  static constexpr double kEnough = 0.05;     // robots beyond an estimate this close to the best do not help
   using Key = std::pair<double, std::size_t>;  // (-tail, move): longest remaining chain first, then plan order
   Key key(std::size_t m) const { return {-tail_[m], m}; }
 
-  // The most moves in flight at once when each starts as early as the graph (epochs included)
-  // allows and takes its minimum duration: the robots the policy uses.
-  std::size_t peakConcurrency(const std::vector<double>& begin, const std::vector<double>& seconds) const {
-    std::vector<std::pair<double, int>> changes;  // (time, +1 start / -1 end), ends first at one time
-    for (std::size_t m = 0; m < deps_.moves; ++m) {
-      changes.emplace_back(begin[m], 1);
-      changes.emplace_back(begin[m] + seconds[m], -1);
+  // The policy's own estimate of its makespan with `robots` robots, before the run: a list
+  // schedule at minimum durations and without geometry. A move is ready once its element and bar
+  // predecessors have finished and it lies in the kEpochs earliest unfinished epochs (what
+  // offer() and admission() ask, less the structure's safety); free robots take ready moves in
+  // prioritize()'s order.
+  double estimate(const std::vector<double>& seconds, std::size_t robots) const {
+    const DependencyGraph& g = deps_.graph;
+    const std::size_t moves = deps_.moves;
+    std::vector<std::size_t> waiting(waiting_.begin(), waiting_.begin() + static_cast<std::ptrdiff_t>(moves));
+    std::vector<char> done(moves, 0);
+    std::set<Key> ready;
+    using End = std::pair<double, std::size_t>;
+    std::priority_queue<End, std::vector<End>, std::greater<>> running;
+    std::size_t first = 0;   // the first unfinished move
+    std::size_t window = 0;  // moves [0, window) lie in the offered epochs
+    const auto widen = [&] {
+      if (first == moves) return;
+      for (; window < moves && epochOf_[window] < epochOf_[first] + kEpochs; ++window) {
+        if (waiting[window] == 0) ready.insert(key(window));
+      }
+    };
+    double now = 0;
+    std::size_t free = robots;
+    widen();
+    for (;;) {
+      for (; free > 0 && !ready.empty(); --free) {
+        const std::size_t m = ready.begin()->second;
+        ready.erase(ready.begin());
+        running.emplace(now + seconds[m], m);
+      }
+      if (running.empty()) return now;
+      const auto [end, m] = running.top();
+      running.pop();
+      now = end;
+      ++free;
+      done[m] = 1;
+      for (const auto e : boost::make_iterator_range(boost::out_edges(m, g))) {
+        const std::size_t w = boost::target(e, g);
+        if (g[e].kind != DependencyEdge::Kind::structural && --waiting[w] == 0 && w < window) ready.insert(key(w));
+      }
+      while (first < moves && done[first]) ++first;
+      widen();
     }
-    std::sort(changes.begin(), changes.end());
-    std::size_t peak = 0;
-    long now = 0;
-    for (const auto& [t, delta] : changes) {
-      now += delta;
-      peak = std::max(peak, static_cast<std::size_t>(std::max(now, 0L)));
+  }
+
+  // The robots that help, judged by estimate(): the fewest (at most `robots`) whose estimate is
+  // within kEnough of the estimate with a robot for every move; and that estimate.
+  std::pair<std::size_t, double> robotsThatHelp(const std::vector<double>& seconds, std::size_t robots) const {
+    const std::size_t most = std::max<std::size_t>(1, std::min(robots, deps_.moves));
+    const double unlimited = estimate(seconds, std::max<std::size_t>(1, deps_.moves));
+    std::size_t low = 1, high = most;  // estimate(high) is good enough, or high == most
+    while (low < high) {
+      const std::size_t mid = low + (high - low) / 2;
+      if (estimate(seconds, mid) <= (1 + kEnough) * unlimited) {
+        high = mid;
+      } else {
+        low = mid + 1;
+      }
     }
-    return peak;
+    return {high, estimate(seconds, high)};
   }
 
   MoveDependencies deps_;

@@ -132,6 +132,30 @@ TEST_CASE("critical-path keeps a robot that cannot help in the depot", "[critica
   }
 }
 
+TEST_CASE("critical-path puts to work only the robots its estimate finds helpful, and the others change nothing",
+          "[critical_path]") {
+  // G2 -> G4: 28 moves whose graph keeps only a few busy; with 16 and with 32 robots the same
+  // few work, in the same way, and the rest never touch an element.
+  const planning::Plan& plan = builtinPlan("G2", "G4");
+  const auto working = [](const Trace& trace) {
+    std::set<std::size_t> robots;
+    for (const TraceRow& r : trace) {
+      if (r.action == Action::detach || r.action == Action::retrieve) robots.insert(r.robot);
+    }
+    return robots;
+  };
+  const CheckedRun sixteen = simulateChecked(plan, 16, "critical-path");
+  const CheckedRun thirtyTwo = simulateChecked(plan, 32, "critical-path");
+  requireGoodRun(sixteen, plan);
+  requireGoodRun(thirtyTwo, plan);
+  const std::set<std::size_t> used = working(thirtyTwo.result.trace);
+  CHECK(used.size() > 1);
+  CHECK(used.size() < 16);
+  CHECK(working(sixteen.result.trace) == used);
+  CHECK(thirtyTwo.result.makespan == sixteen.result.makespan);
+  CHECK(thirtyTwo.result.makespan >= thirtyTwo.result.bound.seconds);
+}
+
 TEST_CASE("the checker rejects a critical-path trace with a shortened detach or two hinges at one node",
           "[critical_path][check_trace]") {
   const planning::Plan& plan = builtinPlan("G1", "G4");
