@@ -48,7 +48,8 @@ class CriticalPathPolicy final : public DispatchPolicy {
     }
     epochOf_.assign(deps_.moves, 0);
     for (std::size_t k = 0; k < deps_.epochStart.size(); ++k) {
-      for (std::size_t m = deps_.epochStart[k]; m < deps_.moves; ++m) epochOf_[m] = k;
+      const std::size_t end = k + 1 < deps_.epochStart.size() ? deps_.epochStart[k + 1] : deps_.moves;
+      for (std::size_t m = deps_.epochStart[k]; m < end; ++m) epochOf_[m] = k;
     }
     done_.assign(deps_.moves, 0);
     Assignment a;
