@@ -89,6 +89,7 @@ UpdatableLdlt::UpdatableLdlt(const SparseMatrix& pattern) {
   values_.assign(values, 0.0);
   d_ = Eigen::VectorXd::Zero(n);
   work_.assign(static_cast<std::size_t>(n) * kMaxTerms, 0.0);
+  gathered_.assign(static_cast<std::size_t>(tallest_) * kMaxTerms, 0.0);
   saved_.assign(static_cast<std::size_t>(n), 0);
 }
 
@@ -243,6 +244,10 @@ std::optional<Eigen::Index> UpdatableLdlt::rankOne(std::span<const int> rows, st
 // rankOne() for each term in turn, interleaved column by column: term k at column j needs only the
 // terms before it at column j and itself at the columns before j, so every value is computed
 // from the same operands in the same order, reading each column once instead of once per term.
+// The path runs through a supernode's columns one after the other (within a supernode each column
+// is the parent of the one before), so the w's of its rows are gathered into one dense block, the
+// columns are updated there with contiguous vector operations, and the rows below are scattered
+// back for the supernodes above.
 bool UpdatableLdlt::rankUpdate(std::span<const int> rows, std::span<const double> terms, double sign,
                                std::span<const double> scale, double tolerance) {
   const Eigen::Index n = size();
@@ -261,63 +266,79 @@ bool UpdatableLdlt::rankUpdate(std::span<const int> rows, std::span<const double
   std::array<double, kMaxTerms> p{};
   std::array<double, kMaxTerms> beta{};
   std::array<std::size_t, kMaxTerms> active{};
-  bool ok = true;
-  for (int j = start; j >= 0 && j < n; j = parent_[static_cast<std::size_t>(j)]) {
-    const auto uj = static_cast<std::size_t>(j);
-    double* wj = work_.data() + uj * r;
-    std::copy_n(wj, r, p.begin());
-    std::fill_n(wj, r, 0.0);
-    if (!ok) continue;
-    std::size_t live = 0;
-    double dj = d_(j);
-    for (std::size_t k = 0; k < r && ok; ++k) {
-      if (p[k] == 0) continue;
-      const double updated = dj + alpha[k] * p[k] * p[k];
-      if (!(updated > tolerance * scale[uj])) {
-        ok = false;
-        break;
-      }
-      beta[k] = p[k] * alpha[k] / updated;
-      alpha[k] *= dj / updated;
-      dj = updated;
-      active[live++] = k;
+  const auto rs = static_cast<Eigen::Index>(r);
+  int j = start;
+  while (j >= 0 && j < n) {
+    const auto s = static_cast<std::size_t>(supernodeOf_[static_cast<std::size_t>(j)]);
+    const int t0 = j - first_[s];
+    const int h = height(static_cast<int>(s));
+    const int w = width(static_cast<int>(s));
+    const int* srows = rows_.data() + rowStart_[s];
+    const int m = h - t0;  // the rows from column j down
+    Block gathered(gathered_.data(), m, rs);
+    for (int q = 0; q < m; ++q) {
+      double* wq = work_.data() + static_cast<std::size_t>(srows[t0 + q]) * r;
+      for (std::size_t k = 0; k < r; ++k) gathered(q, static_cast<Eigen::Index>(k)) = wq[k];
+      std::fill_n(wq, r, 0.0);
     }
-    if (!ok || live == 0) continue;
-    save(j);
-    d_(j) = dj;
-    const Column c = column(j);
-    double* l = values_.data() + c.value;
-    const int* rows = rows_.data() + c.row;
-    // Each entry's terms form one dependent chain; eight entries at a time keep eight in flight.
-    constexpr int kLanes = 8;
-    int q = 0;
-    for (; q + kLanes <= c.count; q += kLanes) {
-      std::array<double, kLanes> lane;
-      std::array<double*, kLanes> w;
-      for (int e = 0; e < kLanes; ++e) {
-        lane[static_cast<std::size_t>(e)] = l[q + e];
-        w[static_cast<std::size_t>(e)] = work_.data() + static_cast<std::size_t>(rows[q + e]) * r;
+    Block block(values_.data() + valueStart_[s], h, w);
+    for (int t = t0; t < w; ++t) {
+      const int row = t - t0;  // column t's row in `gathered`
+      const int below = h - t - 1;
+      std::size_t live = 0;
+      const int jt = first_[s] + t;
+      double dj = d_(jt);
+      for (std::size_t k = 0; k < r; ++k) {
+        p[k] = gathered(row, static_cast<Eigen::Index>(k));
+        if (p[k] == 0) continue;
+        const double updated = dj + alpha[k] * p[k] * p[k];
+        if (!(updated > tolerance * scale[static_cast<std::size_t>(jt)])) {
+          // The rows still holding w's are this path's later columns: clear them and give up.
+          for (int up = parent_[static_cast<std::size_t>(first_[s] + w - 1)]; up >= 0; up = parent_[static_cast<std::size_t>(up)]) {
+            std::fill_n(work_.data() + static_cast<std::size_t>(up) * r, r, 0.0);
+          }
+          return false;
+        }
+        beta[k] = p[k] * alpha[k] / updated;
+        alpha[k] *= dj / updated;
+        dj = updated;
+        active[live++] = k;
       }
-      for (std::size_t a = 0; a < live; ++a) {
-        const std::size_t k = active[a];
-        for (std::size_t e = 0; e < kLanes; ++e) {
-          const double updated = w[e][k] - p[k] * lane[e];
-          w[e][k] = updated;
-          lane[e] += beta[k] * updated;
+      if (live == 0) continue;
+      save(jt);
+      d_(jt) = dj;
+      // Each entry of the column takes the terms one after the other; a chunk of entries stays in
+      // registers through all of them.
+      double* l = block.col(t).data() + t + 1;
+      double* wrows = gathered.data() + row + 1;  // term k's rows below column t: wrows + k * m
+      constexpr int kChunk = 8;
+      int q = 0;
+      for (; q + kChunk <= below; q += kChunk) {
+        Eigen::Array<double, kChunk, 1> lane = Eigen::Map<const Eigen::Array<double, kChunk, 1>>(l + q);
+        for (std::size_t a = 0; a < live; ++a) {
+          const std::size_t k = active[a];
+          Eigen::Map<Eigen::Array<double, kChunk, 1>> wk(wrows + k * static_cast<std::size_t>(m) + q);
+          wk -= p[k] * lane;
+          lane += beta[k] * wk;
+        }
+        Eigen::Map<Eigen::Array<double, kChunk, 1>>(l + q) = lane;
+      }
+      for (; q < below; ++q) {
+        for (std::size_t a = 0; a < live; ++a) {
+          const std::size_t k = active[a];
+          double& wk = wrows[k * static_cast<std::size_t>(m) + static_cast<std::size_t>(q)];
+          wk -= p[k] * l[q];
+          l[q] += beta[k] * wk;
         }
       }
-      for (int e = 0; e < kLanes; ++e) l[q + e] = lane[static_cast<std::size_t>(e)];
     }
-    for (; q < c.count; ++q) {
-      double* w = work_.data() + static_cast<std::size_t>(rows[q]) * r;
-      for (std::size_t a = 0; a < live; ++a) {
-        const std::size_t k = active[a];
-        w[k] -= p[k] * l[q];
-        l[q] += beta[k] * w[k];
-      }
+    for (int q = w - t0; q < m; ++q) {
+      double* wq = work_.data() + static_cast<std::size_t>(srows[t0 + q]) * r;
+      for (std::size_t k = 0; k < r; ++k) wq[k] = gathered(q, static_cast<Eigen::Index>(k));
     }
+    j = h > w ? srows[w] : -1;
   }
-  return ok;
+  return true;
 }
 
 Eigen::VectorXd UpdatableLdlt::solve(const Eigen::VectorXd& b) const {

@@ -23,7 +23,8 @@ class UpdatableLdlt {
 
   UpdatableLdlt() = default;
   // The symbolic factorisation of `pattern` (symmetric, compressed, both triangles and the whole
-  // diagonal stored): every matrix given to factorize() must have exactly this pattern.
+  // diagonal stored): every matrix given to factorize() must have this pattern on and below the
+  // diagonal (it reads nothing above, which may be left out).
   explicit UpdatableLdlt(const SparseMatrix& pattern);
 
   Eigen::Index size() const { return static_cast<Eigen::Index>(parent_.size()); }
@@ -83,6 +84,7 @@ class UpdatableLdlt {
   int tallest_ = 0;  // rows of the tallest supernode
   Eigen::VectorXd d_;
   std::vector<double> work_;  // the w's being propagated (row-major, one row per unknown); zero between calls
+  std::vector<double> gathered_;  // rankUpdate: one supernode's rows of the w's (column-major, tallest_ x terms)
 
   // undo log: the columns changed since the last commit, their pivots and entries before
   std::vector<char> saved_;
