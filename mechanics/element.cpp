@@ -35,15 +35,15 @@ ElementModel::ElementModel(Model model, const MechanicsParams& params)
       inertia_(params.secondMomentM4()),
       polar_(params.polarMomentM4()) {}
 
-Eigen::Matrix<double, 12, 12> ElementModel::localFrameStiffness(double length) const {
+ElementModel::FrameCoefficients ElementModel::frameCoefficients(double length) const {
   const double e = params_.youngs_modulus_pa;
-  const double axial = e * area_ / length;
-  const double torsion = params_.shear_modulus_pa * polar_ / length;
   const double ei = e * inertia_;
-  const double k12 = 12 * ei / (length * length * length);
-  const double k6 = 6 * ei / (length * length);
-  const double k4 = 4 * ei / length;
-  const double k2 = 2 * ei / length;
+  return {e * area_ / length, params_.shear_modulus_pa * polar_ / length, 12 * ei / (length * length * length),
+          6 * ei / (length * length), 4 * ei / length, 2 * ei / length};
+}
+
+Eigen::Matrix<double, 12, 12> ElementModel::localFrameStiffness(double length) const {
+  const auto [axial, torsion, k12, k6, k4, k2] = frameCoefficients(length);
   Eigen::Matrix<double, 12, 12> k = Eigen::Matrix<double, 12, 12>::Zero();
   // axial (0, 6) and torsion (3, 9)
   k(0, 0) = k(6, 6) = axial;
@@ -104,11 +104,17 @@ MemberEndForces ElementModel::endForces(const Eigen::Vector3d& delta, const Elem
     return out;
   }
   const Eigen::Matrix3d r = localAxes(delta);
-  Eigen::Matrix<double, 12, 1> rotated;
-  for (int block = 0; block < 4; ++block) rotated.segment<3>(3 * block) = r * displacements.segment<3>(3 * block);
-  const Eigen::Matrix<double, 12, 1> local = localFrameStiffness(length) * rotated;
-  out.axialN = -local(0);
-  out.momentNm = std::max(local.segment<3>(3).norm(), local.segment<3>(9).norm());
+  Eigen::Matrix<double, 12, 1> u;
+  for (int block = 0; block < 4; ++block) u.segment<3>(3 * block) = r * displacements.segment<3>(3 * block);
+  // Rows 0 and 3-5, 9-11 of localFrameStiffness(length) * u: the axial force and the end moments.
+  const auto [axial, torsion, k12, k6, k4, k2] = frameCoefficients(length);
+  const double twist = torsion * (u(3) - u(9));
+  const double sway = k6 * (u(8) - u(2));  // the bending about y shared by both ends
+  const double lean = k6 * (u(1) - u(7));  // and about z
+  const Eigen::Vector3d atA(twist, sway + k4 * u(4) + k2 * u(10), lean + k4 * u(5) + k2 * u(11));
+  const Eigen::Vector3d atB(-twist, sway + k2 * u(4) + k4 * u(10), lean + k2 * u(5) + k4 * u(11));
+  out.axialN = -axial * (u(0) - u(6));
+  out.momentNm = std::max(atA.norm(), atB.norm());
   return out;
 }
 

@@ -34,6 +34,12 @@ class ElementModel {
   double utilisation(const MemberEndForces& forces, double lengthM) const;
 
  private:
+  // The beam's stiffness coefficients at one length: axial EA/L, torsion GJ/L and the bending
+  // terms 12EI/L³, 6EI/L², 4EI/L, 2EI/L.
+  struct FrameCoefficients {
+    double axial, torsion, k12, k6, k4, k2;
+  };
+  FrameCoefficients frameCoefficients(double length) const;
   Eigen::Matrix<double, 12, 12> localFrameStiffness(double length) const;
 
   Model model_;

@@ -55,10 +55,11 @@ struct StructureSolver::Impl {
   std::vector<Point> nodes;               // sorted
   std::vector<int> firstDof;              // per node: its first free dof, -1 on the ground
   std::vector<std::array<std::size_t, 2>> ends;  // per member: node indices of a and b
+  std::vector<std::array<int, 12>> memberDofs;   // per member: elementDof of each of its 2·perNode dofs
   std::vector<ElementMatrix> stiffness;   // per member, global coordinates
   std::vector<std::vector<int>> slots;    // per member: value index of each (row, col) entry, -1 if fixed
   std::vector<int> diagonalSlot;          // per free dof
-  SparseMatrix matrix;
+  SparseMatrix matrix;  // the stiffness: its lower triangle, on the pattern of every member present
   double parkStiffness = 1;
   Eigen::Index dofs = 0;
 
@@ -85,9 +86,7 @@ struct StructureSolver::Impl {
 
   int dofOf(std::size_t node, int local) const { return firstDof[node] < 0 ? -1 : firstDof[node] + local; }
 
-  int elementDof(std::size_t member, int k) const {
-    return dofOf(ends[member][static_cast<std::size_t>(k / perNode)], k % perNode);
-  }
+  int elementDof(std::size_t member, int k) const { return memberDofs[member][static_cast<std::size_t>(k)]; }
 
   int slotOf(int row, int col) const {
     const int* inner = matrix.innerIndexPtr();
@@ -140,9 +139,11 @@ struct StructureSolver::Impl {
     pattern.reserve(members.size() * static_cast<std::size_t>(size * size) + static_cast<std::size_t>(dofs));
     for (int d = 0; d < dofs; ++d) pattern.emplace_back(d, d, 1.0);
     ends.resize(members.size());
+    memberDofs.resize(members.size());
     stiffness.resize(members.size());
     for (std::size_t e = 0; e < members.size(); ++e) {
       ends[e] = {nodeIndex(members[e].a), nodeIndex(members[e].b)};
+      for (int k = 0; k < size; ++k) memberDofs[e][static_cast<std::size_t>(k)] = dofOf(ends[e][static_cast<std::size_t>(k / perNode)], k % perNode);
       stiffness[e] = elements.stiffness(delta(members[e]));
       for (int r = 0; r < size; ++r) {
         for (int c = 0; c < size; ++c) {
@@ -152,8 +153,12 @@ struct StructureSolver::Impl {
         }
       }
     }
-    matrix.resize(dofs, dofs);
-    matrix.setFromTriplets(pattern.begin(), pattern.end());
+    SparseMatrix full(dofs, dofs);
+    full.setFromTriplets(pattern.begin(), pattern.end());
+    full.makeCompressed();
+    // Only the lower triangle is kept: the factorisation reads no more, and the residual's product
+    // (selfadjointView) reads half the entries.
+    matrix = full.triangularView<Eigen::Lower>();
     matrix.makeCompressed();
     rankOnes.resize(members.size());
     slots.resize(members.size());
@@ -163,7 +168,7 @@ struct StructureSolver::Impl {
         for (int c = 0; c < size; ++c) {
           const int row = elementDof(e, r);
           const int col = elementDof(e, c);
-          if (row >= 0 && col >= 0) slots[e][static_cast<std::size_t>(r * size + c)] = slotOf(row, col);
+          if (row >= col && col >= 0) slots[e][static_cast<std::size_t>(r * size + c)] = slotOf(row, col);
         }
       }
     }
@@ -171,7 +176,7 @@ struct StructureSolver::Impl {
     for (int d = 0; d < dofs; ++d) diagonalSlot[static_cast<std::size_t>(d)] = slotOf(d, d);
     // Absent nodes get this stiffness on their own dofs: decoupled and unloaded, they stay put.
     parkStiffness = params.youngs_modulus_pa * params.areaM2() / params.side_length_m;
-    if (dofs > 0) ldlt = UpdatableLdlt(matrix);
+    if (dofs > 0) ldlt = UpdatableLdlt(full);
   }
 
   struct Loads {
@@ -420,7 +425,7 @@ struct StructureSolver::Impl {
     } else {
       u = ldlt.solve(f);
       const double load = f.norm();
-      out.residual = load > 0 ? (matrix * u - f).norm() / load : 0.0;
+      out.residual = load > 0 ? (matrix.selfadjointView<Eigen::Lower>() * u - f).norm() / load : 0.0;
       trusted = out.residual <= kUpdateResidual;
     }
     if (!trusted || zeroPivot) {
@@ -457,7 +462,7 @@ struct StructureSolver::Impl {
     }
     u = ldlt.solve(f);
     const double load = f.norm();
-    out.residual = load > 0 ? (matrix * u - f).norm() / load : 0.0;
+    out.residual = load > 0 ? (matrix.selfadjointView<Eigen::Lower>() * u - f).norm() / load : 0.0;
     if (factorisation == Factorisation::update) {
       based.assign(members.size(), 0);
       for (const std::size_t e : present) based[e] = 1;
