@@ -78,6 +78,7 @@ struct StructureSolver::Impl {
   std::vector<int> basedUse;
   std::size_t sinceRefresh = 0;
   std::size_t factorisations = 0;
+  Eigen::VectorXd trackedLoad;  // the load the factor's tracked right-hand side is (after a commit)
 
   std::size_t nodeIndex(const Point& p) const {
     const auto it = std::lower_bound(nodes.begin(), nodes.end(), p);
@@ -394,6 +395,22 @@ struct StructureSolver::Impl {
     return std::nullopt;
   }
 
+  // K⁻¹ f on the updated factor: the factor tracks the last committed load (its forward half
+  // followed the rank updates), so only the load's change is carried forward; without tracking (a
+  // term by term walk ran), a full solve.
+  Eigen::VectorXd solveUpdated(const Eigen::VectorXd& f) {
+    if (!ldlt.tracking()) return ldlt.solve(f);
+    std::vector<int> rows;
+    std::vector<double> deltas;
+    for (Eigen::Index i = 0; i < f.size(); ++i) {
+      if (f(i) == trackedLoad(i)) continue;
+      rows.push_back(static_cast<int>(i));
+      deltas.push_back(f(i) - trackedLoad(i));
+    }
+    ldlt.changeTracked(rows, deltas);
+    return ldlt.solveTracked();
+  }
+
   // Follows the factorised state to `present` by rank-one changes. Returns false when the result
   // cannot be trusted (its residual), leaving the factorised state as it was; otherwise fills `out`
   // (with the mode when the new state is a mechanism, after which the factorised state is again
@@ -423,7 +440,7 @@ struct StructureSolver::Impl {
       out.mechanism = true;
       out.modeNodes = modeNodesOf(ldlt.nullVector(*zeroPivot), use);
     } else {
-      u = ldlt.solve(f);
+      u = solveUpdated(f);
       const double load = f.norm();
       out.residual = load > 0 ? (matrix.selfadjointView<Eigen::Lower>() * u - f).norm() / load : 0.0;
       trusted = out.residual <= kUpdateResidual;
@@ -440,6 +457,7 @@ struct StructureSolver::Impl {
       return trusted;
     }
     ldlt.commit();
+    trackedLoad = f;
     for (const Change& c : changes) {
       if (c.member) based[c.id] = c.sign > 0 ? 1 : 0;
     }
@@ -460,7 +478,9 @@ struct StructureSolver::Impl {
       out.modeNodes = modeNodes(use);
       return;
     }
-    u = ldlt.solve(f);
+    ldlt.track(f);
+    trackedLoad = f;
+    u = ldlt.solveTracked();
     const double load = f.norm();
     out.residual = load > 0 ? (matrix.selfadjointView<Eigen::Lower>() * u - f).norm() / load : 0.0;
     if (factorisation == Factorisation::update) {

@@ -88,9 +88,12 @@ UpdatableLdlt::UpdatableLdlt(const SparseMatrix& pattern) {
   for (std::size_t s = 0; s + 1 < first_.size(); ++s) tallest_ = std::max(tallest_, height(static_cast<int>(s)));
   values_.assign(values, 0.0);
   d_ = Eigen::VectorXd::Zero(n);
-  work_.assign(static_cast<std::size_t>(n) * kMaxTerms, 0.0);
-  gathered_.assign(static_cast<std::size_t>(tallest_) * kMaxTerms, 0.0);
+  work_.assign(static_cast<std::size_t>(n) * (kMaxTerms + 1), 0.0);
+  gathered_.assign(static_cast<std::size_t>(tallest_) * (kMaxTerms + 1), 0.0);
   saved_.assign(static_cast<std::size_t>(n), 0);
+  forwardSaved_.assign(static_cast<std::size_t>(n), 0);
+  onPath_.assign(static_cast<std::size_t>(n), 0);
+  forward_ = Eigen::VectorXd::Zero(n);
 }
 
 UpdatableLdlt::Column UpdatableLdlt::column(int j) const {
@@ -104,6 +107,7 @@ UpdatableLdlt::Column UpdatableLdlt::column(int j) const {
 // Left-looking by supernodes: each supernode gathers the updates of the supernodes below it that
 // reach its columns (a dense product each), then factorises its own columns densely.
 std::optional<Eigen::Index> UpdatableLdlt::factorize(const SparseMatrix& matrix, double shift, double tolerance) {
+  tracking_ = false;
   commit();
   const auto n = static_cast<std::size_t>(size());
   const auto supernodes = first_.size() - 1;
@@ -204,6 +208,7 @@ void UpdatableLdlt::save(int j) {
 // Hager, 1999): only those columns change.
 std::optional<Eigen::Index> UpdatableLdlt::rankOne(std::span<const int> rows, std::span<const double> values,
                                                    double sign, std::span<const double> scale, double tolerance) {
+  tracking_ = false;  // it does not follow the tracked right-hand side
   const Eigen::Index n = size();
   int start = static_cast<int>(n);
   for (std::size_t k = 0; k < rows.size(); ++k) {
@@ -246,8 +251,13 @@ std::optional<Eigen::Index> UpdatableLdlt::rankOne(std::span<const int> rows, st
 // from the same operands in the same order, reading each column once instead of once per term.
 // The path runs through a supernode's columns one after the other (within a supernode each column
 // is the parent of the one before), so the w's of its rows are gathered into one dense block, the
-// columns are updated there with contiguous vector operations, and the rows below are scattered
+// columns are updated there in register chunks through all terms, and the rows below are scattered
 // back for the supernodes above.
+//
+// While tracking, the block has one more column: the change the columns passed so far make to
+// L⁻¹ b at each row below. Forward substitution gives (L⁻¹ b)_i = b_i - Σ_j L_ij (L⁻¹ b)_j, and every
+// changed column j and every row i it reaches lie on the path, so row i's entry moves by
+// -(L_ij' y_j' - L_ij y_j) summed over the path columns j before it.
 bool UpdatableLdlt::rankUpdate(std::span<const int> rows, std::span<const double> terms, double sign,
                                std::span<const double> scale, double tolerance) {
   const Eigen::Index n = size();
@@ -256,9 +266,11 @@ bool UpdatableLdlt::rankUpdate(std::span<const int> rows, std::span<const double
   if (r * rows.size() != terms.size() || r > kMaxTerms) {
     throw std::invalid_argument("UpdatableLdlt::rankUpdate: terms must be whole vectors, at most 12");
   }
+  const bool track = tracking_;
+  const std::size_t stride = r + (track ? 1 : 0);  // per row of work_: the r w's, then the change to L⁻¹ b
   int start = static_cast<int>(n);
   for (std::size_t k = 0; k < r; ++k) {
-    for (std::size_t i = 0; i < rows.size(); ++i) work_[static_cast<std::size_t>(rows[i]) * r + k] += terms[k * rows.size() + i];
+    for (std::size_t i = 0; i < rows.size(); ++i) work_[static_cast<std::size_t>(rows[i]) * stride + k] += terms[k * rows.size() + i];
   }
   for (const int row : rows) start = std::min(start, row);
   std::array<double, kMaxTerms> alpha;
@@ -266,7 +278,7 @@ bool UpdatableLdlt::rankUpdate(std::span<const int> rows, std::span<const double
   std::array<double, kMaxTerms> p{};
   std::array<double, kMaxTerms> beta{};
   std::array<std::size_t, kMaxTerms> active{};
-  const auto rs = static_cast<Eigen::Index>(r);
+  const auto cols = static_cast<Eigen::Index>(stride);
   int j = start;
   while (j >= 0 && j < n) {
     const auto s = static_cast<std::size_t>(supernodeOf_[static_cast<std::size_t>(j)]);
@@ -275,11 +287,11 @@ bool UpdatableLdlt::rankUpdate(std::span<const int> rows, std::span<const double
     const int w = width(static_cast<int>(s));
     const int* srows = rows_.data() + rowStart_[s];
     const int m = h - t0;  // the rows from column j down
-    Block gathered(gathered_.data(), m, rs);
+    Block gathered(gathered_.data(), m, cols);
     for (int q = 0; q < m; ++q) {
-      double* wq = work_.data() + static_cast<std::size_t>(srows[t0 + q]) * r;
-      for (std::size_t k = 0; k < r; ++k) gathered(q, static_cast<Eigen::Index>(k)) = wq[k];
-      std::fill_n(wq, r, 0.0);
+      double* wq = work_.data() + static_cast<std::size_t>(srows[t0 + q]) * stride;
+      for (std::size_t k = 0; k < stride; ++k) gathered(q, static_cast<Eigen::Index>(k)) = wq[k];
+      std::fill_n(wq, stride, 0.0);
     }
     Block block(values_.data() + valueStart_[s], h, w);
     for (int t = t0; t < w; ++t) {
@@ -295,7 +307,7 @@ bool UpdatableLdlt::rankUpdate(std::span<const int> rows, std::span<const double
         if (!(updated > tolerance * scale[static_cast<std::size_t>(jt)])) {
           // The rows still holding w's are this path's later columns: clear them and give up.
           for (int up = parent_[static_cast<std::size_t>(first_[s] + w - 1)]; up >= 0; up = parent_[static_cast<std::size_t>(up)]) {
-            std::fill_n(work_.data() + static_cast<std::size_t>(up) * r, r, 0.0);
+            std::fill_n(work_.data() + static_cast<std::size_t>(up) * stride, stride, 0.0);
           }
           return false;
         }
@@ -304,45 +316,123 @@ bool UpdatableLdlt::rankUpdate(std::span<const int> rows, std::span<const double
         dj = updated;
         active[live++] = k;
       }
-      if (live == 0) continue;
+      double* l = block.col(t).data() + t + 1;
+      double* wrows = gathered.data() + row + 1;  // term k's rows below column t: wrows + k * m
+      double* change = wrows + r * static_cast<std::size_t>(m);  // while tracking
+      double yOld = 0;
+      double yNew = 0;
+      double moved = 0;
+      if (track) {
+        yOld = forward_(jt);
+        moved = gathered(row, static_cast<Eigen::Index>(r));
+        yNew = yOld + moved;
+        if (moved != 0) {
+          saveForward(jt);
+          forward_(jt) = yNew;
+        }
+      }
+      if (live == 0) {
+        if (moved != 0) Eigen::Map<Eigen::ArrayXd>(change, below) -= moved * Eigen::Map<const Eigen::ArrayXd>(l, below);
+        continue;
+      }
       save(jt);
       d_(jt) = dj;
       // Each entry of the column takes the terms one after the other; a chunk of entries stays in
       // registers through all of them.
-      double* l = block.col(t).data() + t + 1;
-      double* wrows = gathered.data() + row + 1;  // term k's rows below column t: wrows + k * m
       constexpr int kChunk = 8;
+      using Chunk = Eigen::Array<double, kChunk, 1>;
       int q = 0;
       for (; q + kChunk <= below; q += kChunk) {
-        Eigen::Array<double, kChunk, 1> lane = Eigen::Map<const Eigen::Array<double, kChunk, 1>>(l + q);
+        Chunk lane = Eigen::Map<const Chunk>(l + q);
+        if (track) Eigen::Map<Chunk>(change + q) += yOld * lane;
         for (std::size_t a = 0; a < live; ++a) {
           const std::size_t k = active[a];
-          Eigen::Map<Eigen::Array<double, kChunk, 1>> wk(wrows + k * static_cast<std::size_t>(m) + q);
+          Eigen::Map<Chunk> wk(wrows + k * static_cast<std::size_t>(m) + q);
           wk -= p[k] * lane;
           lane += beta[k] * wk;
         }
-        Eigen::Map<Eigen::Array<double, kChunk, 1>>(l + q) = lane;
+        if (track) Eigen::Map<Chunk>(change + q) -= yNew * lane;
+        Eigen::Map<Chunk>(l + q) = lane;
       }
       for (; q < below; ++q) {
+        if (track) change[q] += yOld * l[q];
         for (std::size_t a = 0; a < live; ++a) {
           const std::size_t k = active[a];
           double& wk = wrows[k * static_cast<std::size_t>(m) + static_cast<std::size_t>(q)];
           wk -= p[k] * l[q];
           l[q] += beta[k] * wk;
         }
+        if (track) change[q] -= yNew * l[q];
       }
     }
     for (int q = w - t0; q < m; ++q) {
-      double* wq = work_.data() + static_cast<std::size_t>(srows[t0 + q]) * r;
-      for (std::size_t k = 0; k < r; ++k) wq[k] = gathered(q, static_cast<Eigen::Index>(k));
+      double* wq = work_.data() + static_cast<std::size_t>(srows[t0 + q]) * stride;
+      for (std::size_t k = 0; k < stride; ++k) wq[k] = gathered(q, static_cast<Eigen::Index>(k));
     }
     j = h > w ? srows[w] : -1;
   }
   return true;
 }
 
+void UpdatableLdlt::saveForward(int j) {
+  const auto uj = static_cast<std::size_t>(j);
+  if (forwardSaved_[uj]) return;
+  forwardSaved_[uj] = 1;
+  savedForward_.emplace_back(j, forward_(j));
+}
+
+void UpdatableLdlt::track(const Eigen::VectorXd& b) {
+  commit();
+  forward_ = b;
+  forwardInPlace(forward_);
+  tracking_ = true;
+  trackingAtCommit_ = true;
+}
+
+// L⁻¹ (b + Δb) - L⁻¹ b = L⁻¹ Δb is non-zero only on the paths from Δb's rows: their union, in
+// column order, by forward substitution on its columns alone (work_ holds the substitution).
+void UpdatableLdlt::changeTracked(std::span<const int> rows, std::span<const double> deltas) {
+  if (!tracking_) throw std::logic_error("UpdatableLdlt::changeTracked: no right-hand side is tracked");
+  if (rows.size() != deltas.size()) throw std::invalid_argument("UpdatableLdlt::changeTracked: one delta per row");
+  pathColumns_.clear();
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    work_[static_cast<std::size_t>(rows[i])] += deltas[i];
+    for (int j = rows[i]; j >= 0 && !onPath_[static_cast<std::size_t>(j)]; j = parent_[static_cast<std::size_t>(j)]) {
+      onPath_[static_cast<std::size_t>(j)] = 1;
+      pathColumns_.push_back(j);
+    }
+  }
+  std::sort(pathColumns_.begin(), pathColumns_.end());
+  for (const int j : pathColumns_) {
+    const auto uj = static_cast<std::size_t>(j);
+    onPath_[uj] = 0;
+    const double a = work_[uj];
+    work_[uj] = 0;
+    if (a == 0) continue;
+    saveForward(j);
+    forward_(j) += a;
+    const Column c = column(j);
+    const double* l = values_.data() + c.value;
+    const int* below = rows_.data() + c.row;
+    for (int q = 0; q < c.count; ++q) work_[static_cast<std::size_t>(below[q])] -= a * l[q];
+  }
+}
+
+Eigen::VectorXd UpdatableLdlt::solveTracked() const {
+  if (!tracking_) throw std::logic_error("UpdatableLdlt::solveTracked: no right-hand side is tracked");
+  Eigen::VectorXd y = forward_;
+  backwardInPlace(y);
+  return y;
+}
+
 Eigen::VectorXd UpdatableLdlt::solve(const Eigen::VectorXd& b) const {
   Eigen::VectorXd y = b;
+  forwardInPlace(y);
+  backwardInPlace(y);
+  return y;
+}
+
+void UpdatableLdlt::forwardInPlace(Eigen::VectorXd& y) const {
   const auto supernodes = first_.size() - 1;
   std::vector<double> buffer(static_cast<std::size_t>(tallest_));
   for (std::size_t s = 0; s < supernodes; ++s) {
@@ -357,6 +447,11 @@ Eigen::VectorXd UpdatableLdlt::solve(const Eigen::VectorXd& b) const {
     const int* rows = rows_.data() + rowStart_[s] + w;
     for (int a = 0; a < h - w; ++a) y(rows[a]) -= t(a);
   }
+}
+
+void UpdatableLdlt::backwardInPlace(Eigen::VectorXd& y) const {
+  const auto supernodes = first_.size() - 1;
+  std::vector<double> buffer(static_cast<std::size_t>(tallest_));
   y.array() /= d_.array();
   for (std::size_t s = supernodes; s-- > 0;) {
     const int w = width(static_cast<int>(s));
@@ -371,7 +466,6 @@ Eigen::VectorXd UpdatableLdlt::solve(const Eigen::VectorXd& b) const {
     }
     block.topRows(w).triangularView<Eigen::UnitLower>().transpose().solveInPlace(x);
   }
-  return y;
 }
 
 Eigen::VectorXd UpdatableLdlt::nullVector(Eigen::Index target) const {
@@ -393,6 +487,9 @@ void UpdatableLdlt::commit() {
   savedColumns_.clear();
   savedPivots_.clear();
   savedValues_.clear();
+  for (const auto& [c, value] : savedForward_) forwardSaved_[static_cast<std::size_t>(c)] = 0;
+  savedForward_.clear();
+  trackingAtCommit_ = tracking_;
 }
 
 void UpdatableLdlt::rollback() {
@@ -405,6 +502,8 @@ void UpdatableLdlt::rollback() {
                 values_.begin() + static_cast<std::ptrdiff_t>(c.value));
     offset += static_cast<std::size_t>(c.count);
   }
+  for (const auto& [c, value] : savedForward_) forward_(c) = value;
+  tracking_ = trackingAtCommit_;
   commit();
 }
 

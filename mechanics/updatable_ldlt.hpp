@@ -2,9 +2,12 @@
 // elimination order), stored by supernodes (runs of columns with one row pattern, kept as dense
 // blocks) on a pattern fixed at construction: factorised, changed in place by symmetric rank-one
 // updates K ± w wᵀ, solved, and rolled back to its last commit; how StructureSolver analyses a
-// structure and follows a plan step by step without refactorising.
+// structure and follows a plan step by step without refactorising. It can also keep one right-hand
+// side b half solved (L⁻¹ b), updated along with the factor, so a solve after a change is the
+// backward half alone.
 //   UpdatableLdlt f(pattern);  if (!f.factorize(k, 0, 1e-10)) u = f.solve(b);
 //   if (f.rankUpdate(rows, terms, +1, diagonal, 1e-10)) f.commit(); else f.rollback();
+//   f.track(b);  f.rankUpdate(...);  f.changeTracked(rows, deltas);  u = f.solveTracked();
 #pragma once
 
 #include <cstddef>
@@ -51,6 +54,16 @@ class UpdatableLdlt {
 
   // K⁻¹ b.
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+
+  // The tracked right-hand side b: track() stores L⁻¹ b (a forward solve); rankUpdate() keeps it
+  // L⁻¹ b for the changed L, walking only the path it changes (the entries of L⁻¹ b off the path
+  // depend on no column it changes); changeTracked() adds to b at `rows`, walking their paths;
+  // solveTracked() is K⁻¹ b from it by the backward half of solve(). factorize() and rankOne()
+  // stop the tracking (tracking() is false) until the next track() or a rollback to a tracked state.
+  void track(const Eigen::VectorXd& b);
+  void changeTracked(std::span<const int> rows, std::span<const double> deltas);
+  bool tracking() const { return tracking_; }
+  Eigen::VectorXd solveTracked() const;
   // A vector x with K x = 0 when the pivot of column `column` is zero and the columns before it
   // are exact: x = L⁻ᵀ e_column (docs/mechanics.md, "Mechanisms").
   Eigen::VectorXd nullVector(Eigen::Index column) const;
@@ -69,6 +82,9 @@ class UpdatableLdlt {
   };
   Column column(int j) const;
   void save(int column);
+  void saveForward(int column);
+  void forwardInPlace(Eigen::VectorXd& y) const;
+  void backwardInPlace(Eigen::VectorXd& y) const;  // from L⁻¹ b to K⁻¹ b
 
   // Supernode s: columns [first_[s], first_[s + 1]); rows rows_[rowStart_[s] ...] (its own columns
   // first, then the rows below), values a dense column-major block of height(s) rows from
@@ -83,14 +99,24 @@ class UpdatableLdlt {
   std::size_t nonZeros_ = 0;
   int tallest_ = 0;  // rows of the tallest supernode
   Eigen::VectorXd d_;
-  std::vector<double> work_;  // the w's being propagated (row-major, one row per unknown); zero between calls
-  std::vector<double> gathered_;  // rankUpdate: one supernode's rows of the w's (column-major, tallest_ x terms)
+  std::vector<double> work_;  // the w's being propagated (row-major, one row per unknown) and, while
+                              // tracking, the change to L⁻¹ b after them; zero between calls
+  std::vector<double> gathered_;  // rankUpdate: one supernode's rows of work_ (column-major, tallest_ x columns)
 
-  // undo log: the columns changed since the last commit, their pivots and entries before
+  // undo log: the columns changed since the last commit, their pivots and entries before; the
+  // tracked entries changed and their values before
   std::vector<char> saved_;
   std::vector<int> savedColumns_;
   std::vector<double> savedPivots_;
   std::vector<double> savedValues_;
+  std::vector<char> forwardSaved_;
+  std::vector<std::pair<int, double>> savedForward_;
+
+  Eigen::VectorXd forward_;  // L⁻¹ b for the tracked b, while tracking_
+  bool tracking_ = false;
+  bool trackingAtCommit_ = false;
+  std::vector<int> pathColumns_;  // changeTracked(): the columns of the union of the paths
+  std::vector<char> onPath_;      // changeTracked(): marks them; zero between calls
 
   int height(int s) const { return rowStart_[static_cast<std::size_t>(s) + 1] - rowStart_[static_cast<std::size_t>(s)]; }
   int width(int s) const { return first_[static_cast<std::size_t>(s) + 1] - first_[static_cast<std::size_t>(s)]; }

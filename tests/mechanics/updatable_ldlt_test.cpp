@@ -196,3 +196,56 @@ TEST_CASE("a downdate to a singular matrix is refused and the term by term walk 
   CHECK(x(0) == Approx(1.0));
   CHECK(x(1) == Approx(1.0));
 }
+
+TEST_CASE("a tracked right-hand side follows rank updates and its own changes, and rolls back with the factor") {
+  std::mt19937_64 rng(23);
+  for (int trial = 0; trial < 20; ++trial) {
+    const System s = randomSystem(rng, 12 + trial, 1 + trial % 3, 30 + 2 * trial, 1.0);
+    std::vector<char> present(s.elements.size(), 1);
+    const SparseMatrix k = s.sparse(present);
+    UpdatableLdlt f(k);
+    REQUIRE_FALSE(f.factorize(k, 0, 1e-12));
+    REQUIRE_FALSE(f.tracking());
+    Eigen::VectorXd b = Eigen::VectorXd::Random(s.n);
+    f.track(b);
+    REQUIRE(f.tracking());
+    CHECK(f.solveTracked() == f.solve(b));
+    const std::vector<double> scale = diagonalOf(k);
+    std::uniform_int_distribution<int> row(0, s.n - 1);
+    // Take every third element away, each time also changing the load at two rows (the first
+    // commit comes half way, so the second half is rolled back).
+    Eigen::VectorXd committedSolution;
+    Eigen::VectorXd committedLoad;
+    for (std::size_t e = 0; e < s.elements.size(); e += 3) {
+      const Element& el = s.elements[e];
+      REQUIRE(f.rankUpdate(el.rows, el.terms, -1, scale, 1e-12));
+      present[e] = 0;
+      const std::vector<int> rows{row(rng), row(rng)};
+      const std::vector<double> deltas{0.5, -0.25};
+      f.changeTracked(rows, deltas);
+      for (std::size_t i = 0; i < rows.size(); ++i) b(rows[i]) += deltas[i];
+      const Eigen::VectorXd x = f.solveTracked();
+      CHECK(relativeError(x, s.dense(present).ldlt().solve(b)) < 1e-9);
+      CHECK(relativeError(x, f.solve(b)) < 1e-12);
+      if (e >= s.elements.size() / 2 && committedSolution.size() == 0) {
+        f.commit();
+        committedSolution = x;
+        committedLoad = b;
+      }
+    }
+    REQUIRE(committedSolution.size() > 0);
+    f.rollback();
+    REQUIRE(f.tracking());
+    CHECK(f.solveTracked() == committedSolution);
+    // rankOne does not follow the tracked side: tracking stops until a rollback to a tracked state.
+    const Element& el = s.elements[1];
+    f.rankOne(el.rows, std::span(el.terms).first(el.rows.size()), 1, scale, 1e-12);
+    CHECK_FALSE(f.tracking());
+    CHECK_THROWS_AS(f.solveTracked(), std::logic_error);
+    f.rollback();
+    REQUIRE(f.tracking());
+    CHECK(f.solveTracked() == committedSolution);
+    REQUIRE_FALSE(f.factorize(k, 0, 1e-12));
+    CHECK_FALSE(f.tracking());
+  }
+}
