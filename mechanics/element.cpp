@@ -94,16 +94,19 @@ ElementMatrix ElementModel::stiffness(const Eigen::Vector3d& delta) const {
   return t.transpose() * localFrameStiffness(length) * t;
 }
 
-MemberEndForces ElementModel::endForces(const Eigen::Vector3d& delta, const ElementVector& displacements) const {
-  const double length = params_.side_length_m * delta.norm();
+ElementModel::Geometry ElementModel::geometry(const Eigen::Vector3d& delta) const {
+  return {localAxes(delta), params_.side_length_m * delta.norm()};
+}
+
+MemberEndForces ElementModel::endForces(const Geometry& geometry, const ElementVector& displacements) const {
+  const double length = geometry.lengthM;
   MemberEndForces out;
   if (model_ == Model::pin) {
-    const Eigen::Vector3d n = delta.normalized();
     const Eigen::Vector3d stretch = displacements.segment<3>(3) - displacements.segment<3>(0);
-    out.axialN = params_.youngs_modulus_pa * area_ / length * n.dot(stretch);
+    out.axialN = params_.youngs_modulus_pa * area_ / length * geometry.axes.row(0).dot(stretch);
     return out;
   }
-  const Eigen::Matrix3d r = localAxes(delta);
+  const Eigen::Matrix3d& r = geometry.axes;
   Eigen::Matrix<double, 12, 1> u;
   for (int block = 0; block < 4; ++block) u.segment<3>(3 * block) = r * displacements.segment<3>(3 * block);
   // Rows 0 and 3-5, 9-11 of localFrameStiffness(length) * u: the axial force and the end moments.

@@ -2,6 +2,7 @@
 // bar for pin), end forces and utilisation, with the tube's section computed once.
 //   const ElementModel elements(Model::frame, params);
 //   ElementMatrix k = elements.stiffness(delta);   // 12x12 (frame) or 6x6 (pin)
+//   MemberEndForces f = elements.endForces(elements.geometry(delta), displacements);
 #pragma once
 
 #include <Eigen/Core>
@@ -28,8 +29,15 @@ class ElementModel {
   // `delta` is b - a in lattice units. Dofs: a's then b's; per node x, y, z translations and, in
   // the frame model, rotations about x, y, z.
   ElementMatrix stiffness(const Eigen::Vector3d& delta) const;
+  // What the end forces need of a member's shape, worked out once per member: its local axes
+  // (rows: along the bar, then two perpendiculars) and its length in metres.
+  struct Geometry {
+    Eigen::Matrix3d axes;
+    double lengthM = 0;
+  };
+  Geometry geometry(const Eigen::Vector3d& delta) const;
   // From the element's global end displacements (a's dofs then b's).
-  MemberEndForces endForces(const Eigen::Vector3d& delta, const ElementVector& displacements) const;
+  MemberEndForces endForces(const Geometry& geometry, const ElementVector& displacements) const;
   // The largest of stress / yield, compression / Euler load and (frame) moment / hub limit.
   double utilisation(const MemberEndForces& forces, double lengthM) const;
 

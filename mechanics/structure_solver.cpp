@@ -57,6 +57,7 @@ struct StructureSolver::Impl {
   std::vector<std::array<std::size_t, 2>> ends;  // per member: node indices of a and b
   std::vector<std::array<int, 12>> memberDofs;   // per member: elementDof of each of its 2·perNode dofs
   std::vector<ElementMatrix> stiffness;   // per member, global coordinates
+  std::vector<ElementModel::Geometry> geometry;  // per member
   std::vector<std::vector<int>> slots;    // per member: value index of each (row, col) entry, -1 if fixed
   std::vector<int> diagonalSlot;          // per free dof
   SparseMatrix matrix;  // the stiffness: its lower triangle, on the pattern of every member present
@@ -142,10 +143,12 @@ struct StructureSolver::Impl {
     ends.resize(members.size());
     memberDofs.resize(members.size());
     stiffness.resize(members.size());
+    geometry.resize(members.size());
     for (std::size_t e = 0; e < members.size(); ++e) {
       ends[e] = {nodeIndex(members[e].a), nodeIndex(members[e].b)};
       for (int k = 0; k < size; ++k) memberDofs[e][static_cast<std::size_t>(k)] = dofOf(ends[e][static_cast<std::size_t>(k / perNode)], k % perNode);
       stiffness[e] = elements.stiffness(delta(members[e]));
+      geometry[e] = elements.geometry(delta(members[e]));
       for (int r = 0; r < size; ++r) {
         for (int c = 0; c < size; ++c) {
           const int row = elementDof(e, r);
@@ -355,17 +358,31 @@ struct StructureSolver::Impl {
     return out;
   }
 
+  // The entries of `pending` at `rows`, taken out of it (zeroed there).
+  static std::span<const double> take(Eigen::VectorXd& pending, std::span<const int> rows, std::vector<double>& into) {
+    into.clear();
+    for (const int row : rows) {
+      into.push_back(pending(row));
+      pending(row) = 0;
+    }
+    return into;
+  }
+
   // Applies `changes` to the factorisation by rank-one updates, stopping at the first pivot that
   // does not stay above the tolerance; returns its column. `together`: each member's terms in one
-  // pass (rankUpdate), which on a failure says only that there is one (the column is size()).
+  // pass (rankUpdate), which on a failure says only that there is one (the column is size()); it
+  // also carries the tracked load's change `pending` at each change's rows, taking it out.
   std::optional<Eigen::Index> applyChanges(const std::vector<Change>& changes, std::span<const double> diagonal,
-                                           bool together) {
+                                           bool together, Eigen::VectorXd& pending) {
+    std::vector<double> carried;
     for (const Change& c : changes) {
       std::optional<Eigen::Index> zeroPivot;
       if (c.member) {
         const RankOnes& r = rankOnesOf(c.id);
         if (together) {
-          if (!ldlt.rankUpdate(r.rows, r.terms, c.sign, diagonal, kPivotTolerance)) return ldlt.size();
+          if (!ldlt.rankUpdate(r.rows, r.terms, c.sign, diagonal, kPivotTolerance, take(pending, r.rows, carried))) {
+            return ldlt.size();
+          }
           continue;
         }
         for (std::size_t t = 0; t < r.terms.size() && !zeroPivot; t += r.rows.size()) {
@@ -380,7 +397,8 @@ struct StructureSolver::Impl {
           terms[static_cast<std::size_t>(l * perNode + l)] = std::sqrt(parkStiffness);
         }
         const auto n = static_cast<std::size_t>(perNode);
-        if (!ldlt.rankUpdate(std::span(rows).first(n), std::span(terms).first(n * n), c.sign, diagonal, kPivotTolerance)) {
+        if (!ldlt.rankUpdate(std::span(rows).first(n), std::span(terms).first(n * n), c.sign, diagonal, kPivotTolerance,
+                             take(pending, std::span(rows).first(n), carried))) {
           return ldlt.size();
         }
       } else {
@@ -395,17 +413,17 @@ struct StructureSolver::Impl {
     return std::nullopt;
   }
 
-  // K⁻¹ f on the updated factor: the factor tracks the last committed load (its forward half
-  // followed the rank updates), so only the load's change is carried forward; without tracking (a
-  // term by term walk ran), a full solve.
-  Eigen::VectorXd solveUpdated(const Eigen::VectorXd& f) {
+  // K⁻¹ f on the updated factor: the factor tracks the last committed load and the rank updates
+  // carried its change at their rows, so only the rest of the change, `pending`, is carried now;
+  // without tracking (a term by term walk ran), a full solve.
+  Eigen::VectorXd solveUpdated(const Eigen::VectorXd& f, const Eigen::VectorXd& pending) {
     if (!ldlt.tracking()) return ldlt.solve(f);
     std::vector<int> rows;
     std::vector<double> deltas;
-    for (Eigen::Index i = 0; i < f.size(); ++i) {
-      if (f(i) == trackedLoad(i)) continue;
+    for (Eigen::Index i = 0; i < pending.size(); ++i) {
+      if (pending(i) == 0) continue;
       rows.push_back(static_cast<int>(i));
-      deltas.push_back(f(i) - trackedLoad(i));
+      deltas.push_back(pending(i));
     }
     ldlt.changeTracked(rows, deltas);
     return ldlt.solveTracked();
@@ -430,17 +448,18 @@ struct StructureSolver::Impl {
       }
     }
     for (std::size_t d = 0; d < diagonal.size(); ++d) diagonal[d] = std::max(diagonal[d], matrix.valuePtr()[diagonalSlot[d]]);
-    std::optional<Eigen::Index> zeroPivot = applyChanges(changes, diagonal, true);
+    Eigen::VectorXd pending = f - trackedLoad;
+    std::optional<Eigen::Index> zeroPivot = applyChanges(changes, diagonal, true, pending);
     if (zeroPivot) {
       ldlt.rollback();
-      zeroPivot = applyChanges(changes, diagonal, false);
+      zeroPivot = applyChanges(changes, diagonal, false, pending);
     }
     bool trusted = true;
     if (zeroPivot) {
       out.mechanism = true;
       out.modeNodes = modeNodesOf(ldlt.nullVector(*zeroPivot), use);
     } else {
-      u = solveUpdated(f);
+      u = solveUpdated(f, pending);
       const double load = f.norm();
       out.residual = load > 0 ? (matrix.selfadjointView<Eigen::Lower>() * u - f).norm() / load : 0.0;
       trusted = out.residual <= kUpdateResidual;
@@ -500,8 +519,11 @@ struct StructureSolver::Impl {
       ++use[ends[e][1]];
     }
     Analysis out;
+    std::vector<std::size_t> used;  // the index of each of out.nodes
     for (std::size_t n = 0; n < nodes.size(); ++n) {
-      if (use[n] != 0) out.nodes.push_back(nodes[n]);
+      if (use[n] == 0) continue;
+      out.nodes.push_back(nodes[n]);
+      used.push_back(n);
     }
     const Loads l = loadVector(present, loads, use);
     const Eigen::VectorXd& f = l.free;
@@ -520,12 +542,12 @@ struct StructureSolver::Impl {
       if (!done) refresh(present, use, f, out, u);
       if (out.mechanism) return out;
     }
-    results(present, u, l.onGround, out);
+    results(present, used, u, l.onGround, out);
     return out;
   }
 
-  void results(std::span<const std::size_t> present, const Eigen::VectorXd& u, const Eigen::Vector3d& groundLoads,
-               Analysis& out) const {
+  void results(std::span<const std::size_t> present, std::span<const std::size_t> used, const Eigen::VectorXd& u,
+               const Eigen::Vector3d& groundLoads, Analysis& out) const {
     const int size = 2 * perNode;
     Eigen::Vector3d groundEnds = Eigen::Vector3d::Zero();  // forces the elements take from the ground
     out.members.reserve(present.size());
@@ -536,10 +558,8 @@ struct StructureSolver::Impl {
         const int d = elementDof(e, k);
         if (d >= 0) ue(k) = u(d);
       }
-      const Eigen::Vector3d d = delta(members[e]);
-      const MemberEndForces forces = elements.endForces(d, ue);
-      const double length = params.side_length_m * d.norm();
-      out.members.push_back({forces.axialN, forces.momentNm, elements.utilisation(forces, length)});
+      const MemberEndForces forces = elements.endForces(geometry[e], ue);
+      out.members.push_back({forces.axialN, forces.momentNm, elements.utilisation(forces, geometry[e].lengthM)});
       out.maxUtilisation = std::max(out.maxUtilisation, out.members.back().utilisation);
       for (int side = 0; side < 2; ++side) {
         if (firstDof[ends[e][static_cast<std::size_t>(side)]] >= 0) continue;
@@ -549,8 +569,7 @@ struct StructureSolver::Impl {
     // Reaction = what the ground pushes on the structure: the element end forces at the ground
     // minus the loads applied straight onto ground nodes.
     out.displacements.reserve(out.nodes.size());
-    for (const Point& p : out.nodes) {
-      const std::size_t n = nodeIndex(p);
+    for (const std::size_t n : used) {
       Eigen::Vector3d t = Eigen::Vector3d::Zero();
       if (firstDof[n] >= 0) t = u.segment<3>(firstDof[n]);
       out.displacements.push_back(t);

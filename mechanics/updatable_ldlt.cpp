@@ -259,7 +259,7 @@ std::optional<Eigen::Index> UpdatableLdlt::rankOne(std::span<const int> rows, st
 // changed column j and every row i it reaches lie on the path, so row i's entry moves by
 // -(L_ij' y_j' - L_ij y_j) summed over the path columns j before it.
 bool UpdatableLdlt::rankUpdate(std::span<const int> rows, std::span<const double> terms, double sign,
-                               std::span<const double> scale, double tolerance) {
+                               std::span<const double> scale, double tolerance, std::span<const double> loadChange) {
   const Eigen::Index n = size();
   if (rows.empty() || terms.empty()) return true;
   const std::size_t r = terms.size() / rows.size();
@@ -271,6 +271,13 @@ bool UpdatableLdlt::rankUpdate(std::span<const int> rows, std::span<const double
   int start = static_cast<int>(n);
   for (std::size_t k = 0; k < r; ++k) {
     for (std::size_t i = 0; i < rows.size(); ++i) work_[static_cast<std::size_t>(rows[i]) * stride + k] += terms[k * rows.size() + i];
+  }
+  if (!loadChange.empty() && loadChange.size() != rows.size()) {
+    throw std::invalid_argument("UpdatableLdlt::rankUpdate: one load change per row");
+  }
+  if (track) {
+    // The change to L⁻¹ b starts as the change to b.
+    for (std::size_t i = 0; i < loadChange.size(); ++i) work_[static_cast<std::size_t>(rows[i]) * stride + r] += loadChange[i];
   }
   for (const int row : rows) start = std::min(start, row);
   std::array<double, kMaxTerms> alpha;

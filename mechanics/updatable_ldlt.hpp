@@ -49,8 +49,10 @@ class UpdatableLdlt {
   // path: the same arithmetic as rankOne() on each term in turn. Returns false when a pivot would
   // not stay above the tolerance; the factor is then half changed and must be rolled back (rankOne()
   // term by term finds the column).
+  // While tracking, `loadChange` (empty, or one value per row) is added to the tracked b at `rows`
+  // on the way.
   bool rankUpdate(std::span<const int> rows, std::span<const double> terms, double sign, std::span<const double> scale,
-                  double tolerance);
+                  double tolerance, std::span<const double> loadChange = {});
 
   // K⁻¹ b.
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;

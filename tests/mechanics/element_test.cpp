@@ -24,7 +24,7 @@ TEST_CASE("a frame member's axial force and end moments are its global stiffness
       ElementVector u(12);
       for (int i = 0; i < 12; ++i) u(i) = displacement(random);
       const ElementVector f = k * u;  // forces and moments on a's dofs, then b's
-      const MemberEndForces forces = elements.endForces(delta, u);
+      const MemberEndForces forces = elements.endForces(elements.geometry(delta), u);
       const double scale = f.cwiseAbs().maxCoeff();
       // In tension the bar is held stretched by a pull on b away from a, along the bar.
       CHECK(forces.axialN == Approx(delta.normalized().dot(f.segment<3>(6))).margin(1e-9 * scale));
