@@ -34,7 +34,7 @@ constexpr double kTie = 1e-9;
 // most kRefreshAfter steps and kMaxRankOnes rank-one changes from the factorised state; then the
 // matrix is factorised afresh (docs/mechanics.md, "Speed").
 constexpr double kUpdateResidual = 1e-10;
-constexpr std::size_t kRefreshAfter = 400;
+constexpr std::size_t kRefreshAfter = 1000;
 constexpr std::size_t kMaxRankOnes = 600;
 
 std::string toString(const Point& p) {
