@@ -154,9 +154,8 @@ int runCheckCommand(const Args& args, std::ostream& out) {
       "trace", po::value<std::string>(), "with --structural: the robots' positions and loads from this simulation trace")(
       "steps", po::value<std::string>()->default_value("steps.csv"), "with --structural: write the per-step CSV here")(
       "threads", po::value<unsigned>()->default_value(kCheckThreads),
-      "with --structural: solve runs of at least 500 consecutive steps on this many threads at once (the output "
-      "is the same byte for byte for the same count, and up to round-off and the mode named for a mechanism for "
-      "any)");
+      "with --structural: solve this many runs of about 500 consecutive steps at once (the output is the same "
+      "byte for byte whatever the count)");
   addMechanicsOptions(options);
   po::positional_options_description positional;
   positional.add("plan", 1);

@@ -1,6 +1,7 @@
 #include "planning/structural_check.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <exception>
 #include <map>
 #include <memory>
@@ -97,24 +98,26 @@ bool apply(const Plan& plan, const std::vector<Bar>& universe, const StructuralC
 }
 
 // A run of consecutive steps, solved on its own: it starts from `start`, the state analysed at
-// its first step, which follows change `firstChange` (none for step 0).
+// its first step, which follows change `firstChange` (none for step 0); `bars` are the universe
+// indices of the bars present at any of its steps (its solver's members), in increasing order.
 struct Run {
   std::size_t firstStep = 0;
   std::size_t steps = 0;
   std::optional<std::size_t> firstChange;
   State start;
+  std::vector<std::size_t> bars;
 };
 
 }  // namespace
 
 StructuralReport checkStructural(const Plan& plan, std::span<const StructuralChange> changes,
                                  const mechanics::MechanicsParams& params, mechanics::Model model, SolveReuse reuse,
-                                 unsigned threads, std::size_t minRunSteps) {
+                                 unsigned threads, std::size_t runSteps) {
   const std::vector<Bar> universe = barUniverse(plan);
   const std::vector<mechanics::Member> members = toMembers(universe);
 
   // Every change is checked against the replayed state first, so that a bad one is reported the
-  // same way whatever the threads.
+  // same way whatever the runs.
   State initial{std::vector<char>(universe.size(), 0), {}};
   for (const Bar& b : plan.source.bars) initial.present[indexOf(universe, b)] = 1;
   std::size_t stepCount = 1;
@@ -122,12 +125,13 @@ StructuralReport checkStructural(const Plan& plan, std::span<const StructuralCha
     State replayed = initial;
     for (const StructuralChange& c : changes) stepCount += apply(plan, universe, c, replayed) ? 1 : 0;
   }
-  const std::size_t runCount = std::clamp<std::size_t>(std::min<std::size_t>(threads, stepCount / std::max<std::size_t>(minRunSteps, 1)), 1, stepCount);
+  const std::size_t runCount = std::clamp<std::size_t>((stepCount + std::max<std::size_t>(runSteps, 1) - 1) / std::max<std::size_t>(runSteps, 1), 1, stepCount);
   std::vector<Run> runs(runCount);
   {
     State replayed = initial;
     std::size_t step = 0;
     std::size_t next = 0;  // the run whose first step comes next
+    std::vector<char> used;  // the bars present at some step of the run under way
     auto begin = [&](std::optional<std::size_t> change) {
       while (next < runCount && step == next * stepCount / runCount) {
         Run& r = runs[next];
@@ -135,30 +139,43 @@ StructuralReport checkStructural(const Plan& plan, std::span<const StructuralCha
         r.steps = (next + 1) * stepCount / runCount - step;
         r.firstChange = change;
         r.start = replayed;
+        used = replayed.present;
         ++next;
+      }
+    };
+    auto end = [&] {
+      Run& r = runs[next - 1];
+      for (std::size_t i = 0; i < used.size(); ++i) {
+        if (used[i]) r.bars.push_back(i);
       }
     };
     begin(std::nullopt);
     for (std::size_t i = 0; i < changes.size(); ++i) {
       if (!apply(plan, universe, changes[i], replayed)) continue;
       ++step;
+      if (next < runCount && step == next * stepCount / runCount) end();
       begin(i);
+      if (changes[i].kind == ChangeKind::attach) used[indexOf(universe, std::get<Bar>(changes[i].at))] = 1;
     }
+    end();
   }
 
   std::vector<StructuralStep> steps(stepCount);
   auto solveRun = [&](Run& run) {
+    std::vector<mechanics::Member> runMembers;
+    runMembers.reserve(run.bars.size());
+    for (const std::size_t i : run.bars) runMembers.push_back(members[i]);
     std::unique_ptr<mechanics::StructureSolver> shared;
     if (reuse != SolveReuse::scratch) {
       shared = std::make_unique<mechanics::StructureSolver>(
-          members, params, model,
+          runMembers, params, model,
           reuse == SolveReuse::update ? mechanics::Factorisation::update : mechanics::Factorisation::refactor);
     }
     State& state = run.start;
     auto analyseNow = [&](std::size_t step, const StructuralChange* change) {
-      std::vector<std::size_t> indices;
-      for (std::size_t i = 0; i < universe.size(); ++i) {
-        if (state.present[i]) indices.push_back(i);
+      std::vector<std::size_t> indices;  // into run.bars
+      for (std::size_t k = 0; k < run.bars.size(); ++k) {
+        if (state.present[run.bars[k]]) indices.push_back(k);
       }
       mechanics::LoadCase loads = change ? change->robots : mechanics::LoadCase{};
       for (const auto& [element, node] : state.stored) {
@@ -169,7 +186,7 @@ StructuralReport checkStructural(const Plan& plan, std::span<const StructuralCha
         a = shared->solve(indices, loads);
       } else {
         std::vector<mechanics::Member> now;
-        for (const std::size_t i : indices) now.push_back(members[i]);
+        for (const std::size_t k : indices) now.push_back(runMembers[k]);
         a = mechanics::analyse(now, loads, params, model);
       }
       StructuralStep& s = steps[step];
@@ -182,7 +199,7 @@ StructuralReport checkStructural(const Plan& plan, std::span<const StructuralCha
       s.mechanism = a.mechanism;
       for (const mechanics::Point& p : a.modeNodes) s.modeNodes.push_back(toNode(p));
       s.maxUtilisation = a.maxUtilisation;
-      if (a.worstMember) s.worstBar = universe[indices[*a.worstMember]];
+      if (a.worstMember) s.worstBar = universe[run.bars[indices[*a.worstMember]]];
       s.maxDeflectionM = a.maxDeflectionM;
     };
     std::size_t step = run.firstStep;
@@ -191,17 +208,22 @@ StructuralReport checkStructural(const Plan& plan, std::span<const StructuralCha
       if (apply(plan, universe, changes[i], state)) analyseNow(++step, &changes[i]);
     }
   };
+  // The runs are independent: `threads` workers take them in turn, and the steps are the same
+  // whichever worker solves which run.
   std::vector<std::exception_ptr> failures(runCount);
-  auto guarded = [&](std::size_t r) {
-    try {
-      solveRun(runs[r]);
-    } catch (...) {
-      failures[r] = std::current_exception();
+  std::atomic<std::size_t> nextRun{0};
+  auto worker = [&] {
+    for (std::size_t r = nextRun++; r < runCount; r = nextRun++) {
+      try {
+        solveRun(runs[r]);
+      } catch (...) {
+        failures[r] = std::current_exception();
+      }
     }
   };
   std::vector<std::thread> helpers;
-  for (std::size_t r = 1; r < runCount; ++r) helpers.emplace_back(guarded, r);
-  guarded(0);
+  for (std::size_t t = 1; t < std::min<std::size_t>(std::max(threads, 1u), runCount); ++t) helpers.emplace_back(worker);
+  worker();
   for (std::thread& t : helpers) t.join();
   for (const std::exception_ptr& e : failures) {
     if (e) std::rethrow_exception(e);

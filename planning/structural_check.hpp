@@ -63,14 +63,14 @@ struct StructuralReport {
 enum class SolveReuse { update, refactor, scratch };
 
 // Throws DataError when a change does not fit the replayed state (use checkPlan first).
-// `threads`: the steps are cut into that many runs of consecutive steps (fewer, so that each has
-// at least `minRunSteps`), each solved by its own
-// solver on its own thread from a fresh factorisation at its first step. The report is the same
-// up to round-off (and which mode of a mechanism is named) whatever the count, and the same byte
-// for byte for the same count.
+// The steps are cut into runs of about `runSteps` consecutive steps, each solved by its own solver
+// over the bars present at some step of the run, from a fresh factorisation at its first step;
+// `threads` runs are solved at once. The report depends on the runs, not on the threads: the same
+// byte for byte whatever the thread count, and up to round-off (and which mode of a mechanism is
+// named) for another run length.
 StructuralReport checkStructural(const Plan& plan, std::span<const StructuralChange> changes,
                                  const mechanics::MechanicsParams& params, mechanics::Model model,
                                  SolveReuse reuse = SolveReuse::update, unsigned threads = 1,
-                                 std::size_t minRunSteps = 500);
+                                 std::size_t runSteps = 500);
 
 }  // namespace trussmorph::planning

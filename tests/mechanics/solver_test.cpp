@@ -288,6 +288,15 @@ TEST_CASE("a structural check cut into runs on threads gives the steps of one ru
   const auto changes = planning::planChanges(plan);
   for (const Model model : {Model::frame, Model::pin}) {
     const auto one = planning::checkStructural(plan, changes, MechanicsParams{}, model, planning::SolveReuse::update);
+    // The runs, not the threads, decide the numbers: runs of 5 steps on one thread and on three.
+    const auto alone = planning::checkStructural(plan, changes, MechanicsParams{}, model, planning::SolveReuse::update, 1, 5);
+    const auto shared = planning::checkStructural(plan, changes, MechanicsParams{}, model, planning::SolveReuse::update, 3, 5);
+    REQUIRE(alone.steps.size() == shared.steps.size());
+    for (std::size_t i = 0; i < alone.steps.size(); ++i) {
+      CHECK(alone.steps[i].maxUtilisation == shared.steps[i].maxUtilisation);
+      CHECK(alone.steps[i].maxDeflectionM == shared.steps[i].maxDeflectionM);
+      CHECK(alone.steps[i].worstBar == shared.steps[i].worstBar);
+    }
     for (const unsigned threads : {2u, 3u, 7u}) {
       INFO(toString(model) << ", " << threads << " threads");
       const auto cut =
