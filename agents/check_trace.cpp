@@ -325,8 +325,9 @@ class Replay {
           p.gripsAimed = false;
           break;
         case Action::translate:
-          lasts(r, timing.translateSeconds(*bar), "a translate along the bar");
           if (!p.pose) broken("the robot is in the depot");
+          lasts(r, translateSeconds(*p.pose, timing), "a translate along the bar from a hinge of " +
+                                                      core::shortestDouble(p.pose->hingeDeg) + " degrees");
           p.pose = afterTranslate(*p.pose);
           break;
         case Action::detach:

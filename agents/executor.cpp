@@ -184,8 +184,9 @@ class Executor {
   void translate(std::vector<Op>& ops, Pose& pose, std::optional<std::size_t> element) const {
     const std::size_t bar = index_.id(pose.bar);
     const Node from = pose.node;
+    const double seconds = translateSeconds(pose, timing_);
     pose = afterTranslate(pose);
-    pushOp(ops, Action::translate, bar, from, element, timing_.translateSeconds(pose.bar), pose);
+    pushOp(ops, Action::translate, bar, from, element, seconds, pose);
   }
 
   void follow(std::vector<Op>& ops, Pose& pose, const Route& route) const {

@@ -108,7 +108,9 @@ double HingeTiming::value(std::string_view key) const {
   return info->real ? this->*(info->real) : static_cast<double>(this->*(info->whole));
 }
 
-double HingeTiming::translateSeconds(const planning::Bar& bar) const { return barLengthM(bar) / translate_speed_m_s; }
+double HingeTiming::rollSeconds(const planning::Bar& bar) const { return barLengthM(bar) / translate_speed_m_s; }
+
+double HingeTiming::translateSeconds(const planning::Bar& bar) const { return rollSeconds(bar) + grip_s + release_s; }
 
 double HingeTiming::rotateSeconds(double degrees) const { return degrees / rotate_rate_deg_s; }
 

@@ -40,7 +40,10 @@ struct HingeTiming {
   double value(std::string_view key) const;
 
   double barLengthM(const planning::Bar& bar) const;
-  double translateSeconds(const planning::Bar& bar) const;  // one end to the other
+  double rollSeconds(const planning::Bar& bar) const;  // wheels along the whole bar
+  // The least a translate to the other end takes (a straight robot): the roll and the hand-over
+  // to the trailing half on the way, a grip and a release (robot.hpp's translateSeconds).
+  double translateSeconds(const planning::Bar& bar) const;
   double rotateSeconds(double degrees) const;
   double swingSeconds(double degrees) const;
   bool operator==(const HingeTiming&) const = default;

@@ -12,10 +12,11 @@ namespace {
 constexpr std::array<std::string_view, 11> kNames{"start",     "rotate", "step",   "grip",  "release", "translate",
                                                   "detach",    "attach", "store",  "retrieve", "wait"};
 
-// The part of `direction` perpendicular to `axis` (both unit), normalised; zero when parallel.
-Eigen::Vector3d perpendicular(const Eigen::Vector3d& direction, const Eigen::Vector3d& axis) {
+// The part of `direction` perpendicular to `axis` (both unit), normalised; `kept` when they are
+// parallel (a straight robot: the fold side stays where the hinge axis is).
+Eigen::Vector3d perpendicular(const Eigen::Vector3d& direction, const Eigen::Vector3d& axis, const Eigen::Vector3d& kept) {
   const Eigen::Vector3d p = direction - direction.dot(axis) * axis;
-  return p.norm() < 1e-9 ? Eigen::Vector3d::Zero() : p.normalized();
+  return p.norm() < 1e-9 ? kept : p.normalized();
 }
 
 }  // namespace
@@ -34,7 +35,8 @@ planning::Node otherEnd(const planning::Bar& bar, const planning::Node& end) { r
 StepMotion stepMotion(const Pose& pose, const planning::Bar& next) {
   StepMotion m;
   m.hingeDeg = angleAtNodeDeg(pose.bar, next, pose.node);
-  const Eigen::Vector3d wanted = perpendicular(rayFrom(next, pose.node), rayFrom(pose.bar, pose.node));
+  // A straight step needs no rotation: the free half swings to 180 degrees in any plane.
+  const Eigen::Vector3d wanted = perpendicular(rayFrom(next, pose.node), rayFrom(pose.bar, pose.node), Eigen::Vector3d::Zero());
   m.rotateDeg = angleDeg(pose.free, wanted);
   m.swingDeg = std::abs(m.hingeDeg - pose.hingeDeg);
   return m;
@@ -47,15 +49,14 @@ bool hingeReaches(const planning::Bar& held, const planning::Bar& next, const pl
 
 Pose afterRotate(const Pose& pose, const planning::Bar& next) {
   Pose p = pose;
-  const Eigen::Vector3d wanted = perpendicular(rayFrom(next, pose.node), rayFrom(pose.bar, pose.node));
-  if (wanted.norm() > 0) p.free = wanted;
+  p.free = perpendicular(rayFrom(next, pose.node), rayFrom(pose.bar, pose.node), pose.free);
   return p;
 }
 
 Pose afterSwing(const Pose& pose, const planning::Bar& next) {
   Pose p = pose;
   p.hingeDeg = angleAtNodeDeg(pose.bar, next, pose.node);
-  p.free = perpendicular(rayFrom(next, pose.node), rayFrom(pose.bar, pose.node));
+  p.free = perpendicular(rayFrom(next, pose.node), rayFrom(pose.bar, pose.node), pose.free);
   return p;
 }
 
@@ -64,13 +65,19 @@ Pose afterStep(const Pose& pose, const planning::Bar& next) {
   p.bar = next;
   p.node = pose.node;
   p.hingeDeg = angleAtNodeDeg(pose.bar, next, pose.node);
-  p.free = perpendicular(rayFrom(pose.bar, pose.node), rayFrom(next, pose.node));
+  // In line, the fold side seen from `next` is the one seen from the old bar (the axis is kept).
+  p.free = perpendicular(rayFrom(pose.bar, pose.node), rayFrom(next, pose.node), pose.free);
   return p;
+}
+
+double translateSeconds(const Pose& pose, const HingeTiming& timing) {
+  return timing.swingSeconds(kMaxHingeDeg - pose.hingeDeg) + timing.translateSeconds(pose.bar);
 }
 
 Pose afterTranslate(const Pose& pose) {
   Pose p = pose;
   p.node = otherEnd(pose.bar, pose.node);
+  p.hingeDeg = kMaxHingeDeg;
   return p;
 }
 

@@ -168,6 +168,27 @@ TEST_CASE("the checker rejects rows faster or slower than the timing model and t
     t.erase(t.begin() + static_cast<long>(i));
     CHECK_THAT(check(t).violation, Catch::Contains("steps without the rotation of"));
   }
+  SECTION("a translate timed as a bare roll, without straightening and the hand-over") {
+    Trace t = goodTrace();
+    std::size_t i = firstRow(t, Action::translate);
+    const HingeTiming timing;
+    const auto rolled = [&](const TraceRow& r) { return timing.rollSeconds(*planning::makeBar(*r.a, *r.b)); };
+    t[i].end = t[i].start + rolled(t[i]);
+    CHECK_THAT(check(t).violation, Catch::Contains("for a translate along the bar from a hinge of"));
+  }
+  SECTION("the rotation after a straight stretch dropped: the hinge axis was kept") {
+    Trace t = goodTrace();
+    // A rotate right after the robot's translate, which left it straight.
+    std::optional<std::size_t> found;
+    std::vector<Action> last(check(t).robots, Action::start);
+    for (std::size_t i = 0; i < t.size() && !found; ++i) {
+      if (t[i].action == Action::rotate && last[t[i].robot] == Action::translate) found = i;
+      last[t[i].robot] = t[i].action;
+    }
+    REQUIRE(found);
+    t.erase(t.begin() + static_cast<long>(*found));
+    CHECK_THAT(check(t).violation, Catch::Contains("steps without the rotation of"));
+  }
   SECTION("a trace checked against another timing model") {
     HingeTiming slower;
     slower.detach_s = 7;

@@ -14,8 +14,9 @@ using planning::Node;
 TEST_CASE("the defaults are valid and durations follow the geometry", "[timing]") {
   const HingeTiming t;
   CHECK_NOTHROW(validate(t, "defaults"));
-  CHECK(t.translateSeconds(bar({0, 0, 0}, {1, 0, 0})) == Approx(0.30 / 0.05));
-  CHECK(t.translateSeconds(bar({0, 0, 0}, {1, 1, 0})) == Approx(std::sqrt(2.0) * 0.30 / 0.05));
+  CHECK(t.rollSeconds(bar({0, 0, 0}, {1, 0, 0})) == Approx(0.30 / 0.05));
+  CHECK(t.rollSeconds(bar({0, 0, 0}, {1, 1, 0})) == Approx(std::sqrt(2.0) * 0.30 / 0.05));
+  CHECK(t.translateSeconds(bar({0, 0, 0}, {1, 1, 0})) == Approx(std::sqrt(2.0) * 0.30 / 0.05 + 2.0 + 1.5));
   CHECK(t.rotateSeconds(90) == Approx(2.0));
   CHECK(t.swingSeconds(45) == Approx(1.5));
 }
@@ -41,6 +42,38 @@ TEST_CASE("a step rotates into the plane of the next bar and swings the hinge", 
   CHECK(second.rotateDeg == Approx(90));  // from the xy plane into the yz plane
   CHECK(second.swingDeg == Approx(0));
   CHECK(afterTranslate(p).node == Node{0, 1, 0});
+}
+
+TEST_CASE("a straight robot keeps its hinge axis, so the next bend pays the rotation from it", "[timing][robot]") {
+  const Node o{0, 0, 0};
+  Pose p{bar(o, {1, 0, 0}), o};
+  p = afterStep(p, bar(o, {0, 1, 0}));  // bent in the xy plane: the free half folds towards +x
+  CHECK(p.free.isApprox(Eigen::Vector3d(1, 0, 0)));
+  const StepMotion straight = stepMotion(p, bar({0, -1, 0}, o));
+  CHECK(straight.rotateDeg == Approx(0));  // in line: no plane to turn into
+  CHECK(straight.swingDeg == Approx(90));
+  p = afterStep(p, bar({0, -1, 0}, o));  // straight now, on the -y side
+  CHECK(p.hingeDeg == Approx(180));
+  CHECK(p.free.isApprox(Eigen::Vector3d(1, 0, 0)));  // the axis (z) has not moved
+  const StepMotion bend = stepMotion(p, bar(o, {0, 0, 1}));
+  CHECK(bend.rotateDeg == Approx(90));  // from the xy plane into the yz plane
+  CHECK(bend.swingDeg == Approx(90));
+  CHECK(stepMotion(p, bar(o, {-1, 0, 0})).rotateDeg == Approx(180));  // folding to -x: half a turn
+}
+
+TEST_CASE("a translate straightens the hinge, hands over to the trailing half and keeps the axis", "[timing][robot]") {
+  const HingeTiming t;
+  const Node o{0, 0, 0};
+  Pose p = afterStep(Pose{bar(o, {1, 0, 0}), o}, bar(o, {0, 1, 0}));  // hinge at 90 degrees
+  CHECK(translateSeconds(p, t) == Approx(90 / 30.0 + 0.30 / 0.05 + 2.0 + 1.5));
+  p = afterTranslate(p);
+  CHECK(p.node == Node{0, 1, 0});
+  CHECK(p.hingeDeg == Approx(180));
+  CHECK(p.free.isApprox(Eigen::Vector3d(1, 0, 0)));
+  CHECK(translateSeconds(p, t) == Approx(t.translateSeconds(p.bar)));  // straight: nothing to unfold
+  const Node top{0, 1, 0};
+  CHECK(stepMotion(p, bar(top, {0, 1, 1})).rotateDeg == Approx(90));  // the far end's bend turns from +x
+  CHECK(stepMotion(p, bar(top, {1, 1, 0})).rotateDeg == Approx(0));
 }
 
 TEST_CASE("timing files: INI syntax, overrides and printing round trip", "[timing][ini]") {
