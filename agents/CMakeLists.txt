@@ -10,6 +10,10 @@ add_library(trussmorph_agents
   move_dependencies.cpp
   lower_bound.cpp
   reservations.cpp
+  itinerary.cpp
+  robot_assigner.cpp
+  trace_recorder.cpp
+  rule_monitor.cpp
   dispatch_policy.cpp
   dispatch_policies.cpp
   sequential_policy.cpp

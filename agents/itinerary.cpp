@@ -1,0 +1,133 @@
+#include "agents/itinerary.hpp"
+
+#include <algorithm>
+
+namespace trussmorph::agents {
+
+using planning::Bar;
+using planning::Node;
+
+void ItineraryBuilder::push(std::vector<Op>& ops, Action action, std::optional<std::size_t> bar, const Node& node,
+                            std::optional<std::size_t> element, double seconds, std::optional<Pose> after) const {
+  ops.push_back(Op{action, bar, node, element, seconds, std::move(after)});
+}
+
+// rotate (when needed) and swing the free half towards `next`; the pose is updated.
+void ItineraryBuilder::aim(std::vector<Op>& ops, Pose& pose, std::size_t next, std::optional<std::size_t> element) const {
+  const Bar& bar = index_.bar(next);
+  const StepMotion m = stepMotion(pose, bar);
+  if (m.rotateDeg > 1e-9) {
+    pose = afterRotate(pose, bar);
+    push(ops, Action::rotate, index_.id(pose.bar), pose.node, element, timing_.rotateSeconds(m.rotateDeg), pose);
+  }
+  pose = afterSwing(pose, bar);
+  push(ops, Action::step, next, pose.node, element, timing_.swingSeconds(m.swingDeg), pose);
+}
+
+void ItineraryBuilder::stepOnto(std::vector<Op>& ops, Pose& pose, std::size_t next,
+                                std::optional<std::size_t> element) const {
+  const std::size_t held = index_.id(pose.bar);
+  const Pose before = pose;
+  aim(ops, pose, next, element);
+  push(ops, Action::grip, next, pose.node, element, timing_.grip_s, pose);
+  pose = afterStep(before, index_.bar(next));
+  push(ops, Action::release, held, pose.node, element, timing_.release_s, pose);
+}
+
+void ItineraryBuilder::translate(std::vector<Op>& ops, Pose& pose, std::optional<std::size_t> element) const {
+  const std::size_t bar = index_.id(pose.bar);
+  const Node from = pose.node;
+  const double seconds = translateSeconds(pose, timing_);
+  pose = afterTranslate(pose);
+  push(ops, Action::translate, bar, from, element, seconds, pose);
+}
+
+std::vector<Op> ItineraryBuilder::routeOps(const Route& route, bool entering, Pose& pose) const {
+  std::vector<Op> ops;
+  if (entering) {
+    const Bar& bar = index_.bar(route.front().bar);
+    pose = Pose{bar, route.front().end == 0 ? bar.a : bar.b};
+    push(ops, Action::grip, route.front().bar, pose.node, std::nullopt, timing_.grip_s, pose);
+  }
+  for (std::size_t k = 1; k < route.size(); ++k) {
+    if (route[k].bar == route[k - 1].bar) {
+      translate(ops, pose, std::nullopt);
+    } else {
+      stepOnto(ops, pose, route[k].bar, std::nullopt);
+    }
+  }
+  return ops;
+}
+
+void ItineraryBuilder::taskOps(std::vector<Op>& ops, const Task& t, Pose& pose) const {
+  const std::optional<std::size_t> element = t.element;
+  if (t.fromBar) {
+    aim(ops, pose, *t.fromBar, std::nullopt);
+    push(ops, Action::grip, *t.fromBar, pose.node, std::nullopt, timing_.grip_s, pose);
+    push(ops, Action::detach, *t.fromBar, pose.node, element, timing_.detach_s, pose);
+  } else {
+    push(ops, Action::retrieve, std::nullopt, pose.node, element, timing_.retrieve_s, pose);
+  }
+  for (std::size_t i = 0; i < t.pathBars.size(); ++i) {
+    translate(ops, pose, element);
+    if (i + 1 < t.pathBars.size()) stepOnto(ops, pose, t.pathBars[i + 1], element);
+  }
+  if (t.toBar) {
+    aim(ops, pose, *t.toBar, element);
+    push(ops, Action::attach, *t.toBar, pose.node, element, timing_.attach_s, pose);
+  } else {
+    push(ops, Action::store, std::nullopt, pose.node, element, timing_.store_s, pose);
+  }
+}
+
+void ItineraryBuilder::leaveOps(std::vector<Op>& ops, const Pose& pose) const {
+  push(ops, Action::release, index_.id(pose.bar), pose.node, std::nullopt, timing_.release_s, std::nullopt);
+}
+
+double ItineraryBuilder::seconds(std::span<const Op> ops) {
+  double total = 0;
+  for (const Op& op : ops) total += op.seconds;
+  return total;
+}
+
+void ItineraryBuilder::timeHolds(Itinerary& it, std::span<const std::size_t> held) const {
+  std::vector<std::pair<std::size_t, double>> open;
+  for (std::size_t slot : held) open.emplace_back(slot, -kForever);
+  double t = 0;
+  auto isOpen = [&](std::size_t slot) {
+    return std::any_of(open.begin(), open.end(), [&](const auto& o) { return o.first == slot; });
+  };
+  auto start = [&](std::size_t slot, double from) {
+    if (!isOpen(slot)) open.emplace_back(slot, from);
+  };
+  auto close = [&](std::size_t slot, double end) {
+    const auto found = std::find_if(open.begin(), open.end(), [&](const auto& o) { return o.first == slot; });
+    if (found == open.end()) return;
+    if (found->second == -kForever) {
+      it.heldUntil.emplace_back(slot, end);
+    } else {
+      it.holds.push_back(Occupancy{slot, found->second, end});
+    }
+    open.erase(found);
+  };
+  for (const Op& op : it.ops) {
+    const double end = t + op.seconds;
+    const bool opens = (op.action == Action::step && structure_.present(*op.bar)) ||
+                       (op.action == Action::grip && !isOpen(*op.bar));
+    if (opens) open.emplace_back(*op.bar, t);
+    start(nodeSlot(op.node), t);
+    if (op.action == Action::translate) {
+      start(nodeSlot(otherEnd(index_.bar(*op.bar), op.node)), t);
+      close(nodeSlot(op.node), end);
+    }
+    if (op.action == Action::release) close(*op.bar, end);
+    if (op.action == Action::release && !op.after) close(nodeSlot(op.node), end);
+    if (op.action == Action::detach) close(*op.bar, kForever);
+    t = end;
+  }
+  for (const auto& [slot, from] : open) {
+    if (from != -kForever) it.holds.push_back(Occupancy{slot, from, kForever});
+  }
+}
+
+}  // namespace trussmorph::agents

@@ -1,0 +1,204 @@
+#include "agents/robot_assigner.hpp"
+
+#include <algorithm>
+
+namespace trussmorph::agents {
+
+using planning::Bar;
+
+RobotAssigner::RobotAssigner(const BarIndex& index, const HingeTiming& timing, const RoutePlanner& routes,
+                             const ItineraryBuilder& build, const planning::LiveStructure& structure,
+                             const Reservations& reservations, const std::vector<RobotState>& robots,
+                             const Assignment& assignment, std::uint64_t seed)
+    : index_(index),
+      timing_(timing),
+      routes_(routes),
+      build_(build),
+      structure_(structure),
+      reservations_(reservations),
+      robots_(robots),
+      assignment_(assignment),
+      seed_(seed),
+      idleOn_(index.size()),
+      idleAt_(index.nodeCount()) {}
+
+std::size_t RobotAssigner::tieKey(std::size_t robot) const {
+  return (robot + robots_.size() - seed_ % robots_.size()) % robots_.size();
+}
+
+RouteState RobotAssigner::stateOf(const Pose& pose) const {
+  const std::size_t bar = index_.id(pose.bar);
+  return RouteState{bar, index_.endOf(bar, pose.node)};
+}
+
+bool RobotAssigner::idle(std::size_t robot) const {
+  return robots_[robot].mode == Mode::idle && robots_[robot].pose.has_value();
+}
+
+// A bar a robot may plan to hold: present and not held for good by someone else (with
+// `ignoreIdle`, idle robots do not count: they can be sent home).
+bool RobotAssigner::open(std::size_t bar, std::optional<std::size_t> robot, bool ignoreIdle) const {
+  if (!structure_.present(bar)) return false;
+  const auto holder = reservations_.holderForever(bar, robot);
+  return !holder || (ignoreIdle && idle(*holder));
+}
+
+// A node a robot's hinge may plan to pass: not held for good by someone else (with
+// `ignoreIdle`, idle robots do not count).
+bool RobotAssigner::nodeOpen(std::size_t slot, std::optional<std::size_t> robot, bool ignoreIdle) const {
+  const auto holder = reservations_.holderForever(slot, robot);
+  return !holder || (ignoreIdle && idle(*holder));
+}
+
+// A state a robot may plan to stand in: its bar and its node open.
+bool RobotAssigner::stateOpen(const RouteState& s, std::optional<std::size_t> robot, bool ignoreIdle) const {
+  return open(s.bar, robot, ignoreIdle) && nodeOpen(build_.nodeSlot(s), robot, ignoreIdle);
+}
+
+bool RobotAssigner::isEntry(const RouteState& s) const {
+  const Bar& bar = index_.bar(s.bar);
+  return (s.end == 0 ? bar.a : bar.b).z == 0;
+}
+
+// The states where a robot stands ready to start task t.
+std::vector<RouteState> RobotAssigner::workStates(const Task& t) const {
+  if (!t.pathBars.empty()) return {RouteState{t.pathBars.front(), index_.endOf(t.pathBars.front(), t.path.front())}};
+  std::vector<RouteState> states;
+  for (std::size_t bar : index_.barsAt(index_.nodeId(t.path.front()))) {
+    if (bar != t.fromBar) states.push_back(RouteState{bar, index_.endOf(bar, t.path.front())});
+  }
+  return states;
+}
+
+bool RobotAssigner::taskOpen(const Task& t, bool ignoreIdle) const {
+  if (t.fromBar && !open(*t.fromBar, std::nullopt, ignoreIdle)) return false;
+  const bool nodes = std::all_of(t.path.begin(), t.path.end(),
+                                 [&](const Node& n) { return nodeOpen(build_.nodeSlot(n), std::nullopt, ignoreIdle); });
+  return nodes && std::all_of(t.pathBars.begin(), t.pathBars.end(), [&](std::size_t bar) {
+           return bar != t.fromBar && open(bar, std::nullopt, ignoreIdle);
+         });
+}
+
+// A robot the policy may give a move: idle and not benched.
+bool RobotAssigner::usable(const RobotState& r) const { return idle(r.id) && !r.benched && !r.claimed; }
+
+// The way from the nearest available robot (an idle one not in `excluded`, or one climbing on
+// from the depot when `depot`) to task t, found by one search outwards from where the task
+// starts; the route ends there.
+std::optional<std::pair<std::optional<std::size_t>, Route>> RobotAssigner::nearestApproach(
+    const Task& t, std::span<const std::size_t> excluded, bool depot) const {
+  if (!taskOpen(t, false)) return std::nullopt;
+  const auto candidate = [&](const RobotState& r) {
+    return usable(r) && std::find(excluded.begin(), excluded.end(), r.id) == excluded.end();
+  };
+  for (const RobotState& r : robots_) {
+    if (!candidate(r)) continue;
+    idleOn_[index_.id(r.pose->bar)] = r.id;
+    idleAt_[index_.nodeId(r.pose->node)] = r.id;
+  }
+  const auto idleAt = [&](const RouteState& s) { return idleAt_[index_.endNode(s.bar, s.end)]; };
+  // An idle robot's bar and the node its hinge is at are goals, never a way through: at its
+  // node it steps onto the route's bar, elsewhere on its bar it translates first.
+  const auto usable = [&](const RouteState& s) {
+    if (s.bar == t.fromBar) return false;
+    if (idleAt(s)) return true;
+    return idleOn_[s.bar] ? nodeOpen(build_.nodeSlot(s), std::nullopt, false) : stateOpen(s, std::nullopt, false);
+  };
+  const auto goal = [&](const RouteState& s) { return idleAt(s) || idleOn_[s.bar] || (depot && isEntry(s)); };
+  const auto extra = [&](const RouteState& s) {
+    if (idleAt(s) || !idleOn_[s.bar]) return 0.0;
+    return timing_.translateSeconds(index_.bar(s.bar));
+  };
+  std::optional<std::pair<std::optional<std::size_t>, Route>> approach;
+  if (auto found = routes_.shortest(workStates(t), usable, goal, extra)) {
+    std::reverse(found->begin(), found->end());
+    const std::optional<std::size_t> robot = idleAt(found->front()) ? idleAt(found->front()) : idleOn_[found->front().bar];
+    if (robot) {
+      const RouteState at = stateOf(*robots_[*robot].pose);
+      if (at != found->front()) found->insert(found->begin(), at);
+    }
+    approach.emplace(robot, std::move(*found));
+  }
+  for (const RobotState& r : robots_) {
+    if (!candidate(r)) continue;
+    idleOn_[index_.id(r.pose->bar)].reset();
+    idleAt_[index_.nodeId(r.pose->node)].reset();
+  }
+  return approach;
+}
+
+std::optional<Route> RobotAssigner::approachIgnoringIdle(const Task& t) const {
+  if (!taskOpen(t, true)) return std::nullopt;
+  const auto usable = [&](const RouteState& s) { return s.bar != t.fromBar && stateOpen(s, std::nullopt, true); };
+  const auto entry = [&](const RouteState& s) { return isEntry(s); };
+  return routes_.shortest(workStates(t), usable, entry);
+}
+
+std::optional<std::size_t> RobotAssigner::firstInDepot() const {
+  std::optional<std::size_t> best;
+  for (const RobotState& r : robots_) {
+    if (r.mode != Mode::idle || r.pose || r.benched || r.claimed) continue;
+    if (!best || tieKey(r.id) < tieKey(*best)) best = r.id;
+  }
+  return best;
+}
+
+std::optional<Itinerary> RobotAssigner::itineraryFor(const Task& t, double now) const {
+  std::optional<Itinerary> best;
+  std::vector<std::size_t> tried;
+  bool depot = firstInDepot().has_value();
+  const auto left = [&] {
+    return depot || std::any_of(robots_.begin(), robots_.end(), [&](const RobotState& r) {
+             return usable(r) && std::find(tried.begin(), tried.end(), r.id) == tried.end();
+           });
+  };
+  for (std::size_t c = 0; c < assignment_.candidates && left(); ++c) {
+    const auto approach = nearestApproach(t, tried, depot);
+    if (!approach) break;
+    const auto& [robot, route] = *approach;
+    if (robot) {
+      tried.push_back(*robot);
+    } else {
+      depot = false;
+    }
+    Itinerary it;
+    it.robot = robot ? *robot : *firstInDepot();
+    Pose pose = robot ? *robots_[*robot].pose : Pose{};
+    it.ops = build_.routeOps(route, !robot, pose);
+    const double arrival = ItineraryBuilder::seconds(it.ops);
+    build_.taskOps(it.ops, t, pose);
+    if (!schedule(it, robot, now)) {
+      if (assignment_.candidates == 1) break;
+      continue;
+    }
+    it.ready = it.t0 + arrival;
+    const bool atOnce = it.t0 <= now + Reservations::kMargin;
+    if (!best || it.ready < best->ready) best = std::move(it);
+    if (atOnce) break;  // farther robots, by the estimate, would not be ready sooner
+  }
+  return best;
+}
+
+bool RobotAssigner::schedule(Itinerary& it, std::optional<std::size_t> robot, double now) const {
+  std::vector<std::size_t> held;
+  if (robot && robots_[*robot].pose) held = {index_.id(robots_[*robot].pose->bar), build_.nodeSlot(robots_[*robot].pose->node)};
+  build_.timeHolds(it, held);
+  const auto t0 = reservations_.earliestStart(it.holds, robot, now);
+  if (!t0) return false;
+  it.t0 = *t0;
+  return true;
+}
+
+bool RobotAssigner::robotAvailable() const {
+  return std::any_of(robots_.begin(), robots_.end(),
+                     [](const RobotState& r) { return r.mode == Mode::idle && !r.benched && !r.claimed; });
+}
+
+std::optional<Route> RobotAssigner::homeRoute(const RobotState& r, bool ignoreIdle) const {
+  const auto usable = [&](const RouteState& s) { return stateOpen(s, r.id, ignoreIdle); };
+  const auto exit = [&](const RouteState& s) { return isEntry(s); };
+  const RouteState from[] = {stateOf(*r.pose)};
+  return routes_.shortest(from, usable, exit);
+}
+
+}  // namespace trussmorph::agents
