@@ -238,7 +238,7 @@ TEST_CASE("the checker rejects a detach that cuts off part of a structure that w
   planning::Structure source = unitCube();
   source.bars.push_back(bar({1, 1, 1}, {2, 1, 1}));
   const planning::Plan plan =
-      handPlan(source, {move(source, bar({0, 0, 1}, {0, 1, 1}), bar({1, 0, 1}, {2, 0, 1}), {{0, 0, 1}, {1, 0, 1}}),
+      handPlan(source, {oneHopMove(source),
                         move(source, bar({1, 1, 1}, {2, 1, 1}), bar({1, 1, 1}, {1, 1, 2}), {{1, 1, 1}})});
   const CheckedRun run = simulateChecked(plan, 1, "sequential");
   requireGoodRun(run, plan);

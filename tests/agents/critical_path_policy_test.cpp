@@ -114,8 +114,7 @@ TEST_CASE("critical-path keeps a robot that cannot help in the depot", "[critica
   // One move: the graph can never run two at once, so of four robots only one works and the
   // others climb down at the start.
   const planning::Structure cube = unitCube();
-  const planning::Plan plan = handPlan(
-      cube, {move(cube, bar({0, 0, 1}, {0, 1, 1}), bar({1, 0, 1}, {2, 0, 1}), {{0, 0, 1}, {1, 0, 1}})});
+  const planning::Plan plan = handPlan(cube, {oneHopMove(cube)});
   const CheckedRun run = simulateChecked(plan, 4, "critical-path");
   requireGoodRun(run, plan);
   std::set<std::size_t> working;

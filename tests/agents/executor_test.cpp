@@ -63,8 +63,7 @@ void requireWithinBound(const CheckedRun& run, const planning::Plan& plan, const
 
 TEST_CASE("one robot carries a side one hop along the plan's path", "[executor]") {
   const planning::Structure cube = unitCube();
-  const planning::Plan plan = handPlan(
-      cube, {move(cube, bar({0, 0, 1}, {0, 1, 1}), bar({1, 0, 1}, {2, 0, 1}), {{0, 0, 1}, {1, 0, 1}})});
+  const planning::Plan plan = handPlan(cube, {oneHopMove(cube)});
   const CheckedRun run = simulateChecked(plan, 1, "sequential");
   requireGoodRun(run, plan);
   CHECK(loadedHops(run.result.trace) == 1);

@@ -181,8 +181,7 @@ TEST_CASE("built-in pairs split into epochs of several moves, so moves may overl
 
 TEST_CASE("a move's minimum duration counts its fixed actions and translates", "[dependencies]") {
   const planning::Structure cube = unitCube();
-  const planning::Plan plan = handPlan(
-      cube, {move(cube, bar({0, 0, 1}, {0, 1, 1}), bar({1, 0, 1}, {2, 0, 1}), {{0, 0, 1}, {1, 0, 1}})});
+  const planning::Plan plan = handPlan(cube, {oneHopMove(cube)});
   const BarIndex index(plan);
   const HingeTiming timing;
   const std::vector<double> s = minimumSeconds(tasksFromPlan(plan, index), index, timing);

@@ -1,6 +1,6 @@
 // Plans for the agents tests: hand-made ones on a single cube and the planner's built-in pairs,
 // plus a helper that simulates a plan and checks its trace with the independent checker.
-//   planning::Plan p = handPlan(planning::fromCubes("cube", cube), {oneHopMove()});
+//   planning::Plan p = handPlan(unitCube(), {oneHopMove(unitCube())});
 //   CheckedRun run = simulateChecked(p, 4, "window");   // a policy of agents/dispatch_policies.hpp
 #pragma once
 
@@ -58,6 +58,12 @@ inline planning::Plan handPlan(const planning::Structure& source, std::vector<pl
 inline planning::Move move(const planning::Structure& source, const Bar& from, planning::Location to,
                            std::vector<Node> path) {
   return planning::Move{elementAt(source, from), planning::typeOf(from), from, std::move(to), std::move(path)};
+}
+
+// The one-hop move on a unit cube (or a structure holding it): the top side (0,0,1)-(0,1,1)
+// carried one hop, (0,0,1) -> (1,0,1), to a new side (1,0,1)-(2,0,1) outside the cube.
+inline planning::Move oneHopMove(const planning::Structure& source) {
+  return move(source, bar({0, 0, 1}, {0, 1, 1}), bar({1, 0, 1}, {2, 0, 1}), {{0, 0, 1}, {1, 0, 1}});
 }
 
 // The planner's plan for a built-in pair, computed once per process.
