@@ -17,6 +17,7 @@
 #include "agents/dispatch_policy.hpp"
 #include "agents/log.hpp"
 #include "agents/move_dependencies.hpp"
+#include "agents/robot_count.hpp"
 
 namespace trussmorph::agents {
 
@@ -57,11 +58,11 @@ class CriticalPathPolicy final : public DispatchPolicy {
     a.candidates = 4;
     a.waitless = true;
     a.evictForAll = true;
-    const auto [used, estimate] = robotsThatHelp(seconds, setup.robots);
-    a.robotsUsed = used;
+    const RobotCount used = robotsThatHelp(seconds, setup.robots);
+    a.robotsUsed = used.robots;
     agentsLog().debug("critical-path: {} moves in {} epochs, longest chain {} s; estimate {} s with {} of {} robots working",
                       deps_.moves, deps_.epochStart.size(), n > 0 ? *std::max_element(tail_.begin(), tail_.end()) : 0.0,
-                      estimate, a.robotsUsed, setup.robots);
+                      used.estimate, a.robotsUsed, setup.robots);
     return a;
   }
 
@@ -151,19 +152,10 @@ class CriticalPathPolicy final : public DispatchPolicy {
 
   // The robots that help, judged by estimate(): the fewest (at most `robots`) whose estimate is
   // within kEnough of the estimate with a robot for every move; and that estimate.
-  std::pair<std::size_t, double> robotsThatHelp(const std::vector<double>& seconds, std::size_t robots) const {
+  RobotCount robotsThatHelp(const std::vector<double>& seconds, std::size_t robots) const {
     const std::size_t most = std::max<std::size_t>(1, std::min(robots, deps_.moves));
     const double unlimited = estimate(seconds, std::max<std::size_t>(1, deps_.moves));
-    std::size_t low = 1, high = most;  // estimate(high) is good enough, or high == most
-    while (low < high) {
-      const std::size_t mid = low + (high - low) / 2;
-      if (estimate(seconds, mid) <= (1 + kEnough) * unlimited) {
-        high = mid;
-      } else {
-        low = mid + 1;
-      }
-    }
-    return {high, estimate(seconds, high)};
+    return fewestRobotsWithin(most, kEnough, unlimited, [&](std::size_t r) { return estimate(seconds, r); });
   }
 
   MoveDependencies deps_;

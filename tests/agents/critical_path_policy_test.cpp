@@ -6,6 +6,7 @@
 #include <set>
 
 #include "agents/bar_index.hpp"
+#include "agents/robot_count.hpp"
 #include "agents/start_positions.hpp"
 #include "agents/task.hpp"
 #include "sim_fixtures.hpp"
@@ -182,4 +183,30 @@ TEST_CASE("the checker rejects a critical-path trace with a shortened detach or 
     second->b = otherEnd(*other, *first->a);
     CHECK_THAT(checkTrace(t, plan, HingeTiming{}).violation, Catch::Contains("node_capacity 1"));
   }
+}
+
+TEST_CASE("the robot count is the fewest within the tolerance even where the estimate is not monotone", "[critical_path]") {
+  // Estimates by robot count 1..8, 100 s with a robot per move; 105 s is within 5 %. A list
+  // schedule can be slower with more robots, so a bisection would look at 4 (200 s), 6 and 7
+  // and answer 8.
+  const std::vector<double> anomaly{400, 300, 104, 200, 150, 110, 106, 100};
+  std::vector<std::size_t> asked;
+  const auto from = [&](const std::vector<double>& e) {
+    return [&asked, values = &e](std::size_t r) {
+      asked.push_back(r);
+      return values->at(r - 1);
+    };
+  };
+  const RobotCount c = fewestRobotsWithin(8, 0.05, 100, from(anomaly));
+  CHECK(c.robots == 3);
+  CHECK(c.estimate == 104);
+  CHECK(asked == std::vector<std::size_t>{1, 2, 3});  // stops at the first good count
+  // None within 5 % among the counts allowed: the best of them, not the largest.
+  const std::vector<double> none{300, 150, 200};
+  const RobotCount best = fewestRobotsWithin(3, 0.05, 100, from(none));
+  CHECK(best.robots == 2);
+  CHECK(best.estimate == 150);
+  const std::vector<double> ties{300, 150, 150};
+  CHECK(fewestRobotsWithin(3, 0.05, 100, from(ties)).robots == 2);
+  CHECK(fewestRobotsWithin(1, 0.05, 100, from(none)).robots == 1);
 }
