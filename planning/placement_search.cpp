@@ -20,14 +20,7 @@ std::size_t placementCount(const Workspace& w) {
 
 std::vector<Orientation> orientationsOf(const Structure& target) {
   std::vector<Orientation> orientations;
-  std::vector<std::vector<Bar>> barSets;
-  for (int rotation : kRotations) {
-    Orientation& o = orientations.emplace_back(Placement{rotation, 0, 0}, place(target, {rotation, 0, 0}).bars);
-    std::vector<Bar> sorted = o.bars;
-    std::sort(sorted.begin(), sorted.end());
-    o.repeatsEarlier = std::find(barSets.begin(), barSets.end(), sorted) != barSets.end();
-    barSets.push_back(std::move(sorted));
-  }
+  for (int rotation : kRotations) orientations.emplace_back(Placement{rotation, 0, 0}, place(target, {rotation, 0, 0}).bars);
   return orientations;
 }
 

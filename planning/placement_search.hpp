@@ -41,9 +41,6 @@ struct Orientation {
   std::vector<std::int32_t> barAt;     // box cell * 13 + direction -> bar index, or -1
   std::vector<std::size_t> type;       // per bar
   std::vector<std::size_t> direction;  // per bar
-  // The same bars as an orientation of smaller rotation (a symmetric target): each of its
-  // placements ties that one's on cost and moving count, and loses on rotation.
-  bool repeatsEarlier = false;
 
   Orientation(Placement placementOfBars, std::vector<Bar> placedBars)
       : base(placementOfBars), bars(std::move(placedBars)), box(LatticeBox::around(bars)) {
@@ -199,8 +196,7 @@ class Workspace {
   Split split_;
 };
 
-// The target in each of its four rotations, as placed at the origin; a rotation whose bars repeat
-// an earlier one's is marked repeatsEarlier.
+// The target in each of its four rotations, as placed at the origin.
 std::vector<Orientation> orientationsOf(const Structure& target);
 
 // The default solve: per type, a min-cost flow over the union graph (transport.hpp). Gives up

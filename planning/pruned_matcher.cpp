@@ -1,8 +1,11 @@
 // The pruned matcher (the default): exact like the baseline, but placements whose proven lower
 // bound cannot beat the best found are skipped, and each assignment is a min-cost flow over the
 // truss graph (transport.hpp); same placement and cost as the baseline.
+#include <algorithm>
+#include <limits>
 #include <memory>
 #include <queue>
+#include <tuple>
 
 #include "planning/placement_search.hpp"
 
@@ -181,11 +184,92 @@ class FieldBounds {
 
 long total(const std::array<long, kTypeCount>& bounds) { return bounds[0] + bounds[1] + bounds[2]; }
 
+// The lattice isometries of the plane that map the source onto itself (as a rotation or mirror
+// followed by a translation; z stays). Such a map carries each placement of the target onto
+// another placement of an orientation, when the target's image is one, with the same union graph
+// up to the map: the same cost, moving count and feasibility. So a placement is never the best when
+// one of its images comes before it in the key order (rotation, dx, dy), and is skipped.
+class SourceSymmetries {
+ public:
+  explicit SourceSymmetries(const Workspace& w) {
+    const std::vector<Bar> source = sorted(w.source().bars);
+    std::vector<std::vector<Bar>> orientationBars;
+    for (const Orientation& o : w.orientations()) orientationBars.push_back(sorted(o.bars));
+    images_.resize(w.orientations().size());
+    const Node sourceLow = lowest(w.source().bars);
+    for (const PlaneMap& m : kPlaneMaps) {
+      const auto [mapped, low] = image(m, w.source().bars);
+      const Node shift{sourceLow.x - low.x, sourceLow.y - low.y, 0};
+      if (moved(mapped, shift) != source) continue;
+      for (std::size_t k = 0; k < orientationBars.size(); ++k) {
+        const auto [bars, lowK] = image(m, w.orientations()[k].bars);
+        const std::vector<Bar> normal = moved(bars, Node{-lowK.x, -lowK.y, 0});
+        for (std::size_t n = 0; n < orientationBars.size(); ++n) {
+          if (orientationBars[n] == normal) images_[k].push_back({n, m, lowK.x + shift.x, lowK.y + shift.y});
+        }
+      }
+    }
+  }
+
+  // Whether an image of placement (orientation k, dx, dy) comes first in the key order.
+  bool hasEarlierImage(const Workspace& w, std::size_t k, int dx, int dy) const {
+    const Placement p = w.orientations()[k].at(dx, dy);
+    for (const Image& i : images_[k]) {
+      const Node d = apply(i.map, Node{dx, dy, 0});
+      const Placement q = w.orientations()[i.orientation].at(d.x + i.x, d.y + i.y);
+      if (std::tuple{q.rotationDeg, q.dx, q.dy} < std::tuple{p.rotationDeg, p.dx, p.dy}) return true;
+    }
+    return false;
+  }
+
+ private:
+  struct PlaneMap {  // (x, y) -> (xx x + xy y, yx x + yy y)
+    int xx, xy, yx, yy;
+  };
+  static constexpr std::array<PlaneMap, 8> kPlaneMaps{{{1, 0, 0, 1}, {0, -1, 1, 0}, {-1, 0, 0, -1}, {0, 1, -1, 0},
+                                                       {-1, 0, 0, 1}, {1, 0, 0, -1}, {0, 1, 1, 0}, {0, -1, -1, 0}}};
+  struct Image {  // placement (k, d) maps to (orientation, map(d) + (x, y))
+    std::size_t orientation;
+    PlaneMap map;
+    int x, y;
+  };
+
+  static Node apply(const PlaneMap& m, const Node& n) { return {m.xx * n.x + m.xy * n.y, m.yx * n.x + m.yy * n.y, n.z}; }
+  static Node lowest(const std::vector<Bar>& bars) {
+    Node low{std::numeric_limits<int>::max(), std::numeric_limits<int>::max(), 0};
+    for (const Bar& b : bars) {
+      low = Node{std::min({low.x, b.a.x, b.b.x}), std::min({low.y, b.a.y, b.b.y}), 0};
+    }
+    return low;
+  }
+  static std::vector<Bar> sorted(std::vector<Bar> bars) {
+    std::sort(bars.begin(), bars.end());
+    return bars;
+  }
+  // The bars under the map (endpoints in makeBar's order) and their lowest x and y.
+  static std::pair<std::vector<Bar>, Node> image(const PlaneMap& m, const std::vector<Bar>& bars) {
+    std::vector<Bar> out;
+    out.reserve(bars.size());
+    for (const Bar& b : bars) out.push_back(*makeBar(apply(m, b.a), apply(m, b.b)));
+    const Node low = lowest(out);
+    return {std::move(out), low};
+  }
+  static std::vector<Bar> moved(const std::vector<Bar>& bars, const Node& by) {
+    std::vector<Bar> out;
+    out.reserve(bars.size());
+    for (const Bar& b : bars) out.push_back(*makeBar(Node{b.a.x + by.x, b.a.y + by.y, b.a.z}, Node{b.b.x + by.x, b.b.y + by.y, b.b.z}));
+    return sorted(std::move(out));
+  }
+
+  std::vector<std::vector<Image>> images_;  // per orientation
+};
+
 // Best-first over lower bounds that tighten lazily: every placement starts with its field and
 // projection bounds; when it comes first it gets the (stronger, dearer) graph bound; when it comes
 // first again it is solved exactly, and the solve gives up once it cannot beat the best found. The
-// search stops when the first pending bound is above the best exact key. Orientations that repeat
-// an earlier one are skipped (counted as pruned).
+// search stops when the first pending bound is above the best exact key. Placements with an earlier
+// image under a symmetry of the source (SourceSymmetries, which includes an orientation repeating an
+// earlier one) are skipped, counted as pruned.
 class PrunedMatcher final : public Matcher {
  public:
   std::optional<Best> best(Workspace& w, MatchStats& stats) const override {
@@ -199,9 +283,10 @@ class PrunedMatcher final : public Matcher {
       bool operator>(const Pending& other) const { return key > other.key; }
     };
     FieldBounds fieldBounds(w);
+    const SourceSymmetries symmetries(w);
     std::priority_queue<Pending, std::vector<Pending>, std::greater<>> queue;
     w.forEachPlacement([&](std::size_t k, const Orientation& o, int dx, int dy) {
-      if (o.repeatsEarlier) return;
+      if (symmetries.hasEarlierImage(w, k, dx, dy)) return;
       const Split& s = w.split(o, dx, dy);
       const auto bounds = fieldBounds(w, k, dx, dy, s);
       queue.push({keyOf(total(bounds), s.pairs, o, dx, dy), 0, bounds, k, dx, dy});

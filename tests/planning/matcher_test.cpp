@@ -1,6 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <random>
+#include <set>
 
 #include "brute_force_matcher.hpp"
 #include "planning/builtin.hpp"
@@ -66,6 +68,53 @@ TEST_CASE("the matcher agrees with brute force on random polycubes with random d
   REQUIRE(compared >= 30);
 }
 
+namespace {
+
+// A random connected structure joined with its image under a mirror or a half turn of the plane
+// (x -> 2 - x; y -> 2 - y; x <-> y; or both x and y mirrored), so that map is one of its symmetries;
+// drawn again until the two halves share a node.
+Structure symmetricStructure(std::mt19937_64& rng, int bars, int map) {
+  auto image = [&](const Node& n) {
+    switch (map) {
+      case 0: return Node{2 - n.x, n.y, n.z};
+      case 1: return Node{n.x, 2 - n.y, n.z};
+      case 2: return Node{n.y, n.x, n.z};
+      default: return Node{2 - n.x, 2 - n.y, n.z};
+    }
+  };
+  while (true) {
+    const Structure half = testing::randomBarStructure(rng, bars, 2);
+    std::set<Node> nodes;
+    for (const Bar& b : half.bars) nodes.insert({b.a, b.b});
+    if (std::none_of(nodes.begin(), nodes.end(), [&](const Node& n) { return nodes.count(image(n)) > 0; })) continue;
+    std::set<Bar> all(half.bars.begin(), half.bars.end());
+    for (const Bar& b : half.bars) all.insert(*makeBar(image(b.a), image(b.b)));
+    return Structure{"symmetric", {all.begin(), all.end()}};
+  }
+}
+
+}  // namespace
+
+TEST_CASE("on sources with a mirror or half-turn symmetry the pruned matcher skips symmetric images and agrees with brute force") {
+  std::mt19937_64 rng(515);
+  int compared = 0;
+  for (int trial = 0; trial < 80; ++trial) {
+    const Structure source = symmetricStructure(rng, 2 + static_cast<int>(rng() % 4), trial % 4);
+    const Structure target = trial % 2 == 0 ? symmetricStructure(rng, 2 + static_cast<int>(rng() % 4), (trial / 2) % 4)
+                                            : testing::randomBarStructure(rng, 2 + static_cast<int>(rng() % 6), 2);
+    const auto reference = testing::bruteForceMatch(source, target, 10);
+    const auto pruned = match(source, target, *findMatcher("pruned"));
+    INFO("trial " << trial);
+    REQUIRE(reference.has_value() == pruned.has_value());
+    if (!reference || reference->tooLarge) continue;
+    REQUIRE(pruned->cost == reference->cost);
+    REQUIRE(pruned->placement == Placement{reference->rotation, reference->dx, reference->dy});
+    REQUIRE(pruned->pairs.size() == reference->moving);
+    ++compared;
+  }
+  REQUIRE(compared >= 50);
+}
+
 TEST_CASE("the pruned matcher returns the baseline's answer on every built-in pair") {
   const auto names = builtinNames();
   for (std::size_t i = 0; i < names.size(); ++i) {
@@ -109,7 +158,7 @@ TEST_CASE("leftovers and unbuilt bars account for the size difference per type")
   REQUIRE(up->unbuilt.size() == 8);
 }
 
-TEST_CASE("a target with fourfold symmetry is solved in one orientation, with the baseline's answer") {
+TEST_CASE("a target with fourfold symmetry on a symmetric source is solved once per class of images, with the baseline's answer") {
   const Structure tower = generateTower(12);
   const Structure column = generateBox(2, 2, 3);
   const auto pruned = match(tower, column, *findMatcher("pruned"));
