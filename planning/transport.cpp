@@ -170,7 +170,7 @@ long TransportSolver::remainingBound(long remaining) {
 // Augmenting paths along arcs of zero reduced cost (all of them shortest paths), found by one
 // depth-first search with current-arc cursors: a node whose arcs are used up is dead for the rest of
 // the search, and the nodes of an augmented path become free again. Each path carries one unit
-// (the source's arcs have capacity one). Paths this search misses are found in the next phase.
+// (the source's arcs have capacity one). Paths this search misses are found by the next search.
 long TransportSolver::blockingFlows(long limit) {
   long total = 0;
   auto enter = [&](std::size_t v) {
@@ -305,7 +305,15 @@ Transport TransportSolver::solve(const GridGraph& graph, std::span<const std::ar
       result.status = TransportStatus::abandoned;
       break;
     }
-    const long pushed = blockingFlows(need - sent);
+    // Search again until a search augments nothing: such a search is a plain depth-first search that
+    // visited everything the source reaches at zero reduced cost, so no shortest path is left and
+    // the next phase's paths cost more. (One search, whose dead nodes stay dead across its
+    // augmentations, misses many; a new phase per search would repeat the whole Dijkstra.)
+    long pushed = 0;
+    for (long more = 1; more > 0 && sent + pushed < need;) {
+      more = blockingFlows(need - sent - pushed);
+      pushed += more;
+    }
     if (pushed == 0) throw std::logic_error("transport: no flow along a shortest path");
     sent += pushed;
     result.cost += pushed * pathCost;
