@@ -95,22 +95,22 @@ ElementMatrix ElementModel::stiffness(const Eigen::Vector3d& delta) const {
 }
 
 ElementModel::Geometry ElementModel::geometry(const Eigen::Vector3d& delta) const {
-  return {localAxes(delta), params_.side_length_m * delta.norm()};
+  const double length = params_.side_length_m * delta.norm();
+  return {localAxes(delta), length, frameCoefficients(length)};
 }
 
 MemberEndForces ElementModel::endForces(const Geometry& geometry, const ElementVector& displacements) const {
-  const double length = geometry.lengthM;
   MemberEndForces out;
   if (model_ == Model::pin) {
     const Eigen::Vector3d stretch = displacements.segment<3>(3) - displacements.segment<3>(0);
-    out.axialN = params_.youngs_modulus_pa * area_ / length * geometry.axes.row(0).dot(stretch);
+    out.axialN = geometry.coefficients.axial * geometry.axes.row(0).dot(stretch);
     return out;
   }
   const Eigen::Matrix3d& r = geometry.axes;
   Eigen::Matrix<double, 12, 1> u;
   for (int block = 0; block < 4; ++block) u.segment<3>(3 * block) = r * displacements.segment<3>(3 * block);
   // Rows 0 and 3-5, 9-11 of localFrameStiffness(length) * u: the axial force and the end moments.
-  const auto [axial, torsion, k12, k6, k4, k2] = frameCoefficients(length);
+  const auto [axial, torsion, k12, k6, k4, k2] = geometry.coefficients;
   const double twist = torsion * (u(3) - u(9));
   const double sway = k6 * (u(8) - u(2));  // the bending about y shared by both ends
   const double lean = k6 * (u(1) - u(7));  // and about z

@@ -29,11 +29,17 @@ class ElementModel {
   // `delta` is b - a in lattice units. Dofs: a's then b's; per node x, y, z translations and, in
   // the frame model, rotations about x, y, z.
   ElementMatrix stiffness(const Eigen::Vector3d& delta) const;
+  // The beam's stiffness coefficients at one length: axial EA/L, torsion GJ/L and the bending
+  // terms 12EI/L³, 6EI/L², 4EI/L, 2EI/L.
+  struct FrameCoefficients {
+    double axial, torsion, k12, k6, k4, k2;
+  };
   // What the end forces need of a member's shape, worked out once per member: its local axes
-  // (rows: along the bar, then two perpendiculars) and its length in metres.
+  // (rows: along the bar, then two perpendiculars), its length in metres and its coefficients.
   struct Geometry {
     Eigen::Matrix3d axes;
     double lengthM = 0;
+    FrameCoefficients coefficients{};
   };
   Geometry geometry(const Eigen::Vector3d& delta) const;
   // From the element's global end displacements (a's dofs then b's).
@@ -42,11 +48,6 @@ class ElementModel {
   double utilisation(const MemberEndForces& forces, double lengthM) const;
 
  private:
-  // The beam's stiffness coefficients at one length: axial EA/L, torsion GJ/L and the bending
-  // terms 12EI/L³, 6EI/L², 4EI/L, 2EI/L.
-  struct FrameCoefficients {
-    double axial, torsion, k12, k6, k4, k2;
-  };
   FrameCoefficients frameCoefficients(double length) const;
   Eigen::Matrix<double, 12, 12> localFrameStiffness(double length) const;
 

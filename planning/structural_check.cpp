@@ -125,7 +125,8 @@ StructuralReport checkStructural(const Plan& plan, std::span<const StructuralCha
     State replayed = initial;
     for (const StructuralChange& c : changes) stepCount += apply(plan, universe, c, replayed) ? 1 : 0;
   }
-  const std::size_t runCount = std::clamp<std::size_t>((stepCount + std::max<std::size_t>(runSteps, 1) - 1) / std::max<std::size_t>(runSteps, 1), 1, stepCount);
+  const std::size_t perRun = std::max<std::size_t>(runSteps, 1);
+  const std::size_t runCount = std::clamp<std::size_t>((stepCount + perRun - 1) / perRun, 1, stepCount);
   std::vector<Run> runs(runCount);
   {
     State replayed = initial;
