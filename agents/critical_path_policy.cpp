@@ -58,6 +58,8 @@ class CriticalPathPolicy final : public DispatchPolicy {
     a.candidates = 4;
     a.waitless = true;
     a.evictForAll = true;
+    a.innerWaits = true;
+    a.takeFromWay = true;
     const RobotCount used = robotsThatHelp(seconds, setup.robots);
     a.robotsUsed = used.robots;
     agentsLog().debug("critical-path: {} moves in {} epochs, longest chain {} s; estimate {} s with {} of {} robots working",
@@ -101,7 +103,7 @@ class CriticalPathPolicy final : public DispatchPolicy {
 
  private:
   static constexpr std::size_t kEpochs = 2;  // how many unfinished epochs are offered
-  static constexpr double kEnough = 0.05;     // robots beyond an estimate this close to the best do not help
+  static constexpr double kEnough = 0.15;     // robots beyond an estimate this close to the best do not help
   using Key = std::pair<double, std::size_t>;  // (-tail, move): longest remaining chain first, then plan order
   Key key(std::size_t m) const { return {-tail_[m], m}; }
 

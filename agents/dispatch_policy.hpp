@@ -38,6 +38,8 @@ struct Assignment {
   std::size_t candidates = 1;  // robots timed exactly per move, nearest by route estimate first
   bool waitless = false;       // start a move only when its robot can set off at once; else retry then
   bool evictForAll = false;    // send idle robots out of the way of every blocked move, not only the first
+  bool innerWaits = false;     // robots may wait inside an itinerary (keeping their bar and node)
+  bool takeFromWay = false;    // an idle robot on a move's path may take it (not only be sent home)
   bool byPriority = false;     // admit all offered moves first, then give robots in prioritize() order
   std::size_t robotsUsed = 0;  // robots [0, robotsUsed) work; the others stay in (or go to) the depot
 };

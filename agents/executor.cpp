@@ -146,7 +146,7 @@ class Executor {
       const Task& t = *move;
       const std::size_t m = t.move;
       const bool evicts = m == nextMove_ || assignment_.evictForAll;
-      const bool open = assign_.taskOpen(t, false);
+      const bool open = assign_.taskOpen(t, assignment_.takeFromWay);
       std::string why = open ? policy_->admission(t, pending, structure)
                              : "waits: its element or a bar of its path is held";
       if (!open && evicts) evictFor(t);
@@ -282,7 +282,8 @@ class Executor {
 
   // ---- execution ------------------------------------------------------------------------
 
-  // The robot's next op ends `seconds` from now; a wait row reaches back to when it went idle.
+  // The robot's next op ends `seconds` from now; the wait before an itinerary reaches back to
+  // when the robot went idle (commit() sets opStart), a wait inside it starts now.
   void scheduleFront(RobotState& r) {
     const std::size_t id = r.id;
     if (r.ops.front().action != Action::wait) r.opStart = sim_.now();
@@ -305,6 +306,7 @@ class Executor {
     if (r.ops.empty()) {
       finishItinerary(r);
     } else {
+      r.opStart = sim_.now();
       scheduleFront(r);
     }
     dispatch();

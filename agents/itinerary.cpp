@@ -90,43 +90,52 @@ double ItineraryBuilder::seconds(std::span<const Op> ops) {
   return total;
 }
 
-void ItineraryBuilder::timeHolds(Itinerary& it, std::span<const std::size_t> held) const {
-  std::vector<std::pair<std::size_t, double>> open;
-  for (std::size_t slot : held) open.emplace_back(slot, -kForever);
-  double t = 0;
+std::vector<HoldSpan> ItineraryBuilder::holdSpans(std::span<const Op> ops, std::span<const std::size_t> held) const {
+  std::vector<HoldSpan> spans;
+  std::vector<std::pair<std::size_t, std::size_t>> open;  // (slot, the op that opened it)
+  for (std::size_t slot : held) open.emplace_back(slot, HoldSpan::kHeld);
   auto isOpen = [&](std::size_t slot) {
     return std::any_of(open.begin(), open.end(), [&](const auto& o) { return o.first == slot; });
   };
-  auto start = [&](std::size_t slot, double from) {
-    if (!isOpen(slot)) open.emplace_back(slot, from);
+  auto start = [&](std::size_t slot, std::size_t op) {
+    if (!isOpen(slot)) open.emplace_back(slot, op);
   };
-  auto close = [&](std::size_t slot, double end) {
+  auto close = [&](std::size_t slot, std::size_t op) {
     const auto found = std::find_if(open.begin(), open.end(), [&](const auto& o) { return o.first == slot; });
     if (found == open.end()) return;
-    if (found->second == -kForever) {
-      it.heldUntil.emplace_back(slot, end);
-    } else {
-      it.holds.push_back(Occupancy{slot, found->second, end});
-    }
+    spans.push_back(HoldSpan{slot, found->second, op});
     open.erase(found);
   };
-  for (const Op& op : it.ops) {
-    const double end = t + op.seconds;
+  for (std::size_t k = 0; k < ops.size(); ++k) {
+    const Op& op = ops[k];
     const bool opens = (op.action == Action::step && structure_.present(*op.bar)) ||
                        (op.action == Action::grip && !isOpen(*op.bar));
-    if (opens) open.emplace_back(*op.bar, t);
-    start(nodeSlot(op.node), t);
+    if (opens) open.emplace_back(*op.bar, k);
+    start(nodeSlot(op.node), k);
     if (op.action == Action::translate) {
-      start(nodeSlot(otherEnd(index_.bar(*op.bar), op.node)), t);
-      close(nodeSlot(op.node), end);
+      start(nodeSlot(otherEnd(index_.bar(*op.bar), op.node)), k);
+      close(nodeSlot(op.node), k);
     }
-    if (op.action == Action::release) close(*op.bar, end);
-    if (op.action == Action::release && !op.after) close(nodeSlot(op.node), end);
-    if (op.action == Action::detach) close(*op.bar, kForever);
-    t = end;
+    if (op.action == Action::release) close(*op.bar, k);
+    if (op.action == Action::release && !op.after) close(nodeSlot(op.node), k);
+    if (op.action == Action::detach) close(*op.bar, HoldSpan::kNever);
   }
   for (const auto& [slot, from] : open) {
-    if (from != -kForever) it.holds.push_back(Occupancy{slot, from, kForever});
+    if (from != HoldSpan::kHeld) spans.push_back(HoldSpan{slot, from, HoldSpan::kNever});
+  }
+  return spans;
+}
+
+void ItineraryBuilder::timeHolds(Itinerary& it, std::span<const std::size_t> held) const {
+  std::vector<double> starts{0};
+  for (const Op& op : it.ops) starts.push_back(starts.back() + op.seconds);
+  const auto end = [&](std::size_t op) { return op == HoldSpan::kNever ? kForever : starts[op + 1]; };
+  for (const HoldSpan& s : holdSpans(it.ops, held)) {
+    if (s.open == HoldSpan::kHeld) {
+      it.heldUntil.emplace_back(s.slot, end(s.close));
+    } else {
+      it.holds.push_back(Occupancy{s.slot, starts[s.open], end(s.close)});
+    }
   }
 }
 

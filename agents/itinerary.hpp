@@ -30,6 +30,16 @@ struct Op {
   std::optional<Pose> after;           // nullopt: the robot is in the depot afterwards
 };
 
+// A reservation slot an itinerary holds, by op index: from the start of op `open` (kHeld: held
+// before the itinerary) to the end of op `close` (kNever: held for good).
+struct HoldSpan {
+  static constexpr std::size_t kHeld = static_cast<std::size_t>(-1);
+  static constexpr std::size_t kNever = static_cast<std::size_t>(-1);
+  std::size_t slot = 0;
+  std::size_t open = 0;
+  std::size_t close = 0;
+};
+
 // A timed itinerary for one robot: its actions from a start time t0 on, and the bars and nodes
 // (reservation slots) it holds.
 struct Itinerary {
@@ -39,6 +49,7 @@ struct Itinerary {
   std::vector<std::pair<std::size_t, double>> heldUntil;  // relative end of those holds, if they end
   double t0 = 0;
   double ready = 0;                    // absolute time it stands ready to start the move
+  double end = 0;                      // absolute time its last op ends (set with inner waits)
 };
 
 class ItineraryBuilder {
@@ -67,6 +78,8 @@ class ItineraryBuilder {
   // structure; the node the robot ends on is held for good. `held` are the bar and node slots the
   // robot stands on at the start.
   void timeHolds(Itinerary& it, std::span<const std::size_t> held) const;
+  // The same holds by op index, in the order timeHolds() lists them (heldUntil's among them).
+  std::vector<HoldSpan> holdSpans(std::span<const Op> ops, std::span<const std::size_t> held) const;
 
  private:
   void push(std::vector<Op>& ops, Action action, std::optional<std::size_t> bar, const planning::Node& node,

@@ -36,8 +36,10 @@ bool Reservations::heldBy(std::size_t bar, std::size_t robot, double t) const {
 }
 
 std::optional<double> Reservations::earliestStart(const std::vector<Occupancy>& occupancies,
-                                                  std::optional<std::size_t> robot, double now) const {
-  // t0 is forbidden in (c - b, d - a) for an occupancy [a, b) and another robot's [c, d).
+                                                  std::optional<std::size_t> robot, double now,
+                                                  const std::vector<Occupancy>& carried) const {
+  // t0 is forbidden in (c - b, d - a) for an occupancy [a, b) and another robot's [c, d); for a
+  // carried hold [f, t0 + b) it is forbidden from c - b on when d comes after f.
   std::vector<std::pair<double, double>> forbidden;
   for (const Occupancy& o : occupancies) {
     for (const Interval& i : table_[o.bar]) {
@@ -47,12 +49,20 @@ std::optional<double> Reservations::earliestStart(const std::vector<Occupancy>& 
       forbidden.emplace_back(lo, i.to - o.from + kMargin);
     }
   }
+  for (const Occupancy& o : carried) {
+    for (const Interval& i : table_[o.bar]) {
+      if (i.robot == robot || i.to + kMargin <= o.from) continue;
+      if (o.to == kForever) return std::nullopt;
+      forbidden.emplace_back(i.from - o.to - kMargin, kForever);
+    }
+  }
   std::sort(forbidden.begin(), forbidden.end());
   double t0 = now;
   for (const auto& [lo, hi] : forbidden) {
     if (lo > t0) break;
     t0 = std::max(t0, hi);
   }
+  if (t0 == kForever) return std::nullopt;
   return t0;
 }
 

@@ -1,7 +1,6 @@
-// The reservation table: which robot holds which bar over which interval of simulated time.
-// A robot's itinerary is timed as a whole: the earliest start at which every bar it will hold
-// is free of other robots' intervals (an idle robot or a bar about to be detached holds an
-// open-ended one).
+// The reservation table: which robot holds which bar (or node) over which interval of simulated
+// time, and the earliest start of a run of actions whose holds miss other robots' intervals (an
+// idle robot or a bar about to be detached holds an open-ended one).
 //   Reservations table(index.size());
 //   auto t0 = table.earliestStart(occupancies, robot, now);   // nullopt: blocked for good
 //   table.add(bar, robot, t0 + a, t0 + b);
@@ -49,9 +48,11 @@ class Reservations {
   bool heldBy(std::size_t bar, std::size_t robot, double t) const;
 
   // The earliest t0 >= now at which every occupancy, shifted by t0, misses the intervals of
-  // robots other than `robot`; nullopt when an open-ended hold is in the way.
+  // robots other than `robot`, and so does every `carried` one, held from its absolute `from` to
+  // t0 + its `to` (a hold the robot already has and keeps while it waits); nullopt when an
+  // open-ended hold is in the way or a carried hold cannot be kept long enough.
   std::optional<double> earliestStart(const std::vector<Occupancy>& occupancies, std::optional<std::size_t> robot,
-                                      double now) const;
+                                      double now, const std::vector<Occupancy>& carried = {}) const;
 
  private:
   std::optional<std::size_t> findHolderForever(std::size_t bar, std::optional<std::size_t> except) const;

@@ -1,6 +1,7 @@
 #include "agents/robot_assigner.hpp"
 
 #include <algorithm>
+#include <span>
 
 namespace trussmorph::agents {
 
@@ -70,6 +71,20 @@ std::vector<RouteState> RobotAssigner::workStates(const Task& t) const {
   return states;
 }
 
+// Whether task t's element bar is free and so are its path's bars and nodes but for idle
+// robots the policy could give t (one of them may take it from where it stands).
+bool RobotAssigner::pathOpenFor(const Task& t, const std::function<bool(const RobotState&)>& candidate) const {
+  if (t.fromBar && !open(*t.fromBar, std::nullopt, false)) return false;
+  const auto free = [&](std::size_t slot) {
+    const auto holder = reservations_.holderForever(slot, std::nullopt);
+    return !holder || candidate(robots_[*holder]);
+  };
+  return std::all_of(t.path.begin(), t.path.end(), [&](const Node& n) { return free(build_.nodeSlot(n)); }) &&
+         std::all_of(t.pathBars.begin(), t.pathBars.end(), [&](std::size_t bar) {
+           return bar != t.fromBar && structure_.present(bar) && free(bar);
+         });
+}
+
 bool RobotAssigner::taskOpen(const Task& t, bool ignoreIdle) const {
   if (t.fromBar && !open(*t.fromBar, std::nullopt, ignoreIdle)) return false;
   const bool nodes = std::all_of(t.path.begin(), t.path.end(),
@@ -87,10 +102,10 @@ bool RobotAssigner::usable(const RobotState& r) const { return idle(r.id) && !r.
 // starts; the route ends there.
 std::optional<std::pair<std::optional<std::size_t>, Route>> RobotAssigner::nearestApproach(
     const Task& t, std::span<const std::size_t> excluded, bool depot) const {
-  if (!taskOpen(t, false)) return std::nullopt;
   const auto candidate = [&](const RobotState& r) {
     return usable(r) && std::find(excluded.begin(), excluded.end(), r.id) == excluded.end();
   };
+  if (assignment_.takeFromWay ? !pathOpenFor(t, candidate) : !taskOpen(t, false)) return std::nullopt;
   for (const RobotState& r : robots_) {
     if (!candidate(r)) continue;
     idleOn_[index_.id(r.pose->bar)] = r.id;
@@ -101,7 +116,7 @@ std::optional<std::pair<std::optional<std::size_t>, Route>> RobotAssigner::neare
   // node it steps onto the route's bar, elsewhere on its bar it translates first.
   const auto usable = [&](const RouteState& s) {
     if (s.bar == t.fromBar) return false;
-    if (idleAt(s)) return true;
+    if (idleAt(s)) return structure_.present(s.bar);
     return idleOn_[s.bar] ? nodeOpen(build_.nodeSlot(s), std::nullopt, false) : stateOpen(s, std::nullopt, false);
   };
   const auto goal = [&](const RouteState& s) { return idleAt(s) || idleOn_[s.bar] || (depot && isEntry(s)); };
@@ -165,28 +180,116 @@ std::optional<Itinerary> RobotAssigner::itineraryFor(const Task& t, double now) 
     it.robot = robot ? *robot : *firstInDepot();
     Pose pose = robot ? *robots_[*robot].pose : Pose{};
     it.ops = build_.routeOps(route, !robot, pose);
+    const std::size_t approachOps = it.ops.size();
     const double arrival = ItineraryBuilder::seconds(it.ops);
     build_.taskOps(it.ops, t, pose);
-    if (!schedule(it, robot, now)) {
+    if (!schedule(it, robot, now, approachOps)) {
       if (assignment_.candidates == 1) break;
       continue;
     }
-    it.ready = it.t0 + arrival;
-    const bool atOnce = it.t0 <= now + Reservations::kMargin;
+    const bool atOnce = it.ready <= now + arrival + Reservations::kMargin;
     if (!best || it.ready < best->ready) best = std::move(it);
     if (atOnce) break;  // farther robots, by the estimate, would not be ready sooner
   }
   return best;
 }
 
-bool RobotAssigner::schedule(Itinerary& it, std::optional<std::size_t> robot, double now) const {
+bool RobotAssigner::schedule(Itinerary& it, std::optional<std::size_t> robot, double now, std::size_t readyOp) const {
   std::vector<std::size_t> held;
   if (robot && robots_[*robot].pose) held = {index_.id(robots_[*robot].pose->bar), build_.nodeSlot(robots_[*robot].pose->node)};
+  std::optional<Itinerary> waiting;
+  if (assignment_.innerWaits) waiting = withInnerWaits(it, held, robot, now, readyOp);
   build_.timeHolds(it, held);
   const auto t0 = reservations_.earliestStart(it.holds, robot, now);
-  if (!t0) return false;
-  it.t0 = *t0;
-  return true;
+  if (t0) {
+    it.t0 = *t0;
+    it.ready = it.t0 + ItineraryBuilder::seconds(std::span<const Op>(it.ops).first(readyOp));
+  }
+  if (waiting && (!t0 || waiting->end + Reservations::kMargin < it.t0 + ItineraryBuilder::seconds(it.ops))) {
+    it = std::move(*waiting);
+    return true;
+  }
+  return t0.has_value();
+}
+
+namespace {
+
+// Whether a robot may wait before op k: standing on one bar, before a motion (a rotate, a step
+// without its rotate, a translate), a retrieve, or the release by which it climbs down.
+bool waitPoint(std::span<const Op> ops, std::size_t k) {
+  const Op& op = ops[k];
+  switch (op.action) {
+    case Action::rotate:
+    case Action::translate:
+    case Action::retrieve: return true;
+    case Action::step: return ops[k - 1].action != Action::rotate;
+    case Action::release: return !op.after;
+    default: return false;
+  }
+}
+
+}  // namespace
+
+// Times it op by op: from each wait point on, the actions up to the next one start at the
+// earliest time their holds fit while the robot keeps what it holds, waiting where it stands.
+std::optional<Itinerary> RobotAssigner::withInnerWaits(const Itinerary& it, std::span<const std::size_t> held,
+                                                       std::optional<std::size_t> robot, double now,
+                                                       std::size_t readyOp) const {
+  const std::span<const Op> ops(it.ops);
+  const std::vector<HoldSpan> spans = build_.holdSpans(ops, held);
+  std::vector<std::size_t> points{0};
+  for (std::size_t k = 1; k < ops.size(); ++k) {
+    if (waitPoint(ops, k)) points.push_back(k);
+  }
+  std::vector<double> begin(ops.size() + 1, 0);  // absolute start of each op
+  std::vector<double> waits(points.size(), 0);
+  std::vector<double> rel(ops.size() + 1, 0);    // start of each op after its segment's start
+  std::vector<Occupancy> fresh;
+  std::vector<Occupancy> carried;
+  double t = now;
+  for (std::size_t j = 0; j < points.size(); ++j) {
+    const std::size_t p = points[j];
+    const std::size_t q = j + 1 < points.size() ? points[j + 1] : ops.size();
+    rel[p] = 0;
+    for (std::size_t k = p; k < q; ++k) rel[k + 1] = rel[k] + ops[k].seconds;
+    fresh.clear();
+    carried.clear();
+    for (const HoldSpan& h : spans) {
+      if (h.open == HoldSpan::kHeld || h.open >= q || (h.close != HoldSpan::kNever && h.close < p)) continue;
+      const bool closes = h.close != HoldSpan::kNever && h.close < q;
+      const double to = closes ? rel[h.close + 1] : (q == ops.size() ? kForever : rel[q]);
+      if (h.open >= p) {
+        fresh.push_back(Occupancy{h.slot, rel[h.open], to});
+      } else {
+        carried.push_back(Occupancy{h.slot, begin[h.open], to});
+      }
+    }
+    const auto s = reservations_.earliestStart(fresh, robot, t, carried);
+    if (!s) return std::nullopt;
+    waits[j] = *s - t;
+    for (std::size_t k = p; k < q; ++k) begin[k] = *s + rel[k];
+    t = *s + rel[q];
+  }
+  begin[ops.size()] = t;
+  Itinerary out;
+  out.robot = it.robot;
+  out.t0 = now + waits[0];
+  out.ready = begin[readyOp];
+  out.end = t;
+  bool carrying = false;
+  for (std::size_t k = 0, j = 1; k < ops.size(); ++k) {
+    const double wait = j < points.size() && points[j] == k ? waits[j++] : 0.0;
+    if (wait > 0) {
+      const Op& before = ops[k - 1];
+      out.ops.push_back(Op{Action::wait, index_.id(before.after->bar), before.after->node,
+                           carrying ? before.element : std::nullopt, wait, before.after});
+    }
+    out.ops.push_back(ops[k]);
+    if (ops[k].action == Action::detach || ops[k].action == Action::retrieve) carrying = true;
+    if (ops[k].action == Action::attach || ops[k].action == Action::store) carrying = false;
+  }
+  build_.timeHolds(out, held);
+  return out;
 }
 
 bool RobotAssigner::robotAvailable() const {

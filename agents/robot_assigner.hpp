@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <utility>
@@ -37,9 +38,11 @@ class RobotAssigner {
   // after one that can set off at once are not tried. nullopt: no robot has a way to it.
   std::optional<Itinerary> itineraryFor(const Task& t, double now) const;
 
-  // Times the itinerary (ops already in it) for `robot` (nullopt: from the depot) from `now`;
-  // false when an open-ended hold is in the way.
-  bool schedule(Itinerary& it, std::optional<std::size_t> robot, double now) const;
+  // Times the itinerary (ops already in it) for `robot` (nullopt: from the depot) from `now`,
+  // it.ready at the start of op `readyOp`; false when an open-ended hold is in the way. As a
+  // whole (one wait before it), or, with Assignment::innerWaits, op by op with waits inside
+  // (withInnerWaits) when that ends sooner.
+  bool schedule(Itinerary& it, std::optional<std::size_t> robot, double now, std::size_t readyOp = 0) const;
 
   // Whether the element's bar and the path's bars and nodes are free for a robot to take task t
   // (with `ignoreIdle`, idle robots do not count: they can be sent home).
@@ -54,6 +57,9 @@ class RobotAssigner {
 
  private:
   std::size_t tieKey(std::size_t robot) const;
+  bool pathOpenFor(const Task& t, const std::function<bool(const RobotState&)>& candidate) const;
+  std::optional<Itinerary> withInnerWaits(const Itinerary& it, std::span<const std::size_t> held,
+                                          std::optional<std::size_t> robot, double now, std::size_t readyOp) const;
   RouteState stateOf(const Pose& pose) const;
   bool open(std::size_t bar, std::optional<std::size_t> robot, bool ignoreIdle) const;
   bool nodeOpen(std::size_t slot, std::optional<std::size_t> robot, bool ignoreIdle) const;

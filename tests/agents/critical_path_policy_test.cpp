@@ -4,6 +4,8 @@
 #include <map>
 #include <random>
 #include <set>
+#include <string>
+#include <utility>
 
 #include "agents/bar_index.hpp"
 #include "agents/robot_count.hpp"
@@ -209,4 +211,82 @@ TEST_CASE("the robot count is the fewest within the tolerance even where the est
   const std::vector<double> ties{300, 150, 150};
   CHECK(fewestRobotsWithin(3, 0.05, 100, from(ties)).robots == 2);
   CHECK(fewestRobotsWithin(1, 0.05, 100, from(none)).robots == 1);
+}
+
+namespace {
+
+// Whether two trace rows' intervals overlap by more than the reservations' margin.
+bool overlap(const TraceRow& x, const TraceRow& y) { return x.start < y.end - 1e-6 && y.start < x.end - 1e-6; }
+
+bool sameBar(const TraceRow& x, const TraceRow& y) {
+  return x.a && x.b && y.a && y.b && ((*x.a == *y.a && *x.b == *y.b) || (*x.a == *y.b && *x.b == *y.a));
+}
+
+// The waits inside itineraries: a wait on a bar that follows an action other than the end of a
+// move (attach, store) or the start, i.e. one the robot makes on its way.
+std::vector<TraceRow> innerWaits(const Trace& trace) {
+  std::map<std::size_t, Action> last;
+  std::vector<TraceRow> waits;
+  for (const TraceRow& r : trace) {
+    const auto before = last.find(r.robot);
+    const bool afterMove = before == last.end() || before->second == Action::attach ||
+                           before->second == Action::store || before->second == Action::start;
+    if (r.action == Action::wait && r.a && !afterMove) waits.push_back(r);
+    last[r.robot] = r.action;
+  }
+  return waits;
+}
+
+std::vector<std::pair<std::string, std::string>> builtinPairs() {
+  const std::vector<std::string> names = planning::builtinNames();
+  std::vector<std::pair<std::string, std::string>> pairs;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    for (std::size_t j = i + 1; j < names.size(); ++j) pairs.emplace_back(names[i], names[j]);
+  }
+  return pairs;
+}
+
+}  // namespace
+
+TEST_CASE("critical-path robots wait on their way, and no other robot is at the waiting robot's node or on its bar meanwhile",
+          "[critical_path][builtin]") {
+  std::size_t waits = 0;
+  for (const auto& [s, t] : builtinPairs()) {
+    const planning::Plan& plan = builtinPlan(s, t);
+    for (int k : {4, 8}) {
+      const CheckedRun run = simulateChecked(plan, k, "critical-path");
+      INFO(s << " -> " << t << " K=" << k);
+      requireGoodRun(run, plan);
+      for (const TraceRow& w : innerWaits(run.result.trace)) {
+        ++waits;
+        for (const TraceRow& r : run.result.trace) {
+          if (r.robot == w.robot || !overlap(r, w)) continue;
+          INFO("robot " << w.robot << " waits at " << planning::toString(*w.a) << " from " << w.start << " to " << w.end
+                        << " s; robot " << r.robot << " " << toString(r.action) << " from " << r.start << " s");
+          CHECK(r.a != w.a);
+          CHECK(!(r.action == Action::translate && r.b == w.a));
+          CHECK(!sameBar(r, w));
+        }
+      }
+    }
+  }
+  CHECK(waits > 0);
+}
+
+TEST_CASE("critical-path: a lone robot standing on a move's way takes the move instead of climbing down", "[critical_path][builtin]") {
+  for (const auto& [s, t] : builtinPairs()) {
+    const planning::Plan& plan = builtinPlan(s, t);
+    const CheckedRun run = simulateChecked(plan, 1, "critical-path");
+    INFO(s << " -> " << t);
+    requireGoodRun(run, plan);
+    // climbs from the depot, counted from the grips: a grip with nothing gripped is a climb
+    std::size_t grips = 0;
+    std::size_t climbs = 0;
+    for (const TraceRow& r : run.result.trace) {
+      if (r.action == Action::start && r.a) grips = 1;
+      if (r.action == Action::grip && grips++ == 0) ++climbs;
+      if (r.action == Action::release || r.action == Action::detach) --grips;
+    }
+    CHECK(climbs <= 2);
+  }
 }
