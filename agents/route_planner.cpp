@@ -53,6 +53,7 @@ RoutePlanner::RoutePlanner(const BarIndex& index, const HingeTiming& timing) {
   }
   graph_ = Graph(boost::edges_are_sorted, arcs.begin(), arcs.end(), weights.begin(), static_cast<Vertex>(vertices));
   visits_.assign(vertices, Visit{});
+  known_.assign(vertices, Known::unasked);
 }
 
 std::optional<Route> RoutePlanner::finish(std::optional<Vertex> v) const {
@@ -67,6 +68,8 @@ std::optional<Route> RoutePlanner::finish(std::optional<Vertex> v) const {
   }
   for (Vertex t : touched_) visits_[t] = Visit{};
   touched_.clear();
+  for (Vertex v : asked_) known_[v] = Known::unasked;
+  asked_.clear();
   return route;
 }
 

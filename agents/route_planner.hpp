@@ -80,11 +80,22 @@ class RoutePlanner {
   using DistanceMap = VisitMap<double, &Visit::distance>;
   using PredecessorMap = VisitMap<Vertex, &Visit::predecessor>;
   using ColourMap = VisitMap<boost::default_color_type, &Visit::colour>;
-  // Keeps the arcs into usable states (filtered_graph's vertex predicate looks at targets).
+  // Keeps the arcs into usable states (filtered_graph's vertex predicate looks at targets). A
+  // state is the target of about as many arcs as its node has bars, so the caller's test is asked
+  // once per state and search, its answer kept in `known` (reset through `asked`).
+  enum class Known : std::uint8_t { unasked, usable, unusable };
   template <class Usable>
   struct UsableTarget {
     const Usable* usable = nullptr;
-    bool operator()(Vertex v) const { return (*usable)(stateOf(v)); }
+    Known* known = nullptr;
+    std::vector<Vertex>* asked = nullptr;
+    bool operator()(Vertex v) const {
+      if (known[v] == Known::unasked) {
+        known[v] = (*usable)(stateOf(v)) ? Known::usable : Known::unusable;
+        asked->push_back(v);
+      }
+      return known[v] == Known::usable;
+    }
   };
   // The cheapest goal reached so far (cost = distance + extra).
   struct Best {
@@ -131,6 +142,8 @@ class RoutePlanner {
   mutable std::vector<Visit> visits_;
   mutable std::vector<Vertex> sources_;
   mutable std::vector<Vertex> touched_;  // vertices discovered in this search
+  mutable std::vector<Known> known_;     // per vertex: the usable test's answer in this search
+  mutable std::vector<Vertex> asked_;    // vertices whose answer is kept
 };
 
 template <class Usable, class Goal, class Extra>
@@ -146,8 +159,8 @@ std::optional<Route> RoutePlanner::shortest(std::span<const RouteState> sources,
   }
   if (sources_.empty()) return std::nullopt;
   Visit* visits = visits_.data();
-  const boost::filtered_graph<Graph, boost::keep_all, UsableTarget<Usable>> g(graph_, boost::keep_all(),
-                                                                             UsableTarget<Usable>{&usable});
+  const boost::filtered_graph<Graph, boost::keep_all, UsableTarget<Usable>> g(
+      graph_, boost::keep_all(), UsableTarget<Usable>{&usable, known_.data(), &asked_});
   Best best;
   Search<Goal, Extra> search;
   search.best = &best;
