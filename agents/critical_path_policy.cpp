@@ -103,7 +103,7 @@ class CriticalPathPolicy final : public DispatchPolicy {
 
  private:
   static constexpr std::size_t kEpochs = 2;  // how many unfinished epochs are offered
-  static constexpr double kEnough = 0.15;     // robots beyond an estimate this close to the best do not help
+  static constexpr double kEnough = 0.05;     // robots beyond an estimate this close to the best do not help
   using Key = std::pair<double, std::size_t>;  // (-tail, move): longest remaining chain first, then plan order
   Key key(std::size_t m) const { return {-tail_[m], m}; }
 
