@@ -7,10 +7,16 @@ namespace trussmorph::planning {
 
 namespace {
 
+struct RowAssignment {
+  std::vector<std::size_t> colOfRow;
+  std::vector<long> u;  // per row
+  std::vector<long> v;  // per column: only ever lowered, and only once matched, so <= 0 and 0 where free
+};
+
 // Hungarian method in its shortest-augmenting-path form for k <= n: every one of the k rows gets a
 // column. cost(r, c) reads the (possibly transposed) matrix.
 template <typename CostFn>
-std::vector<std::size_t> assignRows(std::size_t k, std::size_t n, CostFn cost) {
+RowAssignment assignRows(std::size_t k, std::size_t n, CostFn cost) {
   const long inf = std::numeric_limits<long>::max() / 4;
   std::vector<long> u(k + 1, 0);
   std::vector<long> v(n + 1, 0);
@@ -56,25 +62,34 @@ std::vector<std::size_t> assignRows(std::size_t k, std::size_t n, CostFn cost) {
       col0 = col1;
     } while (col0 != 0);
   }
-  std::vector<std::size_t> colOfRow(k, 0);
+  RowAssignment result{std::vector<std::size_t>(k, 0), std::vector<long>(u.begin() + 1, u.end()),
+                       std::vector<long>(v.begin() + 1, v.end())};
   for (std::size_t c = 1; c <= n; ++c) {
-    if (rowOfCol[c] != 0) colOfRow[rowOfCol[c] - 1] = c - 1;
+    if (rowOfCol[c] != 0) result.colOfRow[rowOfCol[c] - 1] = c - 1;
   }
-  return colOfRow;
+  return result;
 }
 
 }  // namespace
 
 Assignment solveAssignment(std::span<const long> costs, std::size_t rows, std::size_t cols) {
   Assignment result;
-  if (rows == 0 || cols == 0) return result;
+  if (rows == 0 || cols == 0) {
+    result.rowPotential.assign(rows, 0);
+    result.colPotential.assign(cols, 0);
+    return result;
+  }
   if (rows <= cols) {
-    const auto colOfRow = assignRows(rows, cols, [&](std::size_t r, std::size_t c) { return costs[r * cols + c]; });
-    for (std::size_t r = 0; r < rows; ++r) result.pairs.emplace_back(r, colOfRow[r]);
+    RowAssignment a = assignRows(rows, cols, [&](std::size_t r, std::size_t c) { return costs[r * cols + c]; });
+    for (std::size_t r = 0; r < rows; ++r) result.pairs.emplace_back(r, a.colOfRow[r]);
+    result.rowPotential = std::move(a.u);
+    result.colPotential = std::move(a.v);
   } else {
-    const auto rowOfCol = assignRows(cols, rows, [&](std::size_t c, std::size_t r) { return costs[r * cols + c]; });
-    for (std::size_t c = 0; c < cols; ++c) result.pairs.emplace_back(rowOfCol[c], c);
+    RowAssignment a = assignRows(cols, rows, [&](std::size_t c, std::size_t r) { return costs[r * cols + c]; });
+    for (std::size_t c = 0; c < cols; ++c) result.pairs.emplace_back(a.colOfRow[c], c);
     std::sort(result.pairs.begin(), result.pairs.end());
+    result.rowPotential = std::move(a.v);
+    result.colPotential = std::move(a.u);
   }
   for (const auto& [r, c] : result.pairs) result.cost += costs[r * cols + c];
   return result;

@@ -1,4 +1,5 @@
-// Exact minimum-cost rectangular assignment (shortest augmenting paths with potentials, O(k²·n)).
+// Exact minimum-cost rectangular assignment (shortest augmenting paths with potentials, O(k²·n)),
+// with the optimal dual potentials (a lower bound on the assignments of any sub-matrix).
 //   Assignment a = solveAssignment(costs, rows, cols);   // costs row-major, rows*cols entries
 //   for (auto [r, c] : a.pairs) ...                      // min(rows, cols) pairs, a.cost their sum
 #pragma once
@@ -13,6 +14,12 @@ namespace trussmorph::planning {
 struct Assignment {
   long cost = 0;
   std::vector<std::pair<std::size_t, std::size_t>> pairs;  // (row, column), sorted by row
+  // Dual potentials: rowPotential[r] + colPotential[c] <= cost(r, c) for every entry, with equality
+  // on the pairs; the larger side's (columns when rows <= cols) are <= 0 and 0 where unpaired, so
+  // the sum of all potentials is `cost`. Hence the assignment of the matrix without row r and
+  // column c costs at least cost - rowPotential[r] - colPotential[c].
+  std::vector<long> rowPotential;
+  std::vector<long> colPotential;
 };
 
 // Every row (when rows <= cols) or every column (otherwise) gets a distinct partner, minimising the

@@ -52,3 +52,41 @@ TEST_CASE("the assignment solver avoids the greedy choice when it is not optimal
   REQUIRE(a.cost == 5);
   REQUIRE(a.pairs == std::vector<std::pair<std::size_t, std::size_t>>{{0, 1}, {1, 0}});
 }
+
+TEST_CASE("the assignment's potentials are dual feasible, tight on its pairs and sum to its cost, so they bound every sub-matrix") {
+  std::mt19937_64 rng(77);
+  for (int trial = 0; trial < 300; ++trial) {
+    const std::size_t rows = 1 + rng() % 6;
+    const std::size_t cols = 1 + rng() % 6;
+    const long range = trial % 3 == 0 ? 3 : 40;
+    std::vector<long> flat(rows * cols);
+    for (long& c : flat) c = static_cast<long>(rng() % range);
+    const Assignment a = solveAssignment(flat, rows, cols);
+    INFO("trial " << trial << ": " << rows << "x" << cols);
+    REQUIRE(a.rowPotential.size() == rows);
+    REQUIRE(a.colPotential.size() == cols);
+    long sum = 0;
+    for (std::size_t r = 0; r < rows; ++r) {
+      sum += a.rowPotential[r];
+      for (std::size_t c = 0; c < cols; ++c) REQUIRE(a.rowPotential[r] + a.colPotential[c] <= flat[r * cols + c]);
+    }
+    for (std::size_t c = 0; c < cols; ++c) sum += a.colPotential[c];
+    for (const auto& [r, c] : a.pairs) REQUIRE(a.rowPotential[r] + a.colPotential[c] == flat[r * cols + c]);
+    const std::vector<long>& larger = rows <= cols ? a.colPotential : a.rowPotential;
+    for (long p : larger) REQUIRE(p <= 0);
+    REQUIRE(sum == a.cost);
+    // The bound on the matrix without one row and one column, against the exhaustive optimum.
+    if (rows < 2 || cols < 2) continue;
+    const std::size_t dr = rng() % rows;
+    const std::size_t dc = rng() % cols;
+    std::vector<std::vector<long>> sub;
+    for (std::size_t r = 0; r < rows; ++r) {
+      if (r == dr) continue;
+      sub.emplace_back();
+      for (std::size_t c = 0; c < cols; ++c) {
+        if (c != dc) sub.back().push_back(flat[r * cols + c]);
+      }
+    }
+    CHECK(testing::subsetAssignment(sub) >= a.cost - a.rowPotential[dr] - a.colPotential[dc]);
+  }
+}
