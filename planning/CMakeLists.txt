@@ -22,6 +22,8 @@ add_library(trussmorph_planning
   live_structure.cpp
   order_state.cpp
   order_steps.cpp
+  store_free_search.cpp
+  store_retiming.cpp
   default_order.cpp
   paper_order.cpp
   greedy_order.cpp

@@ -1,16 +1,23 @@
 // The default order (see move_orders.hpp): the paper's steps (paper_steps.hpp) while they can
 // move something, a greedy step (greedy_steps.hpp) where they are stuck, then the paper's paths
-// again; and, on small pairs or where that refuses, the greedy order on its own. The plan with the fewest hops plus queued moves wins (then the
-// fewest moves, then the first).
+// again; on small pairs also that plan with its stores re-timed (store_retiming.hpp) and the
+// store-free search (store_free_search.hpp), and on pairs up to 2,000 bars or where the first
+// refuses, the greedy order on its own. Among the plans with no more hops plus
+// queued moves than the first (where it plans), the fewest queued moves win, then the fewest hops
+// plus queued moves, then the fewest moves, then the first.
+#include <limits>
 #include <optional>
 #include <tuple>
 #include <variant>
 #include <vector>
 
 #include "planning/greedy_steps.hpp"
+#include "planning/log.hpp"
 #include "planning/move_order.hpp"
 #include "planning/order_steps.hpp"
 #include "planning/paper_steps.hpp"
+#include "planning/store_free_search.hpp"
+#include "planning/store_retiming.hpp"
 
 namespace trussmorph::planning {
 
@@ -33,12 +40,11 @@ OrderOutcome paperThenGreedy(const Structure& source, const Matching& matching,
 // re-examines every element at every step (quadratic); beyond, only where the other refuses.
 constexpr std::size_t kGreedyCandidateBars = 2000;
 
-// Hops travelled plus temporary stores (moves that retrieve an element), the order's objective.
-long hopsPlusQueued(const OrderOutcome& o) {
-  long total = 0;
-  for (const Move& m : o.moves) total += static_cast<long>(m.hops()) + (std::holds_alternative<Node>(m.from) ? 1 : 0);
-  return total;
-}
+// The first candidate with its stores re-timed (store_retiming.hpp) and the store-free search are
+// candidates up to this many bars in source and target together: the one replays the whole plan
+// per try, the other runs a breadth-first search per element per state (StoreFreeLimits bounds
+// how many).
+constexpr std::size_t kSearchCandidateBars = 400;
 
 class DefaultOrder final : public MoveOrder {
  public:
@@ -49,7 +55,20 @@ class DefaultOrder final : public MoveOrder {
     candidates.push_back(paperThenGreedy(source, stable, structural));
     const bool small = source.bars.size() + matching.placed.bars.size() <= kGreedyCandidateBars;
     if (small || !candidates[0].ok) candidates.push_back(makeGreedyOrder()->order(source, matching, structural));
-    const auto key = [](const OrderOutcome& o) { return std::tuple{!o.ok, hopsPlusQueued(o), o.moves.size()}; };
+    if (source.bars.size() + matching.placed.bars.size() <= kSearchCandidateBars) {
+      if (candidates[0].ok) candidates.push_back(retimeStores(source, stable, structural, candidates[0]));
+      candidates.push_back(searchStoreFree(source, stable, structural).outcome);
+    }
+    // The first plans what the paper order plans as the paper order does: within its hops plus
+    // queued moves, fewer stores first.
+    const long bound = candidates[0].ok ? hopsPlusQueued(candidates[0]) : std::numeric_limits<long>::max();
+    const auto key = [&](const OrderOutcome& o) {
+      return std::tuple{!o.ok, hopsPlusQueued(o) > bound, queuedMoves(o), hopsPlusQueued(o), o.moves.size()};
+    };
+    for (const OrderOutcome& c : candidates) {
+      planningLog().debug("default order candidate: {}, {} hops plus queued, {} queued", c.ok ? "ok" : c.reason,
+                          hopsPlusQueued(c), queuedMoves(c));
+    }
     OrderOutcome* best = &candidates[0];
     for (OrderOutcome& c : candidates) {
       if (key(c) < key(*best)) best = &c;

@@ -37,6 +37,11 @@ class MoveOrder {
                              const std::optional<mechanics::MechanicsChoice>& structural) const = 0;
 };
 
+// Temporary stores of an outcome (moves that retrieve an element), and its hops plus those: the
+// cost in which the default order is never worse than the paper order.
+long queuedMoves(const OrderOutcome& o);
+long hopsPlusQueued(const OrderOutcome& o);
+
 using MoveOrderEntry = core::RegistryEntry<std::unique_ptr<MoveOrder> (*)()>;
 
 }  // namespace trussmorph::planning

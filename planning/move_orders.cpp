@@ -1,6 +1,7 @@
 #include "planning/move_orders.hpp"
 
 #include <array>
+#include <variant>
 
 namespace trussmorph::planning {
 
@@ -14,7 +15,8 @@ namespace {
 constexpr std::array kMoveOrders{
     MoveOrderEntry{"default",
                    "the paper's steps while they move something and a greedy step where they are stuck, or (on "
-                   "small pairs) the greedy order alone: whichever plan has the fewest hops plus queued moves",
+                   "small pairs) that plan with its stores re-timed, a store-free search or the greedy order alone: "
+                   "within the first plan's hops plus queued moves, the one with the fewest stores, then the cheapest",
                    makeDefaultOrder},
     MoveOrderEntry{"paper",
                    "Algorithm 2 as written: advance an element on no other path, else exchange and splice "
@@ -27,6 +29,18 @@ constexpr std::array kMoveOrders{
 };
 
 }  // namespace
+
+long queuedMoves(const OrderOutcome& o) {
+  long total = 0;
+  for (const Move& m : o.moves) total += std::holds_alternative<Node>(m.from) ? 1 : 0;
+  return total;
+}
+
+long hopsPlusQueued(const OrderOutcome& o) {
+  long total = queuedMoves(o);
+  for (const Move& m : o.moves) total += static_cast<long>(m.hops());
+  return total;
+}
 
 std::span<const MoveOrderEntry> moveOrders() { return kMoveOrders; }
 

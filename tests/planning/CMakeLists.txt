@@ -7,6 +7,7 @@ trussmorph_add_test(planning_tests
     matchers_test.cpp
     planner_test.cpp
     move_order_test.cpp
+    store_free_test.cpp
     check_plan_test.cpp
     plan_io_test.cpp
     structure_io_test.cpp
