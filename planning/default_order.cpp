@@ -46,6 +46,9 @@ constexpr std::size_t kGreedyCandidateBars = 2000;
 // how many).
 constexpr std::size_t kSearchCandidateBars = 400;
 
+// Under a structural rule every question the search asks ends with an analysis: a smaller budget.
+const StoreFreeLimits kStructuralSearch{.widths = {1, 4}, .restarts = 4, .budget = 6'000};
+
 class DefaultOrder final : public MoveOrder {
  public:
   OrderOutcome order(const Structure& source, const Matching& matching,
@@ -57,7 +60,11 @@ class DefaultOrder final : public MoveOrder {
     if (small || !candidates[0].ok) candidates.push_back(makeGreedyOrder()->order(source, matching, structural));
     if (source.bars.size() + matching.placed.bars.size() <= kSearchCandidateBars) {
       if (candidates[0].ok) candidates.push_back(retimeStores(source, stable, structural, candidates[0]));
-      candidates.push_back(searchStoreFree(source, stable, structural).outcome);
+      // A store-free plan at the matching's cost cannot be beaten (and a tie goes to the earlier).
+      const OrderOutcome& last = candidates.back();
+      if (!last.ok || queuedMoves(last) > 0 || hopsPlusQueued(last) > matching.cost) {
+        candidates.push_back(searchStoreFree(source, stable, structural, structural ? kStructuralSearch : StoreFreeLimits{}).outcome);
+      }
     }
     // The first plans what the paper order plans as the paper order does: within its hops plus
     // queued moves, fewer stores first.

@@ -96,8 +96,9 @@ OrderOutcome retimeStores(const Structure& source, const Matching& matching,
     steps = std::move(chosen->second);
   }
   // Then each step in turn is tried up to kShift places earlier or later, kept where the plan
-  // replays with fewer hops plus queued moves than before; kPasses passes at most.
-  for (std::size_t pass = 0; pass < kPasses; ++pass) {
+  // replays with fewer hops plus queued moves than before; kPasses passes at most, none under a
+  // structural rule (each replay's questions end with analyses: seconds on a built-in pair).
+  for (std::size_t pass = 0; pass < (structural ? 0 : kPasses); ++pass) {
     bool improved = false;
     for (std::size_t i = 0; i < steps.size(); ++i) {
       const std::size_t first = i > kShift ? i - kShift : 0;

@@ -3,7 +3,7 @@
 // retrieved, and then goes straight to where the retrieval took it. Each store is tried in turn
 // and kept out when the whole plan, replayed through an OrderState (every move's path a shortest
 // one over the bars present then, every detach, attach and store asked there), still stands with
-// no more hops plus queued moves. Then each step is shifted up to 6 places where that saves hops.
+// no more hops plus queued moves. Then (without a structural rule) each step is shifted up to 6 places where that saves hops.
 //   OrderOutcome first = ...;  // a plan of `matching`
 //   OrderOutcome fewer = retimeStores(source, matching, std::nullopt, first);  // first when none comes out
 #pragma once
