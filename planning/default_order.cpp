@@ -46,8 +46,12 @@ constexpr std::size_t kGreedyCandidateBars = 2000;
 // how many).
 constexpr std::size_t kSearchCandidateBars = 400;
 
-// Under a structural rule every question the search asks ends with an analysis: a smaller budget.
-const StoreFreeLimits kStructuralSearch{.widths = {1, 4}, .restarts = 4, .budget = 6'000};
+// The search's limits: under a structural rule every question it asks ends with an analysis, so
+// a narrower beam and a tenth of the budget.
+StoreFreeLimits searchLimits(const std::optional<mechanics::MechanicsChoice>& structural) {
+  if (!structural) return {};
+  return {.widths = {1, 4}, .restarts = 4, .budget = 6'000};
+}
 
 class DefaultOrder final : public MoveOrder {
  public:
@@ -63,7 +67,7 @@ class DefaultOrder final : public MoveOrder {
       // A store-free plan at the matching's cost cannot be beaten (and a tie goes to the earlier).
       const OrderOutcome& last = candidates.back();
       if (!last.ok || queuedMoves(last) > 0 || hopsPlusQueued(last) > matching.cost) {
-        candidates.push_back(searchStoreFree(source, stable, structural, structural ? kStructuralSearch : StoreFreeLimits{}).outcome);
+        candidates.push_back(searchStoreFree(source, stable, structural, searchLimits(structural)).outcome);
       }
     }
     // The first plans what the paper order plans as the paper order does: within its hops plus
