@@ -5,6 +5,7 @@
 // refuses, the greedy order on its own. Among the plans with no more hops plus
 // queued moves than the first (where it plans), the fewest queued moves win, then the fewest hops
 // plus queued moves, then the fewest moves, then the first.
+#include <algorithm>
 #include <limits>
 #include <optional>
 #include <tuple>
@@ -67,7 +68,14 @@ class DefaultOrder final : public MoveOrder {
       // A store-free plan at the matching's cost cannot be beaten (and a tie goes to the earlier).
       const OrderOutcome& last = candidates.back();
       if (!last.ok || queuedMoves(last) > 0 || hopsPlusQueued(last) > matching.cost) {
-        candidates.push_back(searchStoreFree(source, stable, structural, searchLimits(structural)).outcome);
+        // The search's plan wins only within the first's hops plus queued moves, and against a
+        // store-free candidate only with at most its hops: it looks for no other.
+        StoreFreeLimits limits = searchLimits(structural);
+        if (candidates[0].ok) limits.atMost = hopsPlusQueued(candidates[0]);
+        for (const OrderOutcome& c : candidates) {
+          if (c.ok && queuedMoves(c) == 0) limits.atMost = std::min(limits.atMost, hopsPlusQueued(c));
+        }
+        candidates.push_back(searchStoreFree(source, stable, structural, limits).outcome);
       }
     }
     // The first plans what the paper order plans as the paper order does: within its hops plus

@@ -111,7 +111,7 @@ class Search {
     root.key.assign((pending_.size() + open_.size() + 63) / 64, 0);
     bound(root);
     result.lowerBound = root.bound;
-    best_ = std::numeric_limits<long>::max();
+    best_ = limits.atMost + 1;
     bool exhaustive = false;
     urgency_.assign(pending_.size(), 0);
     for (std::size_t width : limits.widths) {
@@ -132,7 +132,9 @@ class Search {
                         open_.size(), root.bound, bestMoves_.empty() ? -1 : best_, expansions_,
                         exhaustive ? ", exhaustive" : "");
     if (bestMoves_.empty() && moveCount_ > 0) {
-      result.outcome = refusal("no store-free order found (" + std::to_string(expansions_) + " expansions)");
+      const std::string within =
+          limits.atMost < std::numeric_limits<long>::max() - 1 ? " of at most " + std::to_string(limits.atMost) + " hops" : "";
+      result.outcome = refusal("no store-free order" + within + " found (" + std::to_string(expansions_) + " expansions)");
       return result;
     }
     result.proven = exhaustive || best_ == root.bound || moveCount_ == 0;

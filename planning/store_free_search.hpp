@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -31,6 +32,9 @@ struct StoreFreeLimits {
   // The whole search stops after this many element expansions (an element looked at in a state:
   // one detach question and one breadth-first search over the present bars).
   std::size_t budget = 60'000;
+  // Only plans of at most this many hops are looked for (a caller's best so far): states that
+  // cannot end within it are pruned from the start.
+  long atMost = std::numeric_limits<long>::max() - 1;
 };
 
 struct StoreFreeResult {

@@ -174,6 +174,18 @@ TEST_CASE("the store-free search finds the least hops of an independent exhausti
     CHECK(hops(wide.outcome) == expected);
     CHECK(wide.lowerBound <= expected);
     requireStoreFreePlan(source, matching, wide.outcome);
+    // Told to look only within a number of hops: nothing below the optimum (where something
+    // must move), the optimum at it.
+    if (expected > 0) {
+      const StoreFreeResult below =
+          searchStoreFree(source, matching, std::nullopt, {.widths = {1u << 20}, .restarts = 0, .atMost = expected - 1});
+      CHECK_FALSE(below.outcome.ok);
+      CHECK_THAT(below.outcome.reason, Catch::Contains("of at most " + std::to_string(expected - 1) + " hops"));
+    }
+    const StoreFreeResult at =
+        searchStoreFree(source, matching, std::nullopt, {.widths = {1u << 20}, .restarts = 0, .atMost = expected});
+    REQUIRE(at.outcome.ok);
+    CHECK(hops(at.outcome) == expected);
     // The default limits: never below the optimum, at it whenever they claim a proof.
     const StoreFreeResult narrow = searchStoreFree(source, matching, std::nullopt);
     if (!narrow.outcome.ok) continue;
