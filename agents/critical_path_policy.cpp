@@ -1,5 +1,5 @@
-// The critical-path policy (the default since #10): the unstarted moves of the two earliest
-// unfinished epochs of the plan's dependency graph (agents/move_dependencies.hpp) are offered in
+// The critical-path policy (the default since #10): the unstarted moves of the earliest
+// unfinished epochs (two, or more with many robots: epochsFor()) of the plan's dependency graph (agents/move_dependencies.hpp) are offered in
 // plan order and admitted by the window policy's rule (independentAndSafe()); the admitted ones get
 // robots longest remaining chain first, each the robot that can start it earliest, never one that
 // would have to wait for its way. Robots beyond those its own estimate finds helpful (a list
@@ -62,6 +62,7 @@ class CriticalPathPolicy final : public DispatchPolicy {
     a.takeFromWay = true;
     const RobotCount used = robotsThatHelp(seconds, setup.robots);
     a.robotsUsed = used.robots;
+    epochs_ = epochsFor(a.robotsUsed);
     agentsLog().debug("critical-path: {} moves in {} epochs, longest chain {} s; estimate {} s with {} of {} robots working",
                       deps_.moves, deps_.epochStart.size(), n > 0 ? *std::max_element(tail_.begin(), tail_.end()) : 0.0,
                       used.estimate, a.robotsUsed, setup.robots);
@@ -74,7 +75,7 @@ class CriticalPathPolicy final : public DispatchPolicy {
                                  std::size_t) const override {
     std::vector<const Task*> moves;
     if (first >= tasks.size()) return moves;
-    const std::size_t last = epochOf_[firstUnfinished_] + kEpochs;
+    const std::size_t last = epochOf_[firstUnfinished_] + epochs_;
     for (std::size_t m = first; m < tasks.size() && epochOf_[m] < last; ++m) {
       if (!started[m]) moves.push_back(&tasks[m]);
     }
@@ -102,19 +103,30 @@ class CriticalPathPolicy final : public DispatchPolicy {
   }
 
  private:
-  static constexpr std::size_t kEpochs = 2;  // how many unfinished epochs are offered
+  static constexpr std::size_t kEpochs = 2;         // unfinished epochs offered at least
+  static constexpr std::size_t kMovesPerRobot = 2;  // and as many as hold this many moves per robot, on average
   static constexpr double kEnough = 0.05;     // robots beyond an estimate this close to the best do not help
   using Key = std::pair<double, std::size_t>;  // (-tail, move): longest remaining chain first, then plan order
   Key key(std::size_t m) const { return {-tail_[m], m}; }
 
+  // How many unfinished epochs are offered with `robots` working: kEpochs, or as many as hold
+  // kMovesPerRobot moves per robot at the plan's mean epoch size, so that the offer grows with the
+  // robots instead of capping how many can work (a plan of many small epochs, such as the 10k box
+  // pair's 3,530 moves in 134, would otherwise keep about 35 busy).
+  std::size_t epochsFor(std::size_t robots) const {
+    if (deps_.moves == 0) return kEpochs;
+    return std::max(kEpochs, (kMovesPerRobot * robots * deps_.epochStart.size() + deps_.moves - 1) / deps_.moves);
+  }
+
   // The policy's own estimate of its makespan with `robots` robots, before the run: a list
   // schedule at minimum durations and without geometry. A move is ready once its element and bar
-  // predecessors have finished and it lies in the kEpochs earliest unfinished epochs (what
+  // predecessors have finished and it lies in the epochsFor(robots) earliest unfinished epochs (what
   // offer() and admission() ask, less the structure's safety); free robots take ready moves in
   // prioritize()'s order.
   double estimate(const std::vector<double>& seconds, std::size_t robots) const {
     const DependencyGraph& g = deps_.graph;
     const std::size_t moves = deps_.moves;
+    const std::size_t epochs = epochsFor(robots);
     std::vector<std::size_t> waiting(waiting_.begin(), waiting_.begin() + static_cast<std::ptrdiff_t>(moves));
     std::vector<char> done(moves, 0);
     std::set<Key> ready;
@@ -124,7 +136,7 @@ class CriticalPathPolicy final : public DispatchPolicy {
     std::size_t window = 0;  // moves [0, window) lie in the offered epochs
     const auto widen = [&] {
       if (first == moves) return;
-      for (; window < moves && epochOf_[window] < epochOf_[first] + kEpochs; ++window) {
+      for (; window < moves && epochOf_[window] < epochOf_[first] + epochs; ++window) {
         if (waiting[window] == 0) ready.insert(key(window));
       }
     };
@@ -166,6 +178,7 @@ class CriticalPathPolicy final : public DispatchPolicy {
   std::vector<std::size_t> waiting_;  // per vertex: unfinished moves before it by an element or bar edge
   std::vector<char> done_;            // per move: finished
   std::size_t firstUnfinished_ = 0;
+  std::size_t epochs_ = kEpochs;      // unfinished epochs offered (epochsFor the robots used)
 };
 
 }  // namespace

@@ -11,6 +11,8 @@
 #include "agents/robot_count.hpp"
 #include "agents/start_positions.hpp"
 #include "agents/task.hpp"
+#include "planning/generate.hpp"
+#include "planning/planner.hpp"
 #include "sim_fixtures.hpp"
 
 using namespace trussmorph;
@@ -289,4 +291,28 @@ TEST_CASE("critical-path: a lone robot standing on a move's way takes the move i
     }
     CHECK(climbs <= 2);
   }
+}
+
+TEST_CASE("critical-path puts more robots to work as they grow on a 1k-bar pair, its offer not capped at two epochs",
+          "[critical_path][large]") {
+  // A random 1k-bar pair (423 moves in 22 epochs). Were only the two earliest unfinished epochs
+  // offered, the estimate would find the same 15 robots enough at K = 16, 32 and 64; the offer
+  // grows with the robots (epochsFor), so with 64 it puts far more to work.
+  const planning::PlanOutcome out =
+      planning::plan(planning::generateRandomPolycube(100, 1), planning::generateRandomPolycube(100, 2));
+  REQUIRE(out.status == planning::PlanStatus::ok);
+  const auto working = [](const Trace& trace) {
+    std::set<std::size_t> robots;
+    for (const TraceRow& r : trace) {
+      if (r.action == Action::detach || r.action == Action::retrieve) robots.insert(r.robot);
+    }
+    return robots.size();
+  };
+  const CheckedRun sixteen = simulateChecked(out.plan, 16, "critical-path");
+  const CheckedRun sixtyFour = simulateChecked(out.plan, 64, "critical-path");
+  requireGoodRun(sixteen, out.plan);
+  requireGoodRun(sixtyFour, out.plan);
+  CHECK(working(sixteen.result.trace) <= 16);
+  CHECK(working(sixtyFour.result.trace) > 32);
+  CHECK(sixtyFour.result.makespan >= sixtyFour.result.bound.seconds);
 }
