@@ -71,13 +71,12 @@ std::vector<RouteState> RobotAssigner::workStates(const Task& t) const {
   return states;
 }
 
-// Whether task t's element bar is free and so are its path's bars and nodes but for idle
-// robots the policy could give t (one of them may take it from where it stands).
-bool RobotAssigner::pathOpenFor(const Task& t, const std::function<bool(const RobotState&)>& candidate) const {
-  if (t.fromBar && !open(*t.fromBar, std::nullopt, false)) return false;
+template <class MayHold>
+bool RobotAssigner::clearFor(const Task& t, bool ignoreIdleOnElement, MayHold mayHold) const {
+  if (t.fromBar && !open(*t.fromBar, std::nullopt, ignoreIdleOnElement)) return false;
   const auto free = [&](std::size_t slot) {
     const auto holder = reservations_.holderForever(slot, std::nullopt);
-    return !holder || candidate(robots_[*holder]);
+    return !holder || mayHold(robots_[*holder]);
   };
   return std::all_of(t.path.begin(), t.path.end(), [&](const Node& n) { return free(build_.nodeSlot(n)); }) &&
          std::all_of(t.pathBars.begin(), t.pathBars.end(), [&](std::size_t bar) {
@@ -85,13 +84,14 @@ bool RobotAssigner::pathOpenFor(const Task& t, const std::function<bool(const Ro
          });
 }
 
+// Whether task t's element bar is free and so are its path's bars and nodes but for idle
+// robots the policy could give t (one of them may take it from where it stands).
+bool RobotAssigner::pathOpenFor(const Task& t, const std::function<bool(const RobotState&)>& candidate) const {
+  return clearFor(t, false, candidate);
+}
+
 bool RobotAssigner::taskOpen(const Task& t, bool ignoreIdle) const {
-  if (t.fromBar && !open(*t.fromBar, std::nullopt, ignoreIdle)) return false;
-  const bool nodes = std::all_of(t.path.begin(), t.path.end(),
-                                 [&](const Node& n) { return nodeOpen(build_.nodeSlot(n), std::nullopt, ignoreIdle); });
-  return nodes && std::all_of(t.pathBars.begin(), t.pathBars.end(), [&](std::size_t bar) {
-           return bar != t.fromBar && open(bar, std::nullopt, ignoreIdle);
-         });
+  return clearFor(t, ignoreIdle, [&](const RobotState& r) { return ignoreIdle && idle(r.id); });
 }
 
 // A robot the policy may give a move: idle and not benched.

@@ -58,6 +58,11 @@ class RobotAssigner {
  private:
   std::size_t tieKey(std::size_t robot) const;
   bool pathOpenFor(const Task& t, const std::function<bool(const RobotState&)>& candidate) const;
+  // The one rule behind taskOpen and pathOpenFor: the element's bar open (idle holders aside with
+  // `ignoreIdleOnElement`), the path's bars present, and its bars and nodes held for good by
+  // nobody, or only by robots `mayHold` accepts.
+  template <class MayHold>
+  bool clearFor(const Task& t, bool ignoreIdleOnElement, MayHold mayHold) const;
   std::optional<Itinerary> withInnerWaits(const Itinerary& it, std::span<const std::size_t> held,
                                           std::optional<std::size_t> robot, double now, std::size_t readyOp) const;
   RouteState stateOf(const Pose& pose) const;

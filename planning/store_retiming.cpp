@@ -11,11 +11,11 @@ namespace trussmorph::planning {
 
 namespace {
 
-// One move of a plan without its path: which element goes where.
 // How far (in steps) and how often the final pass shifts steps.
 constexpr std::size_t kShift = 6;
 constexpr std::size_t kPasses = 2;
 
+// One move of a plan without its path: which element goes where.
 struct Step {
   std::size_t element = 0;
   Location to;
