@@ -254,6 +254,7 @@ class Executor {
     RobotState& r = robots_[it.robot];
     agentsLog().debug("t={} robot {} takes move {} (ready at {} s)", sim_.now(), r.id, t.move, it.ready);
     r.task = t.move;
+    assign_.started(t);
     inFlight_.push_back(InFlight{&t, false});
     started_[t.move] = 1;
     while (nextMove_ < tasks_.size() && started_[nextMove_]) ++nextMove_;
@@ -323,6 +324,7 @@ class Executor {
       case Action::detach:
         r.grips.erase(std::remove(r.grips.begin(), r.grips.end(), *op.bar), r.grips.end());
         structure_.remove(*op.bar);
+        assign_.barChanged(*op.bar);
         reservations_.clear(*op.bar);
         r.carrying = op.element;
         markDetached(r);
@@ -334,6 +336,7 @@ class Executor {
         break;
       case Action::attach:
         structure_.add(*op.bar);
+        assign_.barChanged(*op.bar);
         finishMove(r);
         break;
       case Action::store:

@@ -7,14 +7,18 @@ namespace trussmorph::agents {
 
 void Reservations::add(std::size_t bar, std::size_t robot, double from, double to) {
   table_[bar].push_back(Interval{robot, from, to});
-  if (to == kForever) ++forever_[bar];
+  if (to != kForever) return;
+  ++forever_[bar];
+  foreverChanged_[bar] = ++clock_;
 }
 
 void Reservations::close(std::size_t bar, std::size_t robot, double to) {
   for (Interval& i : table_[bar]) {
     if (i.robot != robot || i.to != kForever) continue;
     i.to = to;
-    if (to != kForever) --forever_[bar];
+    if (to == kForever) continue;
+    --forever_[bar];
+    foreverChanged_[bar] = ++clock_;
   }
 }
 

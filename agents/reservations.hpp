@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -28,12 +29,13 @@ class Reservations {
   // durations can never make two robots' holds overlap.
   static constexpr double kMargin = 1e-6;
 
-  explicit Reservations(std::size_t bars) : table_(bars), forever_(bars, 0) {}
+  explicit Reservations(std::size_t bars) : table_(bars), forever_(bars, 0), foreverChanged_(bars, 0) {}
 
   void add(std::size_t bar, std::size_t robot, double from, double to);
   // Ends `robot`'s open-ended hold of `bar` at `to`.
   void close(std::size_t bar, std::size_t robot, double to);
   void clear(std::size_t bar) {
+    if (forever_[bar] != 0) foreverChanged_[bar] = ++clock_;
     table_[bar].clear();
     forever_[bar] = 0;
   }
@@ -46,6 +48,13 @@ class Reservations {
     return findHolderForever(bar, except);
   }
   bool heldBy(std::size_t bar, std::size_t robot, double t) const;
+
+  // A count of the changes to open-ended holds so far, and its value at the last change of
+  // `bar`'s (an add, close or clear of one): nobody's open-ended hold of `bar` has changed since
+  // a moment when changes() read c while foreverChangedAt(bar) <= c (how the robot assigner
+  // knows a search it keeps still holds).
+  std::uint64_t changes() const { return clock_; }
+  std::uint64_t foreverChangedAt(std::size_t bar) const { return foreverChanged_[bar]; }
 
   // The earliest t0 >= now at which every occupancy, shifted by t0, misses the intervals of
   // robots other than `robot`, and so does every `carried` one, held from its absolute `from` to
@@ -64,6 +73,8 @@ class Reservations {
   };
   std::vector<std::vector<Interval>> table_;
   std::vector<std::size_t> forever_;  // per bar: how many of its intervals are open-ended
+  std::vector<std::uint64_t> foreverChanged_;  // per bar: clock_ at the last change of its open-ended intervals
+  std::uint64_t clock_ = 0;
 };
 
 }  // namespace trussmorph::agents

@@ -1,6 +1,7 @@
 #include "agents/robot_assigner.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <span>
 
 namespace trussmorph::agents {
@@ -21,7 +22,8 @@ RobotAssigner::RobotAssigner(const BarIndex& index, const HingeTiming& timing, c
       assignment_(assignment),
       seed_(seed),
       idleOn_(index.size()),
-      idleAt_(index.nodeCount()) {}
+      idleAt_(index.nodeCount()),
+      changedAt_(index.size() + index.nodeCount(), 0) {}
 
 std::size_t RobotAssigner::tieKey(std::size_t robot) const {
   return (robot + robots_.size() - seed_ % robots_.size()) % robots_.size();
@@ -78,10 +80,22 @@ bool RobotAssigner::clearFor(const Task& t, bool ignoreIdleOnElement, MayHold ma
     const auto holder = reservations_.holderForever(slot, std::nullopt);
     return !holder || mayHold(robots_[*holder]);
   };
-  return std::all_of(t.path.begin(), t.path.end(), [&](const Node& n) { return free(build_.nodeSlot(n)); }) &&
+  const std::vector<std::size_t>& nodes = pathSlots(t);
+  return std::all_of(nodes.begin(), nodes.end(), free) &&
          std::all_of(t.pathBars.begin(), t.pathBars.end(), [&](std::size_t bar) {
            return bar != t.fromBar && structure_.present(bar) && free(bar);
          });
+}
+
+// The reservation slots of task t's path nodes, looked up once per move.
+const std::vector<std::size_t>& RobotAssigner::pathSlots(const Task& t) const {
+  if (pathSlots_.size() <= t.move) pathSlots_.resize(t.move + 1);
+  std::vector<std::size_t>& slots = pathSlots_[t.move];
+  if (slots.size() != t.path.size()) {
+    slots.clear();
+    for (const Node& n : t.path) slots.push_back(build_.nodeSlot(n));
+  }
+  return slots;
 }
 
 // Whether task t's element bar is free and so are its path's bars and nodes but for idle
@@ -97,24 +111,25 @@ bool RobotAssigner::taskOpen(const Task& t, bool ignoreIdle) const {
 // A robot the policy may give a move: idle and not benched.
 bool RobotAssigner::usable(const RobotState& r) const { return idle(r.id) && !r.benched && !r.claimed; }
 
-// The way from the nearest available robot (an idle one not in `excluded`, or one climbing on
+// The way from the nearest available robot (a usable one not in `excluded`, or one climbing on
 // from the depot when `depot`) to task t, found by one search outwards from where the task
-// starts; the route ends there.
-std::optional<std::pair<std::optional<std::size_t>, Route>> RobotAssigner::nearestApproach(
-    const Task& t, std::span<const std::size_t> excluded, bool depot) const {
-  const auto candidate = [&](const RobotState& r) {
-    return usable(r) && std::find(excluded.begin(), excluded.end(), r.id) == excluded.end();
-  };
-  if (assignment_.takeFromWay ? !pathOpenFor(t, candidate) : !taskOpen(t, false)) return std::nullopt;
-  for (const RobotState& r : robots_) {
-    if (!candidate(r)) continue;
-    idleOn_[index_.id(r.pose->bar)] = r.id;
-    idleAt_[index_.nodeId(r.pose->node)] = r.id;
+// starts; the route ends there. The slots of every state the search asks about are marked in
+// `read` (the search reads nothing else that can change: docs/decisions.md).
+RobotAssigner::Approach RobotAssigner::nearestApproach(const Task& t, std::span<const std::size_t> excluded, bool depot,
+                                                       std::span<std::uint64_t> read) const {
+  const auto chosen = [&](std::size_t r) { return std::find(excluded.begin(), excluded.end(), r) == excluded.end(); };
+  for (std::size_t r : usable_) {
+    if (!chosen(r)) continue;
+    idleOn_[seen_[r].barId] = r;
+    idleAt_[seen_[r].nodeId] = r;
   }
   const auto idleAt = [&](const RouteState& s) { return idleAt_[index_.endNode(s.bar, s.end)]; };
   // An idle robot's bar and the node its hinge is at are goals, never a way through: at its
   // node it steps onto the route's bar, elsewhere on its bar it translates first.
+  const auto mark = [&](std::size_t slot) { read[slot / 64] |= std::uint64_t{1} << (slot % 64); };
   const auto usable = [&](const RouteState& s) {
+    mark(s.bar);
+    mark(build_.nodeSlot(s));
     if (s.bar == t.fromBar) return false;
     if (idleAt(s)) return structure_.present(s.bar);
     return idleOn_[s.bar] ? nodeOpen(build_.nodeSlot(s), std::nullopt, false) : stateOpen(s, std::nullopt, false);
@@ -124,22 +139,108 @@ std::optional<std::pair<std::optional<std::size_t>, Route>> RobotAssigner::neare
     if (idleAt(s) || !idleOn_[s.bar]) return 0.0;
     return timing_.translateSeconds(index_.bar(s.bar));
   };
-  std::optional<std::pair<std::optional<std::size_t>, Route>> approach;
+  Approach approach;
   if (auto found = routes_.shortest(workStates(t), usable, goal, extra)) {
     std::reverse(found->begin(), found->end());
     const std::optional<std::size_t> robot = idleAt(found->front()) ? idleAt(found->front()) : idleOn_[found->front().bar];
     if (robot) {
-      const RouteState at = stateOf(*robots_[*robot].pose);
-      if (at != found->front()) found->insert(found->begin(), at);
+      const Seen& at = seen_[*robot];
+      const RouteState from{at.barId, index_.endOf(at.barId, at.node)};
+      if (from != found->front()) found->insert(found->begin(), from);
     }
     approach.emplace(robot, std::move(*found));
   }
-  for (const RobotState& r : robots_) {
-    if (!candidate(r)) continue;
-    idleOn_[index_.id(r.pose->bar)].reset();
-    idleAt_[index_.nodeId(r.pose->node)].reset();
+  for (std::size_t r : usable_) {
+    idleOn_[seen_[r].barId].reset();
+    idleAt_[seen_[r].nodeId].reset();
   }
   return approach;
+}
+
+void RobotAssigner::look() const {
+  seen_.resize(robots_.size());
+  usable_.clear();
+  claimed_.clear();
+  for (const RobotState& r : robots_) {
+    Seen& s = seen_[r.id];
+    const bool on = idle(r.id) && !r.benched;
+    if (on != s.on || (on && (r.pose->bar != s.bar || r.pose->node != s.node))) {
+      if (s.on) {
+        changed(s.barId);
+        changed(index_.size() + s.nodeId);
+      }
+      s.on = on;
+      if (on) {
+        s.bar = r.pose->bar;
+        s.node = r.pose->node;
+        s.barId = index_.id(s.bar);
+        s.nodeId = index_.nodeId(s.node);
+        changed(s.barId);
+        changed(index_.size() + s.nodeId);
+      }
+    }
+    if (on) (r.claimed ? claimed_ : usable_).push_back(r.id);
+  }
+}
+
+// The claimed robots whose bar or node is marked in `slots`.
+std::vector<std::size_t> RobotAssigner::claimedOn(std::span<const std::uint64_t> slots) const {
+  std::vector<std::size_t> on;
+  for (std::size_t r : claimed_) {
+    const auto among = [&](std::size_t slot) { return (slots[slot / 64] >> (slot % 64) & 1) != 0; };
+    if (among(seen_[r].barId) || among(index_.size() + seen_[r].nodeId)) on.push_back(r);
+  }
+  return on;
+}
+
+// Whether the search kept in `memo` would find the same now: it asks the same questions in the
+// same order as long as the answers are the same, and each answer is a function of its state's
+// slots (which bars are present, who holds them for good, which usable robots stand there).
+bool RobotAssigner::holds(Memo& memo) const {
+  const std::uint64_t reservationChanges = reservations_.changes();
+  if (memo.changes != changes_ || memo.reservationChanges != reservationChanges) {
+    for (std::size_t w = 0; w < memo.slots.size(); ++w) {
+      for (std::uint64_t bits = memo.slots[w]; bits != 0; bits &= bits - 1) {
+        const std::size_t slot = 64 * w + static_cast<std::size_t>(std::countr_zero(bits));
+        if (changedAt_[slot] > memo.changes || reservations_.foreverChangedAt(slot) > memo.reservationChanges) {
+          return false;
+        }
+      }
+    }
+    memo.changes = changes_;
+    memo.reservationChanges = reservationChanges;
+  }
+  return claimedOn(memo.slots) == memo.claimed;
+}
+
+RobotAssigner::Approach RobotAssigner::approachFor(const Task& t, std::size_t c, std::span<const std::size_t> excluded,
+                                                   bool depot) const {
+  const auto candidate = [&](const RobotState& r) {
+    return usable(r) && std::find(excluded.begin(), excluded.end(), r.id) == excluded.end();
+  };
+  if (assignment_.takeFromWay ? !pathOpenFor(t, candidate) : !taskOpen(t, false)) return std::nullopt;
+  if (memos_.size() <= t.move) memos_.resize(t.move + 1);
+  std::vector<Memo>& kept = memos_[t.move];
+  if (kept.size() <= c) kept.resize(c + 1);
+  Memo& memo = kept[c];
+  const bool sameKey = memo.kept && memo.depot == depot &&
+                       std::equal(excluded.begin(), excluded.end(), memo.excluded.begin(), memo.excluded.end());
+  if (sameKey && holds(memo)) return memo.approach;
+  memo.slots.assign((changedAt_.size() + 63) / 64, 0);
+  memo.approach = nearestApproach(t, excluded, depot, memo.slots);
+  memo.excluded.assign(excluded.begin(), excluded.end());
+  memo.depot = depot;
+  memo.kept = true;
+  memo.claimed = claimedOn(memo.slots);
+  memo.changes = changes_;
+  memo.reservationChanges = reservations_.changes();
+  return memo.approach;
+}
+
+void RobotAssigner::barChanged(std::size_t bar) { changed(bar); }
+
+void RobotAssigner::started(const Task& t) {
+  if (t.move < memos_.size()) std::vector<Memo>().swap(memos_[t.move]);
 }
 
 std::optional<Route> RobotAssigner::approachIgnoringIdle(const Task& t) const {
@@ -159,16 +260,17 @@ std::optional<std::size_t> RobotAssigner::firstInDepot() const {
 }
 
 std::optional<Itinerary> RobotAssigner::itineraryFor(const Task& t, double now) const {
+  look();
   std::optional<Itinerary> best;
   std::vector<std::size_t> tried;
   bool depot = firstInDepot().has_value();
   const auto left = [&] {
-    return depot || std::any_of(robots_.begin(), robots_.end(), [&](const RobotState& r) {
-             return usable(r) && std::find(tried.begin(), tried.end(), r.id) == tried.end();
+    return depot || std::any_of(usable_.begin(), usable_.end(), [&](std::size_t r) {
+             return std::find(tried.begin(), tried.end(), r) == tried.end();
            });
   };
   for (std::size_t c = 0; c < assignment_.candidates && left(); ++c) {
-    const auto approach = nearestApproach(t, tried, depot);
+    const auto approach = approachFor(t, c, tried, depot);
     if (!approach) break;
     const auto& [robot, route] = *approach;
     if (robot) {

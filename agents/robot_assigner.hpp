@@ -1,6 +1,7 @@
 // The robot assigner: which robot takes a move, on which way, and when it can set off — the
-// nearest robots by route estimate, each timed exactly against the reservations; also the ways
-// home and who stands in a move's way.
+// nearest robots by route estimate, each timed exactly against the reservations (a move's
+// searches are kept while nothing they read changes); also the ways home and who stands in a
+// move's way.
 //   RobotAssigner assign(index, timing, routes, build, structure, reservations, robots, assignment, seed);
 //   if (auto it = assign.itineraryFor(task, now)) ...   // it->robot, it->t0, it->ops
 #pragma once
@@ -55,6 +56,11 @@ class RobotAssigner {
   bool idle(std::size_t robot) const;  // idle on the structure
   bool robotAvailable() const;         // idle (anywhere), not benched and not claimed
 
+  // Told when a bar has come or gone (the searches it keeps read which bars are present).
+  void barChanged(std::size_t bar);
+  // Told when task t has started: the searches kept for it go.
+  void started(const Task& t);
+
  private:
   std::size_t tieKey(std::size_t robot) const;
   bool pathOpenFor(const Task& t, const std::function<bool(const RobotState&)>& candidate) const;
@@ -63,6 +69,7 @@ class RobotAssigner {
   // nobody, or only by robots `mayHold` accepts.
   template <class MayHold>
   bool clearFor(const Task& t, bool ignoreIdleOnElement, MayHold mayHold) const;
+  const std::vector<std::size_t>& pathSlots(const Task& t) const;
   std::optional<Itinerary> withInnerWaits(const Itinerary& it, std::span<const std::size_t> held,
                                           std::optional<std::size_t> robot, double now, std::size_t readyOp) const;
   RouteState stateOf(const Pose& pose) const;
@@ -72,9 +79,42 @@ class RobotAssigner {
   bool isEntry(const RouteState& s) const;
   std::vector<RouteState> workStates(const Task& t) const;
   bool usable(const RobotState& r) const;
-  std::optional<std::pair<std::optional<std::size_t>, Route>> nearestApproach(const Task& t,
-                                                                              std::span<const std::size_t> excluded,
-                                                                              bool depot) const;
+  // The robot the way comes from (nullopt: the depot) and the way, ending where task t starts.
+  using Approach = std::optional<std::pair<std::optional<std::size_t>, Route>>;
+  // A robot as the searches last saw it, claims aside: idle on the structure and not benched
+  // (`on`), and where.
+  struct Seen {
+    bool on = false;
+    planning::Bar bar;
+    planning::Node node;
+    std::size_t barId = 0;
+    std::size_t nodeId = 0;
+  };
+  // One nearest-robot search of a move (the c-th of its itineraryFor), kept for the move's next
+  // itineraryFor: its key (the robots excluded, whether depot robots were wanted), its answer,
+  // the slots (bars and nodes) whose state it read, the robots claimed then standing on those
+  // slots, and the change counts then. It holds while none of those slots has changed and the
+  // same robots on them are claimed (docs/decisions.md, route search kept per move).
+  struct Memo {
+    bool kept = false;  // a search has been kept
+    std::vector<std::size_t> excluded;
+    bool depot = false;
+    Approach approach;
+    std::vector<std::uint64_t> slots;  // a bit per slot (slot s: bit s % 64 of word s / 64)
+    std::vector<std::size_t> claimed;  // in id order
+    std::uint64_t changes = 0;
+    std::uint64_t reservationChanges = 0;
+  };
+  // Brings seen_ up to date with the robots (a robot that comes, goes or moves changes the
+  // slots it leaves and enters) and lists the usable and the claimed ones.
+  void look() const;
+  void changed(std::size_t slot) const { changedAt_[slot] = ++changes_; }
+  std::vector<std::size_t> claimedOn(std::span<const std::uint64_t> slots) const;
+  bool holds(Memo& memo) const;
+  // nearestApproach's c-th search for task t, kept or fresh.
+  Approach approachFor(const Task& t, std::size_t c, std::span<const std::size_t> excluded, bool depot) const;
+  Approach nearestApproach(const Task& t, std::span<const std::size_t> excluded, bool depot,
+                           std::span<std::uint64_t> read) const;
   std::optional<std::size_t> firstInDepot() const;
 
   const BarIndex& index_;
@@ -89,6 +129,14 @@ class RobotAssigner {
   // scratch for nearestApproach: the idle robot on each bar and at each node, empty between calls
   mutable std::vector<std::optional<std::size_t>> idleOn_;
   mutable std::vector<std::optional<std::size_t>> idleAt_;
+  // what itineraryFor keeps between calls (look() and the memos)
+  mutable std::vector<Seen> seen_;                  // per robot
+  mutable std::vector<std::size_t> usable_;         // usable robots, in id order, as of look()
+  mutable std::vector<std::size_t> claimed_;        // claimed robots on the structure, in id order
+  mutable std::vector<std::uint64_t> changedAt_;    // per slot: changes_ when a robot or the bar last changed there
+  mutable std::uint64_t changes_ = 0;
+  mutable std::vector<std::vector<Memo>> memos_;    // per move, by search number
+  mutable std::vector<std::vector<std::size_t>> pathSlots_;  // per move, once asked
 };
 
 }  // namespace trussmorph::agents

@@ -1,0 +1,189 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "agents/bar_index.hpp"
+#include "agents/fleet.hpp"
+#include "agents/itinerary.hpp"
+#include "agents/reservations.hpp"
+#include "agents/robot_assigner.hpp"
+#include "agents/route_planner.hpp"
+#include "agents/task.hpp"
+#include "sim_fixtures.hpp"
+
+using namespace trussmorph::agents;
+using trussmorph::planning::Bar;
+
+namespace {
+
+bool samePose(const std::optional<Pose>& a, const std::optional<Pose>& b) {
+  if (a.has_value() != b.has_value()) return false;
+  return !a || (a->bar == b->bar && a->node == b->node && a->hingeDeg == b->hingeDeg && a->free == b->free);
+}
+
+// Exactly the same itinerary, to the bit.
+bool same(const std::optional<Itinerary>& a, const std::optional<Itinerary>& b) {
+  if (a.has_value() != b.has_value()) return false;
+  if (!a) return true;
+  if (a->robot != b->robot || a->t0 != b->t0 || a->ready != b->ready || a->end != b->end ||
+      a->ops.size() != b->ops.size() || a->holds.size() != b->holds.size() || a->heldUntil != b->heldUntil) {
+    return false;
+  }
+  for (std::size_t k = 0; k < a->ops.size(); ++k) {
+    const Op& x = a->ops[k];
+    const Op& y = b->ops[k];
+    if (x.action != y.action || x.bar != y.bar || x.node != y.node || x.element != y.element || x.seconds != y.seconds ||
+        !samePose(x.after, y.after)) {
+      return false;
+    }
+  }
+  for (std::size_t k = 0; k < a->holds.size(); ++k) {
+    const Occupancy& x = a->holds[k];
+    const Occupancy& y = b->holds[k];
+    if (x.bar != y.bar || x.from != y.from || x.to != y.to) return false;
+  }
+  return true;
+}
+
+// A run's state as the executor keeps it, changed at random between questions: robots idle on
+// bars (holding their bar and node for good), going to work and coming back elsewhere, claimed,
+// bars taken away and put back, open-ended and timed holds of working robots, time passing.
+struct World {
+  const trussmorph::planning::Plan& plan = testing::builtinPlan("G1", "G2");
+  BarIndex index{plan};
+  trussmorph::planning::LiveStructure structure = liveStructure(index, plan);
+  HingeTiming timing;
+  RoutePlanner routes{index, timing};
+  std::vector<Task> tasks = tasksFromPlan(plan, index);
+  Reservations reservations{index.size() + index.nodeCount()};
+  ItineraryBuilder build{index, timing, structure};
+  std::vector<RobotState> robots;
+  Assignment assignment;
+  std::mt19937 rng{7};
+  double now = 0;
+
+  World() {
+    assignment.candidates = 4;
+    assignment.innerWaits = true;
+    assignment.takeFromWay = true;
+    robots.resize(6);
+    for (std::size_t r = 0; r < robots.size(); ++r) {
+      robots[r].id = r;
+      REQUIRE(place(r));
+    }
+  }
+
+  RobotAssigner assigner() const {
+    return RobotAssigner(index, timing, routes, build, structure, reservations, robots, assignment, 0);
+  }
+
+  std::size_t pick(std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng); }
+  bool freeSlot(std::size_t slot) const { return !reservations.holderForever(slot, std::nullopt); }
+
+  // Robot r stands idle on a present bar whose bar and node nobody holds for good.
+  bool place(std::size_t r) {
+    for (int attempt = 0; attempt < 100; ++attempt) {
+      const std::size_t b = pick(index.size());
+      const Bar& bar = index.bar(b);
+      if (!structure.present(b) || !freeSlot(b) || !freeSlot(build.nodeSlot(bar.a))) continue;
+      robots[r].pose = Pose{bar, bar.a};
+      robots[r].mode = Mode::idle;
+      reservations.add(b, r, now, kForever);
+      reservations.add(build.nodeSlot(bar.a), r, now, kForever);
+      return true;
+    }
+    return false;
+  }
+
+  // One random change; the assigner `kept` is told of bars as the executor tells it. At most a
+  // few bars are away and a few slots held for good by working robots at a time, so most moves
+  // keep a way to a robot.
+  void change(RobotAssigner& kept) {
+    RobotState& r = robots[pick(robots.size())];
+    switch (pick(8)) {
+      case 0:  // an idle robot goes to work (keeping its holds) or a working one comes back where it was
+        r.mode = r.mode == Mode::idle ? Mode::working : Mode::idle;
+        break;
+      case 1:  // an idle robot moves elsewhere
+        if (r.mode != Mode::idle) break;
+        reservations.close(index.id(r.pose->bar), r.id, now);
+        reservations.close(build.nodeSlot(r.pose->node), r.id, now);
+        REQUIRE(place(r.id));
+        break;
+      case 2:  // claims are rarer than their ends
+        r.claimed = !r.claimed && pick(3) == 0;
+        break;
+      case 3:  // a bar nobody holds goes, or one that went comes back
+        if (away.size() < 3) {
+          const std::size_t b = pick(index.size());
+          if (!structure.present(b) || !freeSlot(b)) break;
+          structure.remove(b);
+          kept.barChanged(b);
+          reservations.clear(b);
+          away.push_back(b);
+        } else {
+          const std::size_t k = pick(away.size());
+          structure.add(away[k]);
+          kept.barChanged(away[k]);
+          away.erase(away.begin() + static_cast<std::ptrdiff_t>(k));
+        }
+        break;
+      case 4:  // a working robot holds a free slot for good, or one such hold ends
+        if (held.size() < 3) {
+          const std::size_t slot = pick(index.size() + index.nodeCount());
+          if (r.mode != Mode::working || !freeSlot(slot)) break;
+          reservations.add(slot, r.id, now, kForever);
+          held.emplace_back(slot, r.id);
+        } else {
+          const std::size_t k = pick(held.size());
+          reservations.close(held[k].first, held[k].second, now + 5);
+          held.erase(held.begin() + static_cast<std::ptrdiff_t>(k));
+        }
+        break;
+      default: {  // time passes; a robot books a bar for a while
+        now += static_cast<double>(pick(20));
+        reservations.add(pick(index.size()), r.id, now, now + static_cast<double>(20 + pick(100)));
+        break;
+      }
+    }
+  }
+
+  std::vector<std::size_t> away;                          // bars taken away
+  std::vector<std::pair<std::size_t, std::size_t>> held;  // (slot, robot) held for good by working robots
+};
+
+}  // namespace
+
+TEST_CASE("the assigner's kept searches answer as fresh ones after every change to robots, bars and holds",
+          "[assigner]") {
+  World w;
+  RobotAssigner kept = w.assigner();
+  std::vector<std::optional<Itinerary>> last(w.tasks.size());
+  std::vector<double> lastNow(w.tasks.size(), 0);
+  std::size_t changed = 0;    // answers that differ from the move's answer before
+  std::size_t startable = 0;  // of those, a move whose robot would wait that can now set off at once
+  for (int step = 0; step < 400; ++step) {
+    w.change(kept);
+    const RobotAssigner fresh = w.assigner();
+    for (const Task& t : w.tasks) {
+      const std::optional<Itinerary> got = kept.itineraryFor(t, w.now);
+      REQUIRE(same(got, fresh.itineraryFor(t, w.now)));
+      std::optional<Itinerary>& before = last[t.move];
+      if (!same(before, got)) {
+        ++changed;
+        if (before && got && before->t0 > lastNow[t.move] + Reservations::kMargin &&
+            got->t0 <= w.now + Reservations::kMargin) {
+          ++startable;
+        }
+      }
+      before = got;
+      lastNow[t.move] = w.now;
+    }
+  }
+  // The changes reach the answers often, so a kept answer served stale would be caught.
+  CHECK(changed > 400);
+  CHECK(startable > 0);
+}
