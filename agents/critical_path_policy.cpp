@@ -1,7 +1,7 @@
 // The critical-path policy (the default since #10): the unstarted moves of the earliest
 // unfinished epochs (two, or more with many robots: epochsFor()) of the plan's dependency graph (agents/move_dependencies.hpp) are offered in
 // plan order and admitted by the window policy's rule (independentAndSafe()); the admitted ones get
-// robots longest remaining chain first, each the robot that can start it earliest, never one that
+// robots longest remaining chain first (in plan order with one or two robots working), each the robot that can start it earliest, never one that
 // would have to wait for its way. Robots beyond those its own estimate finds helpful (a list
 // schedule of the graph at minimum durations, estimate()) stay in the depot (docs/simulator.md).
 #include <algorithm>
@@ -62,6 +62,7 @@ class CriticalPathPolicy final : public DispatchPolicy {
     a.takeFromWay = true;
     const RobotCount used = robotsThatHelp(seconds, setup.robots);
     a.robotsUsed = used.robots;
+    planOrder_ = a.robotsUsed <= kPlanOrderRobots;  // after the estimates, which rank by chains
     epochs_ = epochsFor(a.robotsUsed);
     agentsLog().debug("critical-path: {} moves in {} epochs, longest chain {} s; estimate {} s with {} of {} robots working",
                       deps_.moves, deps_.epochStart.size(), n > 0 ? *std::max_element(tail_.begin(), tail_.end()) : 0.0,
@@ -106,8 +107,13 @@ class CriticalPathPolicy final : public DispatchPolicy {
   static constexpr std::size_t kEpochs = 2;         // unfinished epochs offered at least
   static constexpr std::size_t kMovesPerRobot = 2;  // and as many as hold this many moves per robot, on average
   static constexpr double kEnough = 0.05;     // robots beyond an estimate this close to the best do not help
+  // With this many robots working or fewer, moves are given in plan order, not by chain: the chains
+  // barely overlap, so the makespan is the walking and the plan's order keeps consecutive moves
+  // near each other (one robot on the 10k box pair: 960,710 s by chain, 799,000 s in plan order;
+  // docs/decisions.md).
+  static constexpr std::size_t kPlanOrderRobots = 2;
   using Key = std::pair<double, std::size_t>;  // (-tail, move): longest remaining chain first, then plan order
-  Key key(std::size_t m) const { return {-tail_[m], m}; }
+  Key key(std::size_t m) const { return {planOrder_ ? 0.0 : -tail_[m], m}; }
 
   // How many unfinished epochs are offered with `robots` working: kEpochs, or as many as hold
   // kMovesPerRobot moves per robot at the plan's mean epoch size, so that the offer grows with the
@@ -178,6 +184,7 @@ class CriticalPathPolicy final : public DispatchPolicy {
   std::vector<std::size_t> waiting_;  // per vertex: unfinished moves before it by an element or bar edge
   std::vector<char> done_;            // per move: finished
   std::size_t firstUnfinished_ = 0;
+  bool planOrder_ = false;            // robots take moves in plan order (kPlanOrderRobots)
   std::size_t epochs_ = kEpochs;      // unfinished epochs offered (epochsFor the robots used)
 };
 

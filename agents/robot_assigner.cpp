@@ -74,12 +74,12 @@ std::vector<RouteState> RobotAssigner::workStates(const Task& t) const {
 }
 
 template <class MayHold>
-bool RobotAssigner::clearFor(const Task& t, bool ignoreIdleOnElement, MayHold mayHold) const {
-  if (t.fromBar && !open(*t.fromBar, std::nullopt, ignoreIdleOnElement)) return false;
+bool RobotAssigner::clearFor(const Task& t, MayHold mayHold) const {
   const auto free = [&](std::size_t slot) {
     const auto holder = reservations_.holderForever(slot, std::nullopt);
     return !holder || mayHold(robots_[*holder]);
   };
+  if (t.fromBar && !(structure_.present(*t.fromBar) && free(*t.fromBar))) return false;
   const std::vector<std::size_t>& nodes = pathSlots(t);
   return std::all_of(nodes.begin(), nodes.end(), free) &&
          std::all_of(t.pathBars.begin(), t.pathBars.end(), [&](std::size_t bar) {
@@ -98,14 +98,14 @@ const std::vector<std::size_t>& RobotAssigner::pathSlots(const Task& t) const {
   return slots;
 }
 
-// Whether task t's element bar is free and so are its path's bars and nodes but for idle
-// robots the policy could give t (one of them may take it from where it stands).
+// Whether task t's element bar and its path's bars and nodes are free but for idle robots the
+// policy could give t (one of them may take it from where it stands, even from the element's bar).
 bool RobotAssigner::pathOpenFor(const Task& t, const std::function<bool(const RobotState&)>& candidate) const {
-  return clearFor(t, false, candidate);
+  return clearFor(t, candidate);
 }
 
 bool RobotAssigner::taskOpen(const Task& t, bool ignoreIdle) const {
-  return clearFor(t, ignoreIdle, [&](const RobotState& r) { return ignoreIdle && idle(r.id); });
+  return clearFor(t, [&](const RobotState& r) { return ignoreIdle && idle(r.id); });
 }
 
 // A robot the policy may give a move: idle and not benched.

@@ -64,11 +64,10 @@ class RobotAssigner {
  private:
   std::size_t tieKey(std::size_t robot) const;
   bool pathOpenFor(const Task& t, const std::function<bool(const RobotState&)>& candidate) const;
-  // The one rule behind taskOpen and pathOpenFor: the element's bar open (idle holders aside with
-  // `ignoreIdleOnElement`), the path's bars present, and its bars and nodes held for good by
-  // nobody, or only by robots `mayHold` accepts.
+  // The one rule behind taskOpen and pathOpenFor: the element's bar and the path's bars present,
+  // and they and the path's nodes held for good by nobody, or only by robots `mayHold` accepts.
   template <class MayHold>
-  bool clearFor(const Task& t, bool ignoreIdleOnElement, MayHold mayHold) const;
+  bool clearFor(const Task& t, MayHold mayHold) const;
   const std::vector<std::size_t>& pathSlots(const Task& t) const;
   std::optional<Itinerary> withInnerWaits(const Itinerary& it, std::span<const std::size_t> held,
                                           std::optional<std::size_t> robot, double now, std::size_t readyOp) const;

@@ -95,23 +95,28 @@ TEST_CASE("critical-path: on random pairs and robot counts every move starts aft
   CHECK(runs == 20);
 }
 
-TEST_CASE("critical-path with one robot runs the moves in an order that is itself a plan that checks",
-          "[critical_path][builtin]") {
-  for (const auto& [s, t] : std::vector<std::pair<std::string, std::string>>{{"G1", "G4"}, {"G2", "G6"}, {"G4", "G5"}}) {
-    const planning::Plan& plan = builtinPlan(s, t);
-    const CheckedRun run = simulateChecked(plan, 1, "critical-path");
-    requireGoodRun(run, plan);
+TEST_CASE("critical-path with one robot takes the moves in plan order, with more by chain", "[critical_path][builtin]") {
+  // The order moves start in, by the grip before each detach.
+  const auto startOrder = [](const planning::Plan& plan, const CheckedRun& run) {
     const std::vector<Interval> intervals = moveIntervals(run.result.trace, plan);
     std::vector<std::size_t> order(plan.moves.size());
     for (std::size_t m = 0; m < order.size(); ++m) order[m] = m;
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return intervals[a].start < intervals[b].start; });
-    planning::Plan ran = plan;
-    ran.moves.clear();
-    for (std::size_t m : order) ran.moves.push_back(plan.moves[m]);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return intervals[a].start < intervals[b].start; });
+    return order;
+  };
+  for (const auto& [s, t] : std::vector<std::pair<std::string, std::string>>{{"G1", "G4"}, {"G2", "G6"}, {"G4", "G5"}}) {
+    const planning::Plan& plan = builtinPlan(s, t);
     INFO(s << "->" << t);
-    CHECK(planning::checkPlan(ran).ok);
-    CHECK_FALSE(std::is_sorted(order.begin(), order.end()));  // it does reorder
-    CHECK(static_cast<long>(run.check.loadedHops) == plan.summary.cost);
+    const CheckedRun one = simulateChecked(plan, 1, "critical-path");
+    requireGoodRun(one, plan);
+    const std::vector<std::size_t> order = startOrder(plan, one);
+    CHECK(std::is_sorted(order.begin(), order.end()));
+    CHECK(static_cast<long>(one.check.loadedHops) == plan.summary.cost);
+    const CheckedRun four = simulateChecked(plan, 4, "critical-path");
+    requireGoodRun(four, plan);
+    const std::vector<std::size_t> byChain = startOrder(plan, four);
+    CHECK_FALSE(std::is_sorted(byChain.begin(), byChain.end()));
   }
 }
 
