@@ -60,6 +60,7 @@ class CriticalPathPolicy final : public DispatchPolicy {
     a.evictForAll = true;
     a.innerWaits = true;
     a.takeFromWay = true;
+    a.refusedYield = true;
     const RobotCount used = robotsThatHelp(seconds, setup.robots);
     a.robotsUsed = used.robots;
     planOrder_ = a.robotsUsed <= kPlanOrderRobots;  // after the estimates, which rank by chains

@@ -41,6 +41,7 @@ struct Assignment {
   bool innerWaits = false;     // robots may wait inside an itinerary (keeping their bar and node)
   bool takeFromWay = false;    // an idle robot on a move's path may take it (not only be sent home)
   bool byPriority = false;     // admit all offered moves first, then give robots in prioritize() order
+  bool refusedYield = false;   // a refused offered move (but the first unstarted) is not pending for later ones
   std::size_t robotsUsed = 0;  // robots [0, robotsUsed) work; the others stay in (or go to) the depot
 };
 
@@ -61,7 +62,8 @@ class DispatchPolicy {
                                          std::size_t robots) const;
 
   // Empty when `move` may start now; otherwise why not, naming the move it waits for.
-  // `pending` holds every move in flight and every offered unstarted move before `move`;
+  // `pending` holds every move in flight and every offered unstarted move before `move` (with
+  // Assignment::refusedYield only the admitted ones and the first unstarted);
   // `structure` the present bars and stored elements, prepared for pendingDetaches() of the attempt.
   virtual std::string admission(const Task& move, std::span<const Pending> pending,
                                 planning::RemovalSeries& structure) const = 0;

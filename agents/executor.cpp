@@ -160,7 +160,7 @@ class Executor {
         }
       }
       if (m == nextMove_ && !why.empty()) blocked_ = why;
-      pending.push_back(Pending{&t, false, false});
+      if (why.empty() || m == nextMove_ || !assignment_.refusedYield) pending.push_back(Pending{&t, false, false});
     }
     policy_->prioritize(admitted);
     // Robots go to the admitted moves in priority order; a move whose best robot would have to
