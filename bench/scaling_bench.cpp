@@ -27,6 +27,10 @@ std::string formatted(const char* format, double a, double b = 0, double c = 0) 
   return text;
 }
 
+// Seconds one simulation may take in a full run: K = 256 on the 10k box pair takes minutes since
+// 72a138f put all its robots to work (docs/simulator.md "Known limits").
+constexpr double kFullBudget = 1200;
+
 class ScalingBench {
  public:
   explicit ScalingBench(const BenchConfig& config)
@@ -60,7 +64,7 @@ class ScalingBench {
           const agents::SimResult s = agents::simulate(plan, options);
           return std::vector<double>{s.makespan, s.bound.seconds, static_cast<double>(s.status)};
         },
-        Budget{1, config_.quick ? 30.0 : 300.0, 1});
+        Budget{1, config_.quick ? 30.0 : kFullBudget, 1});
     Run run;
     if (!r.ok()) {
       run.status = r.why();
@@ -147,8 +151,9 @@ class ScalingBench {
     }
     const auto found = runs_.find({big, main});
     if (found != runs_.end() && found->second.count(256)) {
-      const double wall = found->second.at(256).wall;
-      line += formatted("; K = 256 simulated in %.1f s wall (< 60 s: ", wall) + (wall < 60 ? "holds)" : "does not hold)");
+      const Run& r = found->second.at(256);
+      line += r.ok ? formatted("; K = 256 simulated in %.1f s wall (< 60 s: ", r.wall) + (r.wall < 60 ? "holds)" : "does not hold)")
+                   : "; K = 256 did not complete (" + r.status + "; < 60 s: does not hold)";
     }
     result_.table.note(line);
   }
