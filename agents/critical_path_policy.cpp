@@ -1,9 +1,11 @@
 // The critical-path policy (the default since #10): the unstarted moves of the earliest
-// unfinished epochs (two, or more with many robots: epochsFor()) of the plan's dependency graph (agents/move_dependencies.hpp) are offered in
-// plan order and admitted by the window policy's rule (independentAndSafe()); the admitted ones get
-// robots longest remaining chain first (in plan order with one or two robots working), each the robot that can start it earliest, never one that
-// would have to wait for its way. Robots beyond those its own estimate finds helpful (a list
-// schedule of the graph at minimum durations, estimate()) stay in the depot (docs/simulator.md).
+// unfinished epochs (two, or more with many robots: epochsFor()) of the plan's dependency graph
+// (agents/move_dependencies.hpp) are offered in plan order and admitted by the window policy's
+// rule (independentAndSafe()), a refused one not holding back later ones; the admitted ones get
+// robots longest remaining chain first (in plan order with one or two robots working), each the
+// robot that can start it earliest, never one that would have to wait for its way. Robots beyond
+// those its own estimate finds helpful (a list schedule of the graph at minimum durations,
+// estimate()) stay in the depot (docs/simulator.md).
 #include <algorithm>
 #include <functional>
 #include <memory>
