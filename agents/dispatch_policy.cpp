@@ -1,5 +1,8 @@
 #include "agents/dispatch_policy.hpp"
 
+#include <array>
+#include <stdexcept>
+
 namespace trussmorph::agents {
 
 Assignment DispatchPolicy::prepare(const DispatchSetup& setup) {
@@ -28,35 +31,47 @@ std::string independentAndSafe(const Task& next, std::span<const Pending> pendin
   return safeWithPending(next, pending, structure);
 }
 
-std::string safeWithPending(const Task& next, std::span<const Pending> pending, planning::RemovalSeries& structure) {
-  std::vector<std::size_t> detaches;
-  std::vector<std::size_t> touching;
-  std::vector<std::size_t> nodes;
-  auto open = [&](const Task& t, bool detached) {
+namespace {
+
+// What a pending or offered move asks of the structure: while its element is on its bar (not
+// `detached`), that bar gone and still touching the bars left; its target bar touching them; its
+// target node touched.
+struct Asks {
+  std::array<std::size_t, 1> detach{};
+  std::array<std::size_t, 2> touching{};
+  std::array<std::size_t, 1> nodes{};
+  std::size_t detaches = 0;
+  std::size_t touches = 0;
+  std::size_t nodeCount = 0;
+
+  Asks(const Task& t, bool detached) {
     if (t.fromBar && !detached) {
-      detaches.push_back(*t.fromBar);
-      touching.push_back(*t.fromBar);
+      detach[detaches++] = *t.fromBar;
+      touching[touches++] = *t.fromBar;
     }
-    if (t.toBar) touching.push_back(*t.toBar);
-    if (t.toNode) nodes.push_back(*t.toNode);
-  };
-  for (const Pending& p : pending) open(*p.task, p.detached);
-  open(next, false);
-  if (const planning::Breach b = structure.without(detaches, touching, nodes)) {
+    if (t.toBar) touching[touches++] = *t.toBar;
+    if (t.toNode) nodes[nodeCount++] = *t.toNode;
+  }
+  std::span<const std::size_t> detachList() const { return std::span(detach).first(detaches); }
+  std::span<const std::size_t> touchingList() const { return std::span(touching).first(touches); }
+  std::span<const std::size_t> nodeList() const { return std::span(nodes).first(nodeCount); }
+};
+
+}  // namespace
+
+std::string safeWithPending(const Task& next, std::span<const Pending> pending, planning::RemovalSeries& structure) {
+  if (structure.kept() > pending.size()) {
+    throw std::logic_error("safeWithPending: the pending moves shrank between the questions of one removal series");
+  }
+  for (const Pending& p : pending.subspan(structure.kept())) {
+    const Asks asks(*p.task, p.detached);
+    structure.keep(asks.detachList(), asks.touchingList(), asks.nodeList());
+  }
+  const Asks asks(next, false);
+  if (const planning::Breach b = structure.without(asks.detachList(), asks.touchingList(), asks.nodeList())) {
     return "waits for the moves in flight: " + describe(structure.structure(), b);
   }
   return {};
-}
-
-std::vector<std::size_t> pendingDetaches(std::span<const Pending> pending, std::span<const Task* const> offered) {
-  std::vector<std::size_t> bars;
-  for (const Pending& p : pending) {
-    if (p.task->fromBar && !p.detached) bars.push_back(*p.task->fromBar);
-  }
-  for (const Task* t : offered) {
-    if (t->fromBar) bars.push_back(*t->fromBar);
-  }
-  return bars;
 }
 
 }  // namespace trussmorph::agents

@@ -63,8 +63,9 @@ class DispatchPolicy {
 
   // Empty when `move` may start now; otherwise why not, naming the move it waits for.
   // `pending` holds every move in flight and every offered unstarted move before `move` (with
-  // Assignment::refusedYield only the admitted ones and the first unstarted);
-  // `structure` the present bars and stored elements, prepared for pendingDetaches() of the attempt.
+  // Assignment::refusedYield only the admitted ones and the first unstarted); it only grows at
+  // its end between the calls of one dispatch attempt. `structure` is the present bars and stored
+  // elements, one series per attempt (safeWithPending() keeps the pending moves in it).
   virtual std::string admission(const Task& move, std::span<const Pending> pending,
                                 planning::RemovalSeries& structure) const = 0;
 
@@ -80,12 +81,9 @@ class DispatchPolicy {
 // another travels over, removes or fills) and the structure stays connected and grounded under
 // every order of the detaches and attaches of all pending moves and `next`; else why not.
 std::string independentAndSafe(const Task& next, std::span<const Pending> pending, planning::RemovalSeries& structure);
-// Its second half alone: the structure's part.
+// Its second half alone: the structure's part. `structure` keeps the pending moves it has not
+// seen (those after its kept() first), so `pending` of successive calls with one series must
+// begin with the moves of the calls before.
 std::string safeWithPending(const Task& next, std::span<const Pending> pending, planning::RemovalSeries& structure);
-
-// The bars whose removal admission() may ask about for the moves of one dispatch attempt, in the
-// order it asks: the source bars of `pending` moves whose element is still there, then those of
-// the `offered` moves (each is asked about with the ones before it pending).
-std::vector<std::size_t> pendingDetaches(std::span<const Pending> pending, std::span<const Task* const> offered);
 
 }  // namespace trussmorph::agents

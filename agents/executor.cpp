@@ -139,7 +139,7 @@ class Executor {
     std::vector<Pending> pending;
     for (const InFlight& f : inFlight_) pending.push_back(Pending{f.task, true, f.detached});
     const std::vector<const Task*> offer = policy_->offer(tasks_, started_, nextMove_, robots_.size());
-    planning::RemovalSeries structure(structure_, pendingDetaches(pending, offer));
+    planning::RemovalSeries structure(structure_);
     std::vector<const Task*> admitted;
     for (const Task* move : offer) {
       if (!assignment_.byPriority && !assign_.robotAvailable()) break;

@@ -68,17 +68,13 @@ std::vector<std::size_t> epochs(std::span<const Task> tasks, planning::LiveStruc
   std::vector<std::size_t> starts;
   std::size_t s = 0;
   while (s < tasks.size()) {
-    std::vector<std::size_t> order;
-    for (std::size_t m = s; m < tasks.size(); ++m) {
-      if (tasks[m].fromBar) order.push_back(*tasks[m].fromBar);
-    }
-    planning::RemovalSeries series(live, std::move(order));
-    std::vector<std::size_t> detaches;
-    std::vector<std::size_t> touching;
-    std::vector<std::size_t> nodes;
+    planning::RemovalSeries series(live);
     std::size_t e = s;
     while (e < tasks.size()) {
       const Task& t = tasks[e];
+      std::vector<std::size_t> detaches;
+      std::vector<std::size_t> touching;
+      std::vector<std::size_t> nodes;
       if (t.fromBar) {
         detaches.push_back(*t.fromBar);
         touching.push_back(*t.fromBar);
@@ -87,6 +83,7 @@ std::vector<std::size_t> epochs(std::span<const Task> tasks, planning::LiveStruc
       if (t.toNode) nodes.push_back(*t.toNode);
       if (t.path.size() == 1) nodes.push_back(*live.findNode(t.path.front()));
       if (e > s && series.without(detaches, touching, nodes)) break;
+      series.keep(detaches, touching, nodes);
       ++e;
     }
     for (std::size_t m = s; m < e; ++m) {

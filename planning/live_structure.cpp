@@ -256,18 +256,20 @@ bool LiveStructure::changeAloneSound() const {
 // stops when an edge meets the other side (joined) or a side is used up (not joined); nullopt
 // when it discovers more than `reach` nodes first. The colours it set are reset after, through
 // the list of the nodes it discovered.
-std::optional<bool> LiveStructure::joined(std::size_t from, std::size_t to, std::size_t excluded, std::size_t reach) const {
+std::optional<bool> LiveStructure::joined(std::size_t from, std::size_t to, std::size_t excluded, std::size_t reach,
+                                          const char* taken) const {
   struct PresentBar {
     const Graph* graph = nullptr;
     const char* present = nullptr;
     std::size_t excluded = 0;
+    const char* taken = nullptr;
     bool operator()(const Graph::edge_descriptor& e) const {
       const std::size_t bar = (*graph)[e].bar;
-      return present[bar] != 0 && bar != excluded;
+      return present[bar] != 0 && bar != excluded && (taken == nullptr || taken[bar] == 0);
     }
   };
   using Present = boost::filtered_graph<Graph, PresentBar>;
-  const Present graph(graph_, PresentBar{&graph_, present_.data(), excluded});
+  const Present graph(graph_, PresentBar{&graph_, present_.data(), excluded, taken});
   struct Sides : boost::default_bfs_visitor {
     std::vector<char>* side = nullptr;  // per discovered node: 0 reached from `from`, 1 from `to`
     std::vector<std::size_t>* discovered = nullptr;
@@ -452,84 +454,102 @@ Breach LiveStructure::standing(Excluded excluded, std::optional<std::size_t> ext
   return {};
 }
 
-RemovalSeries::RemovalSeries(const LiveStructure& structure, std::vector<std::size_t> order)
-    : structure_(structure), order_(std::move(order)) {}
+RemovalSeries::RemovalSeries(const LiveStructure& structure) : structure_(structure) {}
 
-void RemovalSeries::prepare() {
-  prepared_ = true;
-  const LiveStructure& s = structure_;
-  const std::size_t n = order_.size();
-  std::vector<char> removed(s.barCount(), 0);
-  first_.assign(n, 0);
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t bar = order_[k];
-    if (!s.present(bar) || removed[bar]) continue;
-    removed[bar] = 1;
-    first_[k] = 1;
-  }
-  // Components over the nodes the bars left touch: a bar joins its two nodes.
-  Sets sets = nodeSets(s.rank_, s.parent_);
-  for (std::size_t node = 0; node < s.nodeCount(); ++node) sets.make_set(node);
-  std::vector<char> active(s.nodeCount(), 0);
-  std::size_t components = 0;
-  std::size_t remaining = 0;
-  std::size_t grounded = 0;
-  auto addBack = [&](std::size_t bar) {
-    const auto [a, b] = s.ends(bar);
-    for (std::size_t node : {a, b}) {
-      if (active[node]) continue;
-      active[node] = 1;
-      ++components;
-    }
-    const std::size_t ra = sets.find_set(a);
-    const std::size_t rb = sets.find_set(b);
-    if (ra != rb) {
-      sets.link(ra, rb);
-      --components;
-    }
-    ++remaining;
-    grounded += static_cast<std::size_t>(s.groundBar_[bar]);
-  };
-  for (std::size_t bar = 0; bar < s.barCount(); ++bar) {
-    if (s.present(bar) && !removed[bar]) addBack(bar);
-  }
-  connected_.assign(n + 1, 0);
-  remaining_.assign(n + 1, 0);
-  grounded_.assign(n + 1, 0);
-  for (std::size_t count = n + 1; count-- > 0;) {
-    if (count < n && first_[count]) addBack(order_[count]);
-    connected_[count] = components <= 1;
-    remaining_[count] = remaining;
-    grounded_[count] = grounded;
-  }
-  cut_.assign(s.nodeCount(), 0);
-  cursor_ = 0;
+void RemovalSeries::ready() {
+  if (!taken_.empty()) return;
+  taken_.assign(structure_.barCount(), 0);
+  cut_.assign(structure_.nodeCount(), 0);
 }
 
-void RemovalSeries::moveCursor(std::size_t count) {
-  for (; cursor_ < count; ++cursor_) {
-    if (!first_[cursor_]) continue;
-    ++cut_[structure_.ends(order_[cursor_]).first];
-    ++cut_[structure_.ends(order_[cursor_]).second];
+RemovalSeries::Joined RemovalSeries::take(std::span<const std::size_t> without, std::vector<std::size_t>& taken,
+                                          Joined joined) {
+  const LiveStructure& s = structure_;
+  for (std::size_t bar : without) {
+    if (!s.present(bar) || taken_[bar]) continue;
+    taken_[bar] = 1;
+    taken.push_back(bar);
+    const auto [a, b] = s.ends(bar);
+    ++cut_[a];
+    ++cut_[b];
+    if (joined != Joined::yes) continue;
+    // Taken from one component, a bar leaves one unless its ends, both still touched, are apart.
+    if (s.degree_[a] > cut_[a] && s.degree_[b] > cut_[b] && !*s.joined(a, b, LiveStructure::unlimited, LiveStructure::unlimited, taken_.data())) {
+      joined = Joined::no;
+    }
   }
-  for (; cursor_ > count; --cursor_) {
-    if (!first_[cursor_ - 1]) continue;
-    --cut_[structure_.ends(order_[cursor_ - 1]).first];
-    --cut_[structure_.ends(order_[cursor_ - 1]).second];
+  return joined == Joined::yes ? Joined::yes : Joined::unknown;
+}
+
+void RemovalSeries::putBack(std::span<const std::size_t> taken) {
+  for (std::size_t bar : taken) {
+    taken_[bar] = 0;
+    --cut_[structure_.ends(bar).first];
+    --cut_[structure_.ends(bar).second];
   }
+}
+
+// structure.without() of the kept lists followed by these.
+Breach RemovalSeries::fullPass(std::span<const std::size_t> without, std::span<const std::size_t> touching,
+                               std::span<const std::size_t> nodes) const {
+  const auto joinedLists = [](const std::vector<std::size_t>& kept, std::span<const std::size_t> more) {
+    std::vector<std::size_t> all(kept);
+    all.insert(all.end(), more.begin(), more.end());
+    return all;
+  };
+  return structure_.without(joinedLists(without_, without), joinedLists(touching_, touching), joinedLists(nodes_, nodes));
 }
 
 Breach RemovalSeries::without(std::span<const std::size_t> without, std::span<const std::size_t> touching,
                               std::span<const std::size_t> nodes) {
-  const std::size_t count = without.size();
-  if (count > order_.size() || !std::equal(without.begin(), without.end(), order_.begin())) {
-    return structure_.without(without, touching, nodes);
+  const LiveStructure& s = structure_;
+  if (s.hasStructuralRule()) return fullPass(without, touching, nodes);
+  ready();
+  if (joined_ == Joined::unknown) {
+    joined_ = s.without(without_).kind == Breach::Kind::apart ? Joined::no : Joined::yes;
   }
-  if (!prepared_) prepare();
-  if (!connected_[count] || structure_.hasStructuralRule()) return structure_.without(without, touching, nodes);
-  moveCursor(count);
-  return structure_.ruleBreach(remaining_[count], grounded_[count], touching, structure_.storedNodes_, nodes,
-                               [&](std::size_t node) { return structure_.degree_[node] - cut_[node]; });
+  scratch_.clear();
+  askedWithout_.assign(without.begin(), without.end());
+  askedJoined_ = take(without, scratch_, joined_);
+  if (askedJoined_ != Joined::yes) {
+    putBack(scratch_);
+    const Breach b = fullPass(without, touching, nodes);
+    askedJoined_ = b.kind == Breach::Kind::apart ? Joined::no : Joined::yes;  // apart is the first rule
+    return b;
+  }
+  std::size_t grounded = s.grounded_ - takenGround_;
+  for (std::size_t bar : scratch_) grounded -= static_cast<std::size_t>(s.groundBar_[bar]);
+  const std::size_t keptTouching = touching_.size();
+  const std::size_t keptNodes = nodes_.size();
+  touching_.insert(touching_.end(), touching.begin(), touching.end());
+  nodes_.insert(nodes_.end(), nodes.begin(), nodes.end());
+  const Breach b = s.ruleBreach(s.count_ - takenCount_ - scratch_.size(), grounded, touching_, s.storedNodes_, nodes_,
+                                [&](std::size_t node) { return s.degree_[node] - cut_[node]; });
+  touching_.resize(keptTouching);
+  nodes_.resize(keptNodes);
+  putBack(scratch_);
+  return b;
+}
+
+void RemovalSeries::keep(std::span<const std::size_t> without, std::span<const std::size_t> touching,
+                         std::span<const std::size_t> nodes) {
+  const LiveStructure& s = structure_;
+  ++keeps_;
+  without_.insert(without_.end(), without.begin(), without.end());
+  touching_.insert(touching_.end(), touching.begin(), touching.end());
+  nodes_.insert(nodes_.end(), nodes.begin(), nodes.end());
+  ready();
+  const bool asked = askedJoined_ != Joined::unknown &&
+                     std::equal(without.begin(), without.end(), askedWithout_.begin(), askedWithout_.end());
+  scratch_.clear();
+  const Joined joined = take(without, scratch_, asked ? Joined::unknown : joined_);
+  joined_ = asked ? askedJoined_ : joined;
+  for (std::size_t bar : scratch_) {
+    ++takenCount_;
+    takenGround_ += static_cast<std::size_t>(s.groundBar_[bar]);
+  }
+  askedWithout_.clear();
+  askedJoined_ = Joined::unknown;
 }
 
 }  // namespace trussmorph::planning

@@ -58,7 +58,7 @@ struct Breach {
 //   check()       after one change: the change alone when the structure was sound before it;
 //   breach()      a full pass;
 //   without()     the present bars minus some: a full pass;
-//   RemovalSeries without() for the prefixes of one removal order;
+//   RemovalSeries without() for questions that begin with the same lists, grown one move at a time;
 //   withoutBar()  minus one bar, given the bridges of the present bars.
 // Adding a rule: give it a Breach kind in the list above and a test in the rule functions of
 // live_structure.cpp (`ruleBreach`, which each question reaches with the bars it is about); each
@@ -165,10 +165,11 @@ class LiveStructure {
 
   void changed(Change kind, std::size_t id);
   bool changeAloneSound() const;
-  // Whether present bars other than `excluded` join node `from` to node `to`; nullopt when the
-  // search discovers more than `reach` nodes before it knows.
+  // Whether present bars other than `excluded` (and, with `taken`, other than the bars whose
+  // entry in it is non-zero) join node `from` to node `to`; nullopt when the search discovers
+  // more than `reach` nodes before it knows.
   std::optional<bool> joined(std::size_t from, std::size_t to, std::size_t excluded = static_cast<std::size_t>(-1),
-                             std::size_t reach = unlimited) const;
+                             std::size_t reach = unlimited, const char* taken = nullptr) const;
   // withoutBar() once whether taking `bar` away splits the present bars is known.
   Breach withoutBarSplitting(std::size_t bar, bool splits) const;
   template <class Excluded, class DegreeLeft>
@@ -229,35 +230,51 @@ class LiveStructure {
 // (utilisation 1.3)", …; empty for none.
 std::string describe(const LiveStructure& structure, const Breach& breach);
 
-// LiveStructure::without for `without` lists that are prefixes of one removal order, as one
-// dispatch attempt of the executor asks it move after move. The first question joins the bars
-// left without the whole order (boost::disjoint_sets) and adds the order's bars back from its
-// end, which gives the connectivity of every prefix; each question then costs O(its lists), and
-// the full pass when the bars left fall apart (to name the bar cut off). A `without` that is not
-// a prefix of the order gets the full pass. The structure must not change meanwhile.
+// LiveStructure::without for questions that all begin with the same lists, which grow between
+// them: the lists of the moves kept so far (keep()), then one more move's (without()), as one
+// dispatch attempt of the executor asks move after move, or the move order's epochs. It keeps the
+// bars the kept lists take away, the bars left at each node and whether the bars left form one
+// component, so a question costs its own removals (a removed bar with both ends still touched: one
+// search from both ends, as check() after a remove) plus the rules over the lists; the full pass
+// runs when the bars left may fall apart (to name the bar cut off), when the kept bars are not
+// one component, and with a structural rule. The structure must not change meanwhile.
 class RemovalSeries {
  public:
-  RemovalSeries(const LiveStructure& structure, std::vector<std::size_t> order);
+  explicit RemovalSeries(const LiveStructure& structure);
 
   const LiveStructure& structure() const { return structure_; }
-  // Exactly structure.without(without, touching, nodes).
+  // Exactly structure.without(kept bars + without, kept touching + touching, kept nodes + nodes).
   Breach without(std::span<const std::size_t> without, std::span<const std::size_t> touching = {},
                  std::span<const std::size_t> nodes = {});
+  // Appends to the kept lists.
+  void keep(std::span<const std::size_t> without, std::span<const std::size_t> touching = {},
+            std::span<const std::size_t> nodes = {});
+  std::size_t kept() const { return keeps_; }  // keep() calls so far
 
  private:
-  void prepare();
-  void moveCursor(std::size_t count);
+  enum class Joined : char { unknown, yes, no };
+  void ready();  // the per-bar and per-node counts, made at the first question or keep()
+  // Takes the present bars of `without` not taken away yet, into `taken` (in that order); yes
+  // when `joined` is (the bars left before were one component) and they stay one after each.
+  Joined take(std::span<const std::size_t> without, std::vector<std::size_t>& taken, Joined joined);
+  void putBack(std::span<const std::size_t> taken);
+  Breach fullPass(std::span<const std::size_t> without, std::span<const std::size_t> touching,
+                  std::span<const std::size_t> nodes) const;
 
   const LiveStructure& structure_;
-  std::vector<std::size_t> order_;
-  bool prepared_ = false;
-  std::vector<char> first_;  // order_[k] is present and not earlier in the order
-  // per prefix length: the bars left form at most one component; how many are left, on the ground
-  std::vector<char> connected_;
-  std::vector<std::size_t> remaining_;
-  std::vector<std::size_t> grounded_;
-  std::vector<std::size_t> cut_;  // per node: bars of order_[0, cursor_) removed there
-  std::size_t cursor_ = 0;
+  std::vector<std::size_t> without_;   // the kept lists
+  std::vector<std::size_t> touching_;
+  std::vector<std::size_t> nodes_;
+  std::vector<char> taken_;            // per bar: present and taken away by a list (empty until asked)
+  std::vector<std::size_t> cut_;       // per node: bars taken away there
+  std::size_t takenCount_ = 0;         // bars taken away by the kept lists
+  std::size_t takenGround_ = 0;        // of them on the ground
+  Joined joined_ = Joined::unknown;    // the bars left after the kept lists: one component (or none)?
+  std::size_t keeps_ = 0;
+  std::vector<std::size_t> scratch_;   // the bars a question takes away
+  // the last question's `without` since the last keep(), and what take() found for it
+  std::vector<std::size_t> askedWithout_;
+  Joined askedJoined_ = Joined::unknown;
 };
 
 }  // namespace trussmorph::planning

@@ -175,53 +175,102 @@ TEST_CASE("check() answers as a full recompute does after random changes, also f
   CHECK(full > 500);
 }
 
-// without() and RemovalSeries (prefixes of one removal order asked in any order, other lists
-// too) against the recompute, on structures sound or not, with stored elements.
+// without() against the recompute, and a removal series: moves (a few bars taken away, bars to
+// touch, nodes to touch) asked one after the other with the kept ones before them, some kept after
+// they were asked, some kept unasked, on structures sound or not, with stored elements.
 TEST_CASE("without() and a removal series answer as a full recompute does", "[live]") {
   std::mt19937_64 rng(12);
   std::map<Breach::Kind, std::size_t> answers;
+  std::size_t longest = 0;
   for (int round = 0; round < 300; ++round) {
     const Universe u = randomUniverse(rng, round);
     const std::vector<Bar>& universe = u.bars;
     LiveStructure live(universe);
     std::map<std::size_t, int> stored;
+    const bool whole = round % 4 != 3;  // the whole first structure (sound), else bars at random
     for (std::size_t id = 0; id < universe.size(); ++id) {
-      if (rng() % 8 != 0 && (id < u.whole || rng() % 2 == 0)) live.add(id);
+      if (whole ? id < u.whole : rng() % 8 != 0 && (id < u.whole || rng() % 2 == 0)) live.add(id);
     }
-    for (int k = 0; k < 3; ++k) {
+    std::vector<std::size_t> present;
+    for (std::size_t id = 0; id < universe.size(); ++id) {
+      if (live.present(id)) present.push_back(id);
+    }
+    for (int k = 0; k < 6; ++k) {
       const std::size_t node = anyOf(rng, live.nodeCount());
       if (!live.touched(node)) continue;
       live.store(node, BarType::side);
       ++stored[node];
     }
-    std::vector<std::size_t> order;
-    if (round % 3 == 0) {  // every bar on the ground, so that some prefixes leave the ground
-      for (std::size_t id = 0; id < universe.size(); ++id) {
-        if (touchesGround(universe[id])) order.push_back(id);
-      }
-      std::shuffle(order.begin(), order.end(), rng);
+    std::vector<std::size_t> ground;  // taking these away leaves the ground sooner
+    for (std::size_t id = 0; id < universe.size(); ++id) {
+      if (touchesGround(universe[id])) ground.push_back(id);
     }
-    for (std::size_t k = 0, n = 1 + anyOf(rng, 12); k < n; ++k) order.push_back(anyOf(rng, live.barCount()));
-    RemovalSeries series(live, order);
-    for (int ask = 0; ask < 20; ++ask) {
-      std::vector<std::size_t> without(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(anyOf(rng, order.size() + 1)));
-      if (ask % 7 == 6) without.push_back(anyOf(rng, live.barCount()));
+    RemovalSeries series(live);
+    std::vector<std::size_t> keptWithout;
+    std::vector<std::size_t> keptTouching;
+    std::vector<std::size_t> keptNodes;
+    std::size_t keeps = 0;
+    struct Move {
+      std::vector<std::size_t> without;
       std::vector<std::size_t> touching;
       std::vector<std::size_t> nodes;
-      for (std::size_t k = anyOf(rng, 4); k > 0; --k) touching.push_back(anyOf(rng, live.barCount()));
-      for (std::size_t k = anyOf(rng, 3); k > 0; --k) nodes.push_back(anyOf(rng, live.nodeCount()));
-      const Breach expected =
-          recompute(live, std::set<std::size_t>(without.begin(), without.end()), touching, stored, nodes);
-      INFO("round " << round << " ask " << ask << ": expected " << show(expected));
-      REQUIRE(same(live.without(without, touching, nodes), expected, true));
-      REQUIRE(same(series.without(without, touching, nodes), expected, true));
-      ++answers[expected.kind];
+    };
+    Move before;
+    for (int ask = 0; ask < 32; ++ask) {
+      std::vector<std::size_t> without;
+      for (std::size_t k = anyOf(rng, 6) == 0 ? 2 : 1; k > 0; --k) {
+        const bool onGround = round % 2 == 0 && !ground.empty() && rng() % 4 != 0;
+        const std::size_t any = rng() % 8 == 0 ? anyOf(rng, live.barCount()) : present[anyOf(rng, present.size())];
+        without.push_back(onGround ? ground[anyOf(rng, ground.size())] : any);
+      }
+      if (ask % 9 == 8) without.clear();
+      std::vector<std::size_t> touching;
+      std::vector<std::size_t> nodes;
+      for (std::size_t k = anyOf(rng, 3); k > 0; --k) touching.push_back(anyOf(rng, live.barCount()));
+      for (std::size_t k = anyOf(rng, 2); k > 0; --k) nodes.push_back(anyOf(rng, live.nodeCount()));
+      const auto joined = [](std::vector<std::size_t> kept, const std::vector<std::size_t>& more) {
+        kept.insert(kept.end(), more.begin(), more.end());
+        return kept;
+      };
+      const std::vector<std::size_t> allWithout = joined(keptWithout, without);
+      const std::vector<std::size_t> allTouching = joined(keptTouching, touching);
+      const std::vector<std::size_t> allNodes = joined(keptNodes, nodes);
+      // Kept: most moves that were found safe (as the executor keeps the moves it admits), and
+      // some unasked or unsafe ones (as it keeps the first unstarted move).
+      const bool asked = rng() % 5 != 0;
+      bool safe = false;
+      if (asked) {
+        const Breach expected = recompute(live, std::set<std::size_t>(allWithout.begin(), allWithout.end()), allTouching,
+                                          stored, allNodes);
+        INFO("round " << round << " ask " << ask << ": expected " << show(expected));
+        REQUIRE(same(live.without(allWithout, allTouching, allNodes), expected, true));
+        REQUIRE(same(series.without(without, touching, nodes), expected, true));
+        ++answers[expected.kind];
+        safe = !expected;
+      }
+      const auto keep = [&](const Move& m) {
+        series.keep(m.without, m.touching, m.nodes);
+        keptWithout = joined(keptWithout, m.without);
+        keptTouching = joined(keptTouching, m.touching);
+        keptNodes = joined(keptNodes, m.nodes);
+        REQUIRE(series.kept() == ++keeps);
+      };
+      const Move move{without, touching, nodes};
+      if ((safe && rng() % 4 != 0) || rng() % 10 == 0) {
+        // Sometimes the move before first: a series must not take what it found for the move
+        // asked last as the answer for another one.
+        if (rng() % 6 == 0) keep(before);
+        keep(move);
+      }
+      before = move;
+      longest = std::max(longest, keptWithout.size());
     }
   }
   for (Breach::Kind k : {Breach::Kind::none, Breach::Kind::apart, Breach::Kind::ungrounded, Breach::Kind::barOff, Breach::Kind::storedOff, Breach::Kind::nodeOff}) {
     INFO("kind " << static_cast<int>(k));
     CHECK(answers[k] > 20);
   }
+  CHECK(longest > 15);
 }
 
 // withoutBar() with the bridges of TrussGraph and without (its own search from both ends), and
