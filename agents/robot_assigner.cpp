@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <iterator>
 #include <span>
 
 namespace trussmorph::agents {
@@ -111,28 +112,58 @@ bool RobotAssigner::taskOpen(const Task& t, bool ignoreIdle) const {
 // A robot the policy may give a move: idle and not benched.
 bool RobotAssigner::usable(const RobotState& r) const { return idle(r.id) && !r.benched && !r.claimed; }
 
-// The way from the nearest available robot (a usable one not in `excluded`, or one climbing on
-// from the depot when `depot`) to task t, found by one search outwards from where the task
-// starts; the route ends there. The slots of every state the search asks about are marked in
-// `read` (the search reads nothing else that can change: docs/decisions.md).
-RobotAssigner::Approach RobotAssigner::nearestApproach(const Task& t, std::span<const std::size_t> excluded, bool depot,
-                                                       std::span<std::uint64_t> read) const {
-  const auto chosen = [&](std::size_t r) { return std::find(excluded.begin(), excluded.end(), r) == excluded.end(); };
+void RobotAssigner::stand(std::span<const std::size_t> excluded) const {
   for (std::size_t r : usable_) {
-    if (!chosen(r)) continue;
+    if (std::find(excluded.begin(), excluded.end(), r) != excluded.end()) continue;
     idleOn_[seen_[r].barId] = r;
     idleAt_[seen_[r].nodeId] = r;
   }
+}
+
+void RobotAssigner::forget() const {
+  for (std::size_t r : usable_) {
+    idleOn_[seen_[r].barId].reset();
+    idleAt_[seen_[r].nodeId].reset();
+  }
+}
+
+// An idle robot's bar and the node its hinge is at are goals, never a way through: at its node it
+// steps onto the route's bar, elsewhere on its bar it translates first.
+bool RobotAssigner::usableState(const Task& t, const RouteState& s) const {
+  if (s.bar == t.fromBar) return false;
+  if (idleAt_[index_.endNode(s.bar, s.end)]) return structure_.present(s.bar);
+  return idleOn_[s.bar] ? nodeOpen(build_.nodeSlot(s), std::nullopt, false) : stateOpen(s, std::nullopt, false);
+}
+
+RobotAssigner::Standing RobotAssigner::standingAt(const RouteState& s) const {
+  return Standing{2 * s.bar + static_cast<std::size_t>(s.end), idleAt_[index_.endNode(s.bar, s.end)], idleOn_[s.bar]};
+}
+
+namespace {
+
+void setBit(std::vector<std::uint64_t>& bits, std::size_t i) { bits[i / 64] |= std::uint64_t{1} << (i % 64); }
+bool bitAt(const std::vector<std::uint64_t>& bits, std::size_t i) { return (bits[i / 64] >> (i % 64) & 1) != 0; }
+
+}  // namespace
+
+// The way from the nearest available robot (a usable one not in `excluded`, or one climbing on
+// from the depot when `depot`) to task t, found by one search outwards from where the task
+// starts; the route ends there. What the search reads that can change is recorded in `memo`:
+// the slots of every state it asks about, and per state its answers (the search reads nothing
+// else that can change: docs/decisions.md).
+RobotAssigner::Approach RobotAssigner::nearestApproach(const Task& t, std::span<const std::size_t> excluded, bool depot,
+                                                       Memo& memo) const {
+  stand(excluded);
   const auto idleAt = [&](const RouteState& s) { return idleAt_[index_.endNode(s.bar, s.end)]; };
-  // An idle robot's bar and the node its hinge is at are goals, never a way through: at its
-  // node it steps onto the route's bar, elsewhere on its bar it translates first.
-  const auto mark = [&](std::size_t slot) { read[slot / 64] |= std::uint64_t{1} << (slot % 64); };
   const auto usable = [&](const RouteState& s) {
-    mark(s.bar);
-    mark(build_.nodeSlot(s));
-    if (s.bar == t.fromBar) return false;
-    if (idleAt(s)) return structure_.present(s.bar);
-    return idleOn_[s.bar] ? nodeOpen(build_.nodeSlot(s), std::nullopt, false) : stateOpen(s, std::nullopt, false);
+    setBit(memo.slots, s.bar);
+    setBit(memo.slots, build_.nodeSlot(s));
+    const bool open = usableState(t, s);
+    const Standing here = standingAt(s);
+    setBit(memo.asked, here.vertex);
+    if (open) setBit(memo.usable, here.vertex);
+    if (here.at || here.on) memo.standing.push_back(here);
+    return open;
   };
   const auto goal = [&](const RouteState& s) { return idleAt(s) || idleOn_[s.bar] || (depot && isEntry(s)); };
   const auto extra = [&](const RouteState& s) {
@@ -150,10 +181,7 @@ RobotAssigner::Approach RobotAssigner::nearestApproach(const Task& t, std::span<
     }
     approach.emplace(robot, std::move(*found));
   }
-  for (std::size_t r : usable_) {
-    idleOn_[seen_[r].barId].reset();
-    idleAt_[seen_[r].nodeId].reset();
-  }
+  forget();
   return approach;
 }
 
@@ -195,22 +223,62 @@ std::vector<std::size_t> RobotAssigner::claimedOn(std::span<const std::uint64_t>
 
 // Whether the search kept in `memo` would find the same now: it asks the same questions in the
 // same order as long as the answers are the same, and each answer is a function of its state's
-// slots (which bars are present, who holds them for good, which usable robots stand there).
-bool RobotAssigner::holds(Memo& memo) const {
+// slots (which bars are present, who holds them for good, which usable robots stand there). So
+// only the states it asked about on slots changed since (or where a robot's claim has) are asked
+// again.
+bool RobotAssigner::holds(Memo& memo, const Task& t) const {
   const std::uint64_t reservationChanges = reservations_.changes();
+  changedSlots_.clear();
   if (memo.changes != changes_ || memo.reservationChanges != reservationChanges) {
     for (std::size_t w = 0; w < memo.slots.size(); ++w) {
       for (std::uint64_t bits = memo.slots[w]; bits != 0; bits &= bits - 1) {
         const std::size_t slot = 64 * w + static_cast<std::size_t>(std::countr_zero(bits));
         if (changedAt_[slot] > memo.changes || reservations_.foreverChangedAt(slot) > memo.reservationChanges) {
-          return false;
+          changedSlots_.push_back(slot);
         }
       }
     }
-    memo.changes = changes_;
-    memo.reservationChanges = reservationChanges;
   }
-  return claimedOn(memo.slots) == memo.claimed;
+  std::vector<std::size_t> claimed = claimedOn(memo.slots);
+  if (claimed != memo.claimed) {
+    std::vector<std::size_t> differ;
+    std::set_symmetric_difference(claimed.begin(), claimed.end(), memo.claimed.begin(), memo.claimed.end(),
+                                  std::back_inserter(differ));
+    for (std::size_t r : differ) {
+      changedSlots_.push_back(seen_[r].barId);
+      changedSlots_.push_back(index_.size() + seen_[r].nodeId);
+    }
+  }
+  if (!changedSlots_.empty() && !sameAnswers(memo, t, changedSlots_)) return false;
+  memo.changes = changes_;
+  memo.reservationChanges = reservationChanges;
+  memo.claimed = std::move(claimed);
+  return true;
+}
+
+bool RobotAssigner::sameAnswers(const Memo& memo, const Task& t, std::span<const std::size_t> slots) const {
+  stand(memo.excluded);
+  const auto same = [&](const RouteState& s) {
+    const Standing now = standingAt(s);
+    if (!bitAt(memo.asked, now.vertex)) return true;
+    if (usableState(t, s) != bitAt(memo.usable, now.vertex)) return false;
+    const auto then = std::find_if(memo.standing.begin(), memo.standing.end(),
+                                   [&](const Standing& x) { return x.vertex == now.vertex; });
+    return then == memo.standing.end() ? !now.at && !now.on : *then == now;
+  };
+  bool all = true;
+  for (std::size_t k = 0; k < slots.size() && all; ++k) {
+    if (slots[k] < index_.size()) {
+      all = same(RouteState{slots[k], 0}) && same(RouteState{slots[k], 1});
+      continue;
+    }
+    const std::size_t node = slots[k] - index_.size();
+    for (std::size_t bar : index_.barsAt(node)) {
+      if (!same(RouteState{bar, index_.endOf(bar, index_.node(node))})) all = false;
+    }
+  }
+  forget();
+  return all;
 }
 
 RobotAssigner::Approach RobotAssigner::approachFor(const Task& t, std::size_t c, std::span<const std::size_t> excluded,
@@ -225,9 +293,12 @@ RobotAssigner::Approach RobotAssigner::approachFor(const Task& t, std::size_t c,
   Memo& memo = kept[c];
   const bool sameKey = memo.kept && memo.depot == depot &&
                        std::equal(excluded.begin(), excluded.end(), memo.excluded.begin(), memo.excluded.end());
-  if (sameKey && holds(memo)) return memo.approach;
+  if (sameKey && holds(memo, t)) return memo.approach;
   memo.slots.assign((changedAt_.size() + 63) / 64, 0);
-  memo.approach = nearestApproach(t, excluded, depot, memo.slots);
+  memo.asked.assign((2 * index_.size() + 63) / 64, 0);
+  memo.usable.assign(memo.asked.size(), 0);
+  memo.standing.clear();
+  memo.approach = nearestApproach(t, excluded, depot, memo);
   memo.excluded.assign(excluded.begin(), excluded.end());
   memo.depot = depot;
   memo.kept = true;

@@ -89,18 +89,31 @@ class RobotAssigner {
     std::size_t barId = 0;
     std::size_t nodeId = 0;
   };
+  // What a search asked about one state with a usable robot at its node or on its bar (vertex:
+  // 2 * bar + end, as the route planner numbers states).
+  struct Standing {
+    std::size_t vertex = 0;
+    std::optional<std::size_t> at;  // the robot at its node
+    std::optional<std::size_t> on;  // the robot on its bar
+    bool operator==(const Standing&) const = default;
+  };
   // One nearest-robot search of a move (the c-th of its itineraryFor), kept for the move's next
   // itineraryFor: its key (the robots excluded, whether depot robots were wanted), its answer,
-  // the slots (bars and nodes) whose state it read, the robots claimed then standing on those
-  // slots, and the change counts then. It holds while none of those slots has changed and the
-  // same robots on them are claimed (docs/decisions.md, route search kept per move).
+  // the slots (bars and nodes) whose state it read, the states it asked about and its answers
+  // (usable or not, which usable robots stood there), the robots claimed then standing on those
+  // slots, and the change counts then. It holds while every state it asked about on a slot that
+  // has changed since (or where a robot's claim has) gets the same answers (docs/decisions.md,
+  // route search kept per move).
   struct Memo {
     bool kept = false;  // a search has been kept
     std::vector<std::size_t> excluded;
     bool depot = false;
     Approach approach;
-    std::vector<std::uint64_t> slots;  // a bit per slot (slot s: bit s % 64 of word s / 64)
-    std::vector<std::size_t> claimed;  // in id order
+    std::vector<std::uint64_t> slots;   // a bit per slot (slot s: bit s % 64 of word s / 64)
+    std::vector<std::uint64_t> asked;   // a bit per state asked about (as slots)
+    std::vector<std::uint64_t> usable;  // a bit per state asked about and found usable
+    std::vector<Standing> standing;     // the states asked about with a usable robot there
+    std::vector<std::size_t> claimed;   // in id order
     std::uint64_t changes = 0;
     std::uint64_t reservationChanges = 0;
   };
@@ -109,11 +122,19 @@ class RobotAssigner {
   void look() const;
   void changed(std::size_t slot) const { changedAt_[slot] = ++changes_; }
   std::vector<std::size_t> claimedOn(std::span<const std::uint64_t> slots) const;
-  bool holds(Memo& memo) const;
+  bool holds(Memo& memo, const Task& t) const;
+  // Whether every state on `slots` that the search kept in `memo` asked about gets its answers again.
+  bool sameAnswers(const Memo& memo, const Task& t, std::span<const std::size_t> slots) const;
+  // Fills idleOn_ and idleAt_ with the usable robots not in `excluded`; forget() empties them.
+  void stand(std::span<const std::size_t> excluded) const;
+  void forget() const;
+  // The search's answers about state s for task t (idleOn_ and idleAt_ filled): whether a way may
+  // pass or end there, and the robot at its node and on its bar.
+  bool usableState(const Task& t, const RouteState& s) const;
+  Standing standingAt(const RouteState& s) const;
   // nearestApproach's c-th search for task t, kept or fresh.
   Approach approachFor(const Task& t, std::size_t c, std::span<const std::size_t> excluded, bool depot) const;
-  Approach nearestApproach(const Task& t, std::span<const std::size_t> excluded, bool depot,
-                           std::span<std::uint64_t> read) const;
+  Approach nearestApproach(const Task& t, std::span<const std::size_t> excluded, bool depot, Memo& memo) const;
   std::optional<std::size_t> firstInDepot() const;
 
   const BarIndex& index_;
@@ -125,7 +146,7 @@ class RobotAssigner {
   const std::vector<RobotState>& robots_;
   const Assignment& assignment_;
   std::uint64_t seed_;
-  // scratch for nearestApproach: the idle robot on each bar and at each node, empty between calls
+  // scratch for stand(): the idle robot on each bar and at each node, empty between calls
   mutable std::vector<std::optional<std::size_t>> idleOn_;
   mutable std::vector<std::optional<std::size_t>> idleAt_;
   // what itineraryFor keeps between calls (look() and the memos)
@@ -136,6 +157,7 @@ class RobotAssigner {
   mutable std::uint64_t changes_ = 0;
   mutable std::vector<std::vector<Memo>> memos_;    // per move, by search number
   mutable std::vector<std::vector<std::size_t>> pathSlots_;  // per move, once asked
+  mutable std::vector<std::size_t> changedSlots_;  // scratch for holds()
 };
 
 }  // namespace trussmorph::agents
