@@ -1,7 +1,7 @@
 // The robot assigner: which robot takes a move, on which way, and when it can set off — the
 // nearest robots by route estimate, each timed exactly against the reservations (a move's
-// searches are kept while nothing they read changes); also the ways home and who stands in a
-// move's way.
+// searches are kept while what they asked about answers the same); also the ways home and who
+// stands in a move's way.
 //   RobotAssigner assign(index, timing, routes, build, structure, reservations, robots, assignment, seed);
 //   if (auto it = assign.itineraryFor(task, now)) ...   // it->robot, it->t0, it->ops
 #pragma once
