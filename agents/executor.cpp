@@ -136,6 +136,18 @@ class Executor {
     if (!changed_) return;
     changed_ = false;
     sendHome();
+    if (assign_.robotAvailable()) startMoves();
+    for (RobotState& r : robots_) r.claimed = false;
+    if (nextMove_ < tasks_.size()) return;
+    for (RobotState& r : robots_) {
+      if (assign_.idle(r.id)) r.sentHome = true;
+    }
+    sendHome();
+  }
+
+  // The offer and the starts of one dispatch. Skipped while no robot is available: with no
+  // idle robot (claims end with each dispatch) nothing can start and nobody can be sent home.
+  void startMoves() {
     std::vector<Pending> pending;
     for (const InFlight& f : inFlight_) pending.push_back(Pending{f.task, true, f.detached});
     const std::vector<const Task*> offer = policy_->offer(tasks_, started_, nextMove_, robots_.size());
@@ -172,12 +184,6 @@ class Executor {
       if (t->move == nextMove_ && !why.empty()) blocked_ = why;
       failed += why.empty() ? 0 : 1;
     }
-    for (RobotState& r : robots_) r.claimed = false;
-    if (nextMove_ < tasks_.size()) return;
-    for (RobotState& r : robots_) {
-      if (assign_.idle(r.id)) r.sentHome = true;
-    }
-    sendHome();
   }
 
   // Starts admitted task t with the robot that can be ready for it first; else why not (a
