@@ -150,40 +150,57 @@ class Executor {
   void startMoves() {
     std::vector<Pending> pending;
     for (const InFlight& f : inFlight_) pending.push_back(Pending{f.task, true, f.detached});
-    const std::vector<const Task*> offer = policy_->offer(tasks_, started_, nextMove_, robots_.size());
+    std::vector<const Task*> offer = policy_->offer(tasks_, started_, nextMove_, robots_.size());
+    if (assignment_.byPriority) {
+      startByPriority(std::move(offer), pending);
+      return;
+    }
     planning::RemovalSeries structure(structure_, pendingDetaches(pending, offer));
-    std::vector<const Task*> admitted;
-    for (const Task* move : offer) {
-      if (!assignment_.byPriority && !assign_.robotAvailable()) break;
-      const Task& t = *move;
-      const std::size_t m = t.move;
-      const bool evicts = m == nextMove_ || assignment_.evictForAll;
-      const bool open = assign_.taskOpen(t, assignment_.takeFromWay);
-      std::string why = open ? policy_->admission(t, pending, structure)
-                             : "waits: its element or a bar of its path is held";
-      if (!open && evicts) evictFor(t);
-      if (why.empty() && assignment_.byPriority) {
-        admitted.push_back(&t);
-      } else if (why.empty()) {
-        why = start(t);
-        if (why.empty()) {
-          pending.push_back(Pending{&t, true, false});
-          continue;
-        }
-      }
-      if (m == nextMove_ && !why.empty()) blocked_ = why;
-      if (why.empty() || m == nextMove_ || !assignment_.refusedYield) pending.push_back(Pending{&t, false, false});
-    }
-    policy_->prioritize(admitted);
-    // Robots go to the admitted moves in priority order; a move whose best robot would have to
-    // wait claims that robot until the next dispatch, so no lower one takes it meanwhile.
-    std::size_t failed = 0;
-    for (const Task* t : admitted) {
-      if (!assign_.robotAvailable() || failed > kMaxFailedStarts) break;
-      const std::string why = start(*t);
+    for (const Task* t : offer) {
+      if (!assign_.robotAvailable()) break;
+      std::string why = admit(*t, pending, structure);
+      if (why.empty()) why = start(*t);
       if (t->move == nextMove_ && !why.empty()) blocked_ = why;
-      failed += why.empty() ? 0 : 1;
+      if (why.empty() || t->move == nextMove_ || !assignment_.refusedYield) {
+        pending.push_back(Pending{t, why.empty(), false});
+      }
     }
+  }
+
+  // The offered moves in priority order, the first unstarted one first: each is asked admission
+  // and, admitted, given its robot at once, until no robot is available or more than
+  // kMaxFailedStarts admitted moves could not start. An admitted move is pending for the later
+  // ones; so is the first unstarted move whatever its answer (docs/simulator.md, no deadlock).
+  // A move whose best robot would have to wait claims that robot until the next dispatch, so no
+  // lower one takes it meanwhile.
+  void startByPriority(std::vector<const Task*> order, std::vector<Pending>& pending) {
+    policy_->prioritize(order);
+    const auto first = std::find_if(order.begin(), order.end(), [&](const Task* t) { return t->move == nextMove_; });
+    if (first != order.end()) std::rotate(order.begin(), first, first + 1);
+    planning::RemovalSeries structure(structure_, pendingDetaches(pending, order));
+    std::size_t failed = 0;
+    for (const Task* t : order) {
+      if (!assign_.robotAvailable() || failed > kMaxFailedStarts) break;
+      std::string why = admit(*t, pending, structure);
+      const bool admitted = why.empty();
+      if (admitted) {
+        why = start(*t);
+        failed += why.empty() ? 0 : 1;
+      }
+      if (t->move == nextMove_ && !why.empty()) blocked_ = why;
+      if (admitted || t->move == nextMove_ || !assignment_.refusedYield) {
+        pending.push_back(Pending{t, why.empty(), false});
+      }
+    }
+  }
+
+  // Empty when the policy admits task t now (its element and path free, or held only by idle
+  // robots it may take or send home); else why not. Idle robots in the way of a refused move go
+  // home if it is the first unstarted one, or for every move with Assignment::evictForAll.
+  std::string admit(const Task& t, std::span<const Pending> pending, planning::RemovalSeries& structure) {
+    const bool open = assign_.taskOpen(t, assignment_.takeFromWay);
+    if (!open && (t.move == nextMove_ || assignment_.evictForAll)) evictFor(t);
+    return open ? policy_->admission(t, pending, structure) : "waits: its element or a bar of its path is held";
   }
 
   // Starts admitted task t with the robot that can be ready for it first; else why not (a
