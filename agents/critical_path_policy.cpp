@@ -1,9 +1,9 @@
 // The critical-path policy (the default since #10): the unstarted moves of the earliest
 // unfinished epochs (two, or more with many robots: epochsFor()) of the plan's dependency graph
-// (agents/move_dependencies.hpp) are offered in plan order and admitted by the window policy's
-// rule (independentAndSafe()), a refused one not holding back later ones; the admitted ones get
-// robots longest remaining chain first (in plan order with one or two robots working), each the
-// robot that can start it earliest, never one that would have to wait for its way. Robots beyond
+// (agents/move_dependencies.hpp) are offered longest remaining chain first (in plan order with one
+// or two robots working), the first unstarted move before them; each is admitted by the window
+// policy's rule (independentAndSafe()), a refused one not holding back later ones, and given at
+// once the robot that can start it earliest, never one that would have to wait for its way. Robots beyond
 // those its own estimate finds helpful (a list schedule of the graph at minimum durations,
 // estimate()) stay in the depot (docs/simulator.md).
 #include <algorithm>
@@ -108,7 +108,7 @@ class CriticalPathPolicy final : public DispatchPolicy {
 
  private:
   static constexpr std::size_t kEpochs = 2;         // unfinished epochs offered at least
-  static constexpr std::size_t kMovesPerRobot = 2;  // and as many as hold this many moves per robot, on average
+  static constexpr std::size_t kMovesPerRobot = 16;  // and as many as hold this many moves per robot, on average
   static constexpr double kEnough = 0.05;     // robots beyond an estimate this close to the best do not help
   // With this many robots working or fewer, moves are given in plan order, not by chain: the chains
   // barely overlap, so the makespan is the walking and the plan's order keeps consecutive moves
