@@ -40,7 +40,7 @@ struct Assignment {
   bool evictForAll = false;    // send idle robots out of the way of every blocked move, not only the first
   bool innerWaits = false;     // robots may wait inside an itinerary (keeping their bar and node)
   bool takeFromWay = false;    // an idle robot on a move's path may take it (not only be sent home)
-  bool byPriority = false;     // admit all offered moves first, then give robots in prioritize() order
+  bool byPriority = false;     // ask the offered moves in prioritize() order (the first unstarted one first), not plan order
   bool refusedYield = false;   // a refused offered move (but the first unstarted) is not pending for later ones
   std::size_t robotsUsed = 0;  // robots [0, robotsUsed) work; the others stay in (or go to) the depot
 };
@@ -62,13 +62,13 @@ class DispatchPolicy {
                                          std::size_t robots) const;
 
   // Empty when `move` may start now; otherwise why not, naming the move it waits for.
-  // `pending` holds every move in flight and every offered unstarted move before `move` (with
-  // Assignment::refusedYield only the admitted ones and the first unstarted);
+  // `pending` holds every move in flight and every offered unstarted move asked before `move`
+  // (with Assignment::refusedYield only the admitted ones and the first unstarted);
   // `structure` the present bars and stored elements, prepared for pendingDetaches() of the attempt.
   virtual std::string admission(const Task& move, std::span<const Pending> pending,
                                 planning::RemovalSeries& structure) const = 0;
 
-  // Sorts admitted moves into the order robots are given to them (with Assignment::byPriority).
+  // Sorts offered moves into the order they are asked and given robots (with Assignment::byPriority).
   virtual void prioritize(std::vector<const Task*>&) const {}
 
   // Told when a move has finished (its attach or store ended).

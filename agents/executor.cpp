@@ -26,7 +26,7 @@ namespace {
 
 using planning::Node;
 
-// How many admitted moves in a row a priority dispatch tries that cannot start (no robot is
+// How many admitted moves a priority dispatch tries that cannot start (no robot is
 // free on a way to them, or theirs would wait) before it leaves the rest to the next dispatch.
 constexpr std::size_t kMaxFailedStarts = 8;
 
@@ -145,42 +145,27 @@ class Executor {
     sendHome();
   }
 
-  // The offer and the starts of one dispatch. Skipped while no robot is available: with no
-  // idle robot (claims end with each dispatch) nothing can start and nobody can be sent home.
+  // The offer and the starts of one dispatch, skipped while no robot is available (with no idle
+  // robot, claims ending with each dispatch, nothing can start and nobody can be sent home). The
+  // offered moves are asked in turn, in plan order or, with Assignment::byPriority, in priority
+  // order with the first unstarted move first; an admitted one gets its robot at once. An
+  // admitted move is pending for the later ones, and so is the first unstarted move whatever its
+  // answer (docs/simulator.md, no deadlock). A move whose best robot would have to wait claims
+  // that robot until the next dispatch, so no lower one takes it meanwhile. By priority, the
+  // dispatch ends once more than kMaxFailedStarts admitted moves could not start.
   void startMoves() {
     std::vector<Pending> pending;
     for (const InFlight& f : inFlight_) pending.push_back(Pending{f.task, true, f.detached});
-    std::vector<const Task*> offer = policy_->offer(tasks_, started_, nextMove_, robots_.size());
+    std::vector<const Task*> order = policy_->offer(tasks_, started_, nextMove_, robots_.size());
     if (assignment_.byPriority) {
-      startByPriority(std::move(offer), pending);
-      return;
+      policy_->prioritize(order);
+      const auto first = std::find_if(order.begin(), order.end(), [&](const Task* t) { return t->move == nextMove_; });
+      if (first != order.end()) std::rotate(order.begin(), first, first + 1);
     }
-    planning::RemovalSeries structure(structure_, pendingDetaches(pending, offer));
-    for (const Task* t : offer) {
-      if (!assign_.robotAvailable()) break;
-      std::string why = admit(*t, pending, structure);
-      if (why.empty()) why = start(*t);
-      if (t->move == nextMove_ && !why.empty()) blocked_ = why;
-      if (why.empty() || t->move == nextMove_ || !assignment_.refusedYield) {
-        pending.push_back(Pending{t, why.empty(), false});
-      }
-    }
-  }
-
-  // The offered moves in priority order, the first unstarted one first: each is asked admission
-  // and, admitted, given its robot at once, until no robot is available or more than
-  // kMaxFailedStarts admitted moves could not start. An admitted move is pending for the later
-  // ones; so is the first unstarted move whatever its answer (docs/simulator.md, no deadlock).
-  // A move whose best robot would have to wait claims that robot until the next dispatch, so no
-  // lower one takes it meanwhile.
-  void startByPriority(std::vector<const Task*> order, std::vector<Pending>& pending) {
-    policy_->prioritize(order);
-    const auto first = std::find_if(order.begin(), order.end(), [&](const Task* t) { return t->move == nextMove_; });
-    if (first != order.end()) std::rotate(order.begin(), first, first + 1);
     planning::RemovalSeries structure(structure_, pendingDetaches(pending, order));
     std::size_t failed = 0;
     for (const Task* t : order) {
-      if (!assign_.robotAvailable() || failed > kMaxFailedStarts) break;
+      if (!assign_.robotAvailable() || (assignment_.byPriority && failed > kMaxFailedStarts)) break;
       std::string why = admit(*t, pending, structure);
       const bool admitted = why.empty();
       if (admitted) {
