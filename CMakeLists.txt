@@ -46,18 +46,8 @@ find_package(Boost 1.74 REQUIRED CONFIG COMPONENTS program_options)
 find_package(spdlog REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 
-# Version string with git describe, for provenance in outputs.
+# git describe for provenance in the bench's outputs, taken at build time (cmake/GitDescribe.cmake).
 find_package(Git QUIET)
-set(TRUSSMORPH_GIT_DESCRIBE "unknown")
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags
-                  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-                  OUTPUT_VARIABLE TRUSSMORPH_GIT_DESCRIBE
-                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-  if(NOT TRUSSMORPH_GIT_DESCRIBE)
-    set(TRUSSMORPH_GIT_DESCRIBE "unknown")
-  endif()
-endif()
 
 add_subdirectory(core)
 add_subdirectory(engine)

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <thread>
 
+#include "git_describe.hpp"  // generated at build time (cmake/GitDescribe.cmake)
+
 namespace trussmorph::bench {
 
 namespace {
