@@ -142,7 +142,7 @@ RobotAssigner::Standing RobotAssigner::standingAt(const RouteState& s) const {
 namespace {
 
 void setBit(std::vector<std::uint64_t>& bits, std::size_t i) { bits[i / 64] |= std::uint64_t{1} << (i % 64); }
-bool bitAt(const std::vector<std::uint64_t>& bits, std::size_t i) { return (bits[i / 64] >> (i % 64) & 1) != 0; }
+bool bitAt(std::span<const std::uint64_t> bits, std::size_t i) { return (bits[i / 64] >> (i % 64) & 1) != 0; }
 
 }  // namespace
 
@@ -215,8 +215,7 @@ void RobotAssigner::look() const {
 std::vector<std::size_t> RobotAssigner::claimedOn(std::span<const std::uint64_t> slots) const {
   std::vector<std::size_t> on;
   for (std::size_t r : claimed_) {
-    const auto among = [&](std::size_t slot) { return (slots[slot / 64] >> (slot % 64) & 1) != 0; };
-    if (among(seen_[r].barId) || among(index_.size() + seen_[r].nodeId)) on.push_back(r);
+    if (bitAt(slots, seen_[r].barId) || bitAt(slots, index_.size() + seen_[r].nodeId)) on.push_back(r);
   }
   return on;
 }
