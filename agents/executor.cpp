@@ -29,6 +29,7 @@ using planning::Node;
 // How many admitted moves a priority dispatch tries that cannot start (no robot is
 // free on a way to them, or theirs would wait) before it leaves the rest to the next dispatch.
 constexpr std::size_t kMaxFailedStarts = 8;
+const std::optional<planning::Bar> kDepot;  // a start position: in the depot
 
 struct InFlight {
   const Task* task = nullptr;
@@ -62,11 +63,14 @@ class Executor {
       RobotState& robot = robots_[r];
       robot.id = r;
       robot.benched = r >= assignment_.robotsUsed;
-      robot.sentHome = robot.benched && starts[r].has_value();
+      // The default spread is prefix-consistent: the robots used stand where as many robots
+      // would, and the benched ones start in the depot. From a start file they climb down.
+      const std::optional<planning::Bar>& at = robot.benched && !options.starts ? kDepot : starts[r];
+      robot.sentHome = robot.benched && at.has_value();
       Op start{Action::start, std::nullopt, Node{}, std::nullopt, 0, std::nullopt};
-      if (starts[r]) {
-        const std::size_t bar = index_.id(*starts[r]);
-        robot.pose = Pose{*starts[r], startNode(*starts[r])};
+      if (at) {
+        const std::size_t bar = index_.id(*at);
+        robot.pose = Pose{*at, startNode(*at)};
         robot.grips = {bar};
         reservations_.add(bar, r, 0, kForever);
         reservations_.add(build_.nodeSlot(robot.pose->node), r, 0, kForever);

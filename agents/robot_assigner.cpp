@@ -26,8 +26,11 @@ RobotAssigner::RobotAssigner(const BarIndex& index, const HingeTiming& timing, c
       idleAt_(index.nodeCount()),
       changedAt_(index.size() + index.nodeCount(), 0) {}
 
+// Ties between the robots used (ids below Assignment::robotsUsed; benched ones never compete)
+// rotate with the seed, so a run with robots benched ties as a run with only the used ones.
 std::size_t RobotAssigner::tieKey(std::size_t robot) const {
-  return (robot + robots_.size() - seed_ % robots_.size()) % robots_.size();
+  const std::size_t used = std::clamp<std::size_t>(assignment_.robotsUsed, 1, robots_.size());
+  return (robot + used - seed_ % used) % used;
 }
 
 RouteState RobotAssigner::stateOf(const Pose& pose) const {

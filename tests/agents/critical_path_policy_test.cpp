@@ -121,15 +121,33 @@ TEST_CASE("critical-path with one robot takes the moves in plan order, with more
 }
 
 TEST_CASE("critical-path keeps a robot that cannot help in the depot", "[critical_path]") {
-  // One move: the graph can never run two at once, so of four robots only one works and the
-  // others climb down at the start.
+  // One move: the graph can never run two at once, so of four robots only one works. With the
+  // default spread the other three start in the depot and never act; from a start file that
+  // puts them on the structure they climb down at once.
   const planning::Structure cube = unitCube();
   const planning::Plan plan = handPlan(cube, {oneHopMove(cube)});
   const CheckedRun run = simulateChecked(plan, 4, "critical-path");
   requireGoodRun(run, plan);
+  for (std::size_t robot = 1; robot < 4; ++robot) {
+    INFO("robot " << robot);
+    std::vector<TraceRow> rows;
+    for (const TraceRow& r : run.result.trace) {
+      if (r.robot == robot) rows.push_back(r);
+    }
+    REQUIRE(rows.size() == 1);
+    CHECK(rows[0].action == Action::start);
+    CHECK_FALSE(rows[0].a.has_value());
+  }
+  SimOptions options;
+  options.robots = 4;
+  options.starts = defaultStartPositions(plan.source, 4, 0);
+  REQUIRE(std::count_if(options.starts->begin(), options.starts->end(), [](const auto& s) { return s.has_value(); }) == 4);
+  const SimResult placed = simulate(plan, options);
+  REQUIRE(placed.status == SimStatus::completed);
+  REQUIRE(checkTrace(placed.trace, plan, options.timing).ok);
   std::set<std::size_t> working;
   std::map<std::size_t, double> leftAt;
-  for (const TraceRow& r : run.result.trace) {
+  for (const TraceRow& r : placed.trace) {
     if (r.action == Action::detach) working.insert(r.robot);
     if (r.action == Action::release) leftAt[r.robot] = r.end;
   }
@@ -143,26 +161,45 @@ TEST_CASE("critical-path keeps a robot that cannot help in the depot", "[critica
 
 TEST_CASE("critical-path puts to work only the robots its estimate finds helpful, and the others change nothing",
           "[critical_path]") {
-  // G2 -> G4: 28 moves whose graph keeps only a few busy; with 16 and with 32 robots the same
-  // few work, in the same way, and the rest never touch an element.
-  const planning::Plan& plan = builtinPlan("G2", "G4");
-  const auto working = [](const Trace& trace) {
-    std::set<std::size_t> robots;
+  // G1 -> G6: 18 moves, of which the estimate finds about half worth a robot. With one robot
+  // more, 16 and 32 robots the same ones work, and exactly as that many robots alone do (their
+  // rows, the makespan), whatever the seed: the benched robots start in the depot and never
+  // touch anything (when they started on the structure and climbed down, K = 16 differed).
+  const planning::Plan& plan = builtinPlan("G1", "G6");
+  const auto rowsOf = [](const Trace& trace, std::size_t robots) {
+    Trace rows;
     for (const TraceRow& r : trace) {
-      if (r.action == Action::detach || r.action == Action::retrieve) robots.insert(r.robot);
+      if (r.robot < robots) rows.push_back(r);
     }
-    return robots;
+    return rows;
   };
-  const CheckedRun sixteen = simulateChecked(plan, 16, "critical-path");
-  const CheckedRun thirtyTwo = simulateChecked(plan, 32, "critical-path");
-  requireGoodRun(sixteen, plan);
-  requireGoodRun(thirtyTwo, plan);
-  const std::set<std::size_t> used = working(thirtyTwo.result.trace);
-  CHECK(used.size() > 1);
-  CHECK(used.size() < 16);
-  CHECK(working(sixteen.result.trace) == used);
-  CHECK(thirtyTwo.result.makespan == sixteen.result.makespan);
-  CHECK(thirtyTwo.result.makespan >= thirtyTwo.result.bound.seconds);
+  for (std::uint64_t seed : {0u, 3u}) {
+    INFO("seed " << seed);
+    const CheckedRun thirtyTwo = simulateChecked(plan, 32, "critical-path", seed);
+    requireGoodRun(thirtyTwo, plan);
+    std::set<std::size_t> used;  // the robots that carry an element; the others only start
+    for (const TraceRow& r : thirtyTwo.result.trace) {
+      if (r.action == Action::detach || r.action == Action::retrieve) used.insert(r.robot);
+    }
+    for (const TraceRow& r : thirtyTwo.result.trace) {
+      if (!used.count(r.robot)) CHECK(r.action == Action::start);
+    }
+    REQUIRE(used.size() > 1);
+    REQUIRE(used.size() < 16);
+    CHECK(*used.rbegin() == used.size() - 1);  // robots 0 .. used - 1
+    const int alone = static_cast<int>(used.size());
+    const CheckedRun few = simulateChecked(plan, alone, "critical-path", seed);
+    requireGoodRun(few, plan);
+    for (int k : {alone + 1, 16}) {
+      INFO("K = " << k);
+      const CheckedRun more = simulateChecked(plan, k, "critical-path", seed);
+      requireGoodRun(more, plan);
+      CHECK(more.result.makespan == few.result.makespan);
+      CHECK(rowsOf(more.result.trace, used.size()) == few.result.trace);
+    }
+    CHECK(thirtyTwo.result.makespan == few.result.makespan);
+    CHECK(rowsOf(thirtyTwo.result.trace, used.size()) == few.result.trace);
+  }
 }
 
 TEST_CASE("the checker rejects a critical-path trace with a shortened detach or two hinges at one node",

@@ -187,3 +187,28 @@ TEST_CASE("the assigner's kept searches answer as fresh ones after every change 
   CHECK(changed > 400);
   CHECK(startable > 0);
 }
+
+TEST_CASE("a robot climbs on from the depot by the seed's turn among the robots used, as if the benched were not there",
+          "[assigner]") {
+  // Six robots in the depot, three used: for every seed the one that climbs on is the one a run
+  // of three robots with that seed sends (seed mod 3), never a benched one.
+  for (std::size_t robots : {3u, 6u}) {
+    World w;
+    for (RobotState& r : w.robots) {
+      w.reservations.close(w.index.id(r.pose->bar), r.id, 0);
+      w.reservations.close(w.build.nodeSlot(r.pose->node), r.id, 0);
+      r.pose.reset();
+      r.benched = r.id >= 3;
+    }
+    w.robots.resize(robots);
+    w.assignment.robotsUsed = 3;
+    for (std::uint64_t seed = 0; seed < 6; ++seed) {
+      INFO(robots << " robots, seed " << seed);
+      const RobotAssigner assign(w.index, w.timing, w.routes, w.build, w.structure, w.reservations, w.robots,
+                                 w.assignment, seed);
+      const std::optional<Itinerary> it = assign.itineraryFor(w.tasks.front(), 0);
+      REQUIRE(it.has_value());
+      CHECK(it->robot == seed % 3);
+    }
+  }
+}
