@@ -4,9 +4,10 @@
 // or two robots working), the first unstarted move before them; each is admitted by the window
 // policy's rule (independentAndSafe()), a refused one not holding back later ones, and given at
 // once the robot that can start it earliest, never one that would have to wait for its way. Robots beyond
-// those its own estimate finds helpful (a list schedule of the graph at minimum durations,
-// estimate()) stay in the depot (docs/simulator.md).
+// those its own estimate finds helpful (a list schedule of the graph at minimum durations in
+// which no two moves at one hinge node overlap, estimate()) stay in the depot (docs/simulator.md).
 #include <algorithm>
+#include <array>
 #include <functional>
 #include <memory>
 #include <queue>
@@ -55,6 +56,11 @@ class CriticalPathPolicy final : public DispatchPolicy {
       for (std::size_t m = deps_.epochStart[k]; m < end; ++m) epochOf_[m] = k;
     }
     done_.assign(deps_.moves, 0);
+    hinges_.clear();
+    for (const Task& t : setup.tasks) {
+      hinges_.push_back({setup.index->nodeId(t.path.front()), setup.index->nodeId(t.path.back())});
+    }
+    nodes_ = setup.index->nodeCount();
     Assignment a;
     a.byPriority = true;
     a.candidates = 4;
@@ -128,10 +134,11 @@ class CriticalPathPolicy final : public DispatchPolicy {
   }
 
   // The policy's own estimate of its makespan with `robots` robots, before the run: a list
-  // schedule at minimum durations and without geometry. A move is ready once its element and bar
+  // schedule at minimum durations, without routes. A move is ready once its element and bar
   // predecessors have finished and it lies in the epochsFor(robots) earliest unfinished epochs (what
   // offer() and admission() ask, less the structure's safety); free robots take ready moves in
-  // prioritize()'s order.
+  // prioritize()'s order, but not one whose detach or attach node (hinges_) a running move's is:
+  // two robot hinges are never at one node, and those are where a move's robot stays longest.
   double estimate(const std::vector<double>& seconds, std::size_t robots) const {
     const DependencyGraph& g = deps_.graph;
     const std::size_t moves = deps_.moves;
@@ -151,16 +158,24 @@ class CriticalPathPolicy final : public DispatchPolicy {
     };
     double now = 0;
     std::size_t free = robots;
+    std::vector<std::size_t> busy(nodes_, 0);  // per node: running moves with a hinge there
     widen();
     for (;;) {
-      for (; free > 0 && !ready.empty(); --free) {
-        const std::size_t m = ready.begin()->second;
-        ready.erase(ready.begin());
+      for (auto it = ready.begin(); free > 0 && it != ready.end();) {
+        const std::size_t m = it->second;
+        if (busy[hinges_[m][0]] > 0 || busy[hinges_[m][1]] > 0) {
+          ++it;
+          continue;
+        }
+        for (std::size_t node : hinges_[m]) ++busy[node];
+        it = ready.erase(it);
+        --free;
         running.emplace(now + seconds[m], m);
       }
       if (running.empty()) return now;
       const auto [end, m] = running.top();
       running.pop();
+      for (std::size_t node : hinges_[m]) --busy[node];
       now = end;
       ++free;
       done[m] = 1;
@@ -182,6 +197,8 @@ class CriticalPathPolicy final : public DispatchPolicy {
   }
 
   MoveDependencies deps_;
+  std::vector<std::array<std::size_t, 2>> hinges_;  // per move: the nodes of its detach and attach
+  std::size_t nodes_ = 0;
   std::vector<double> tail_;
   std::vector<std::size_t> epochOf_;
   std::vector<std::size_t> waiting_;  // per vertex: unfinished moves before it by an element or bar edge

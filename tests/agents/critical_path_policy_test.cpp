@@ -159,6 +159,23 @@ TEST_CASE("critical-path keeps a robot that cannot help in the depot", "[critica
   }
 }
 
+TEST_CASE("critical-path counts no robot for a move whose hinge node another move needs at the same time",
+          "[critical_path]") {
+  // Two independent moves on a unit cube, both with a hinge at (1,0,1): the top side carried
+  // there and attached, and the top diagonal from there detached and attached again there. The
+  // plan's graph lets them run together, but two robot hinges cannot be at one node, so the
+  // estimate puts one robot to work and the second stays in the depot.
+  const planning::Structure cube = unitCube();
+  const planning::Move diagonal =
+      move(cube, bar({0, 1, 1}, {1, 0, 1}), bar({1, 0, 1}, {2, 0, 0}), {{1, 0, 1}});
+  const planning::Plan plan = handPlan(cube, {oneHopMove(cube), diagonal});
+  const CheckedRun run = simulateChecked(plan, 2, "critical-path");
+  requireGoodRun(run, plan);
+  for (const TraceRow& r : run.result.trace) {
+    if (r.robot == 1) CHECK(r.action == Action::start);
+  }
+}
+
 TEST_CASE("critical-path puts to work only the robots its estimate finds helpful, and the others change nothing",
           "[critical_path]") {
   // G1 -> G6: 18 moves, of which the estimate finds about half worth a robot. With one robot
