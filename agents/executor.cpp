@@ -29,7 +29,6 @@ using planning::Node;
 // How many admitted moves a priority dispatch tries that cannot start (no robot is
 // free on a way to them, or theirs would wait) before it leaves the rest to the next dispatch.
 constexpr std::size_t kMaxFailedStarts = 8;
-const std::optional<planning::Bar> kDepot;  // a start position: in the depot
 
 struct InFlight {
   const Task* task = nullptr;
@@ -65,7 +64,7 @@ class Executor {
       robot.benched = r >= assignment_.robotsUsed;
       // The default spread is prefix-consistent: the robots used stand where as many robots
       // would, and the benched ones start in the depot. From a start file they climb down.
-      const std::optional<planning::Bar>& at = robot.benched && !options.starts ? kDepot : starts[r];
+      const std::optional<planning::Bar> at = robot.benched && !options.starts ? std::nullopt : starts[r];
       robot.sentHome = robot.benched && at.has_value();
       Op start{Action::start, std::nullopt, Node{}, std::nullopt, 0, std::nullopt};
       if (at) {
