@@ -110,14 +110,15 @@ std::vector<HoldSpan> ItineraryBuilder::holdSpans(std::span<const Op> ops, std::
     const Op& op = ops[k];
     const bool opens = (op.action == Action::step && structure_.present(*op.bar)) ||
                        (op.action == Action::grip && !isOpen(*op.bar));
-    if (opens) open.emplace_back(*op.bar, k);
-    start(nodeSlot(op.node), k);
+    if (opens) open.emplace_back(*op.bar, HoldSpan::startOf(k));
     if (op.action == Action::translate) {
-      start(nodeSlot(otherEnd(index_.bar(*op.bar), op.node)), k);
-      close(nodeSlot(op.node), k);
+      close(nodeSlot(op.node), HoldSpan::startOf(k));
+      start(nodeSlot(otherEnd(index_.bar(*op.bar), op.node)), HoldSpan::endOf(k));
+    } else {
+      start(nodeSlot(op.node), HoldSpan::startOf(k));
     }
-    if (op.action == Action::release) close(*op.bar, k);
-    if (op.action == Action::release && !op.after) close(nodeSlot(op.node), k);
+    if (op.action == Action::release) close(*op.bar, HoldSpan::endOf(k));
+    if (op.action == Action::release && !op.after) close(nodeSlot(op.node), HoldSpan::endOf(k));
     if (op.action == Action::detach) close(*op.bar, HoldSpan::kNever);
   }
   for (const auto& [slot, from] : open) {
@@ -129,12 +130,12 @@ std::vector<HoldSpan> ItineraryBuilder::holdSpans(std::span<const Op> ops, std::
 void ItineraryBuilder::timeHolds(Itinerary& it, std::span<const std::size_t> held) const {
   std::vector<double> starts{0};
   for (const Op& op : it.ops) starts.push_back(starts.back() + op.seconds);
-  const auto end = [&](std::size_t op) { return op == HoldSpan::kNever ? kForever : starts[op + 1]; };
+  const auto at = [&](std::size_t position) { return position == HoldSpan::kNever ? kForever : starts[(position + 1) / 2]; };
   for (const HoldSpan& s : holdSpans(it.ops, held)) {
     if (s.open == HoldSpan::kHeld) {
-      it.heldUntil.emplace_back(s.slot, end(s.close));
+      it.heldUntil.emplace_back(s.slot, at(s.close));
     } else {
-      it.holds.push_back(Occupancy{s.slot, starts[s.open], end(s.close)});
+      it.holds.push_back(Occupancy{s.slot, at(s.open), at(s.close)});
     }
   }
 }

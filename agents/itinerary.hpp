@@ -30,14 +30,17 @@ struct Op {
   std::optional<Pose> after;           // nullopt: the robot is in the depot afterwards
 };
 
-// A reservation slot an itinerary holds, by op index: from the start of op `open` (kHeld: held
-// before the itinerary) to the end of op `close` (kNever: held for good).
+// A reservation slot an itinerary holds, between two op positions (position 2k: the start of op
+// k, 2k + 1: its end; they differ when a wait is put between two ops): from position `open`
+// (kHeld: held before the itinerary) to position `close` (kNever: held for good).
 struct HoldSpan {
   static constexpr std::size_t kHeld = static_cast<std::size_t>(-1);
   static constexpr std::size_t kNever = static_cast<std::size_t>(-1);
   std::size_t slot = 0;
   std::size_t open = 0;
   std::size_t close = 0;
+  static std::size_t startOf(std::size_t op) { return 2 * op; }
+  static std::size_t endOf(std::size_t op) { return 2 * op + 1; }
 };
 
 // A timed itinerary for one robot: its actions from a start time t0 on, and the bars and nodes
@@ -73,12 +76,13 @@ class ItineraryBuilder {
   // The bars and nodes the itinerary's ops hold and when, relative to their start, into
   // it.holds and it.heldUntil. A bar: from the start of the step onto it while present (or the
   // climb onto it) to the end of its release; a detached bar and the bar the robot ends on are
-  // held for good. A node: from the start of the first op with the hinge at it (a translate holds
-  // both ends) to the end of the translate away from it or of the release that leaves the
-  // structure; the node the robot ends on is held for good. `held` are the bar and node slots the
+  // held for good. A node: from the start of the first op with the hinge at it, or the end of the
+  // translate onto it, to the start of the translate away from it or the end of the release that
+  // leaves the structure (a translating hinge is at neither node: docs/simulator.md, robots'
+  // bodies); the node the robot ends on is held for good. `held` are the bar and node slots the
   // robot stands on at the start.
   void timeHolds(Itinerary& it, std::span<const std::size_t> held) const;
-  // The same holds by op index, in the order timeHolds() lists them (heldUntil's among them).
+  // The same holds by op position, in the order timeHolds() lists them (heldUntil's among them).
   std::vector<HoldSpan> holdSpans(std::span<const Op> ops, std::span<const std::size_t> held) const;
 
  private:

@@ -429,14 +429,20 @@ std::optional<Itinerary> RobotAssigner::withInnerWaits(const Itinerary& it, std:
     for (std::size_t k = p; k < q; ++k) rel[k + 1] = rel[k] + ops[k].seconds;
     fresh.clear();
     carried.clear();
+    // The segment runs from position startOf(p) to endOf(q - 1); a hold that closes at startOf(p)
+    // (a translate's node) is kept through the wait before op p.
     for (const HoldSpan& h : spans) {
-      if (h.open == HoldSpan::kHeld || h.open >= q || (h.close != HoldSpan::kNever && h.close < p)) continue;
-      const bool closes = h.close != HoldSpan::kNever && h.close < q;
-      const double to = closes ? rel[h.close + 1] : (q == ops.size() ? kForever : rel[q]);
-      if (h.open >= p) {
-        fresh.push_back(Occupancy{h.slot, rel[h.open], to});
+      if (h.open == HoldSpan::kHeld || h.open > HoldSpan::endOf(q - 1) ||
+          (h.close != HoldSpan::kNever && h.close < HoldSpan::startOf(p))) {
+        continue;
+      }
+      const bool closes = h.close != HoldSpan::kNever && h.close <= HoldSpan::endOf(q - 1);
+      const double to = closes ? rel[(h.close + 1) / 2] : (q == ops.size() ? kForever : rel[q]);
+      if (h.open >= HoldSpan::startOf(p)) {
+        fresh.push_back(Occupancy{h.slot, rel[(h.open + 1) / 2], to});
       } else {
-        carried.push_back(Occupancy{h.slot, begin[h.open], to});
+        const std::size_t op = h.open / 2;
+        carried.push_back(Occupancy{h.slot, begin[op] + (h.open % 2 == 1 ? ops[op].seconds : 0.0), to});
       }
     }
     const auto s = reservations_.earliestStart(fresh, robot, t, carried);

@@ -4,6 +4,7 @@ trussmorph_add_test(agents_tests
     trace_test.cpp
     reservations_test.cpp
     route_planner_test.cpp
+    itinerary_test.cpp
     robot_assigner_test.cpp
     start_positions_test.cpp
     executor_test.cpp

@@ -309,7 +309,7 @@ std::vector<std::pair<std::string, std::string>> builtinPairs() {
 
 }  // namespace
 
-TEST_CASE("critical-path robots wait on their way, and no other robot is at the waiting robot's node or on its bar meanwhile",
+TEST_CASE("critical-path robots wait on their way, and no other robot's hinge is at the waiting robot's node or on its bar meanwhile",
           "[critical_path][builtin]") {
   std::size_t waits = 0;
   for (const auto& [s, t] : builtinPairs()) {
@@ -324,8 +324,12 @@ TEST_CASE("critical-path robots wait on their way, and no other robot is at the 
           if (r.robot == w.robot || !overlap(r, w)) continue;
           INFO("robot " << w.robot << " waits at " << planning::toString(*w.a) << " from " << w.start << " to " << w.end
                         << " s; robot " << r.robot << " " << toString(r.action) << " from " << r.start << " s");
-          CHECK(r.a != w.a);
-          CHECK(!(r.action == Action::translate && r.b == w.a));
+          // A translating hinge is at neither end: it leaves its node as the translate begins
+          // and reaches the other as it ends.
+          const bool translate = r.action == Action::translate;
+          CHECK(!(!translate && r.a == w.a));
+          CHECK(!(translate && r.a == w.a && r.start > w.start));
+          CHECK(!(translate && r.b == w.a && r.end < w.end));
           CHECK(!sameBar(r, w));
         }
       }
