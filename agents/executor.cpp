@@ -108,6 +108,9 @@ class Executor {
         result.reason = std::move(why);
       }
     }
+    const RobotAssigner::SearchCounts& searches = assign_.searchCounts();
+    agentsLog().debug("assigner: {} fresh nearest-robot searches, {} stopped at what could win, {} not needed (robots walled in)",
+                      searches.fresh, searches.cut, searches.walledIn);
     result.makespan = makespan_;
     result.events = sim_.eventsFired();
     result.movesDone = done_;

@@ -12,7 +12,7 @@ using planning::Bar;
 RobotAssigner::RobotAssigner(const BarIndex& index, const HingeTiming& timing, const RoutePlanner& routes,
                              const ItineraryBuilder& build, const planning::LiveStructure& structure,
                              const Reservations& reservations, const std::vector<RobotState>& robots,
-                             const Assignment& assignment, std::uint64_t seed)
+                             const Assignment& assignment, std::uint64_t seed, bool prune)
     : index_(index),
       timing_(timing),
       routes_(routes),
@@ -22,6 +22,9 @@ RobotAssigner::RobotAssigner(const BarIndex& index, const HingeTiming& timing, c
       robots_(robots),
       assignment_(assignment),
       seed_(seed),
+      soonest_((timing.grip_s + timing.release_s) /
+               (timing.grip_s + timing.release_s + timing.swingSeconds(kMaxHingeDeg - kMinHingeDeg + 1e-9))),
+      prune_(prune),
       idleOn_(index.size()),
       idleAt_(index.nodeCount()),
       changedAt_(index.size() + index.nodeCount(), 0) {}
@@ -154,9 +157,16 @@ bool bitAt(std::span<const std::uint64_t> bits, std::size_t i) { return (bits[i 
 // starts; the route ends there. What the search reads that can change is recorded in `memo`:
 // the slots of every state it asks about, and per state its answers (the search reads nothing
 // else that can change: docs/decisions.md).
-RobotAssigner::Approach RobotAssigner::nearestApproach(const Task& t, std::span<const std::size_t> excluded, bool depot,
-                                                       Memo& memo) const {
+std::pair<RobotAssigner::Approach, bool> RobotAssigner::nearestApproach(const Task& t,
+                                                                        std::span<const std::size_t> excluded,
+                                                                        bool depot, Memo& memo, double limit) const {
+  ++counts_.fresh;
   stand(excluded);
+  if (prune_ && !depot && enclosed(t, excluded)) {
+    ++counts_.walledIn;
+    forget();
+    return {std::nullopt, false};
+  }
   const auto idleAt = [&](const RouteState& s) { return idleAt_[index_.endNode(s.bar, s.end)]; };
   const auto usable = [&](const RouteState& s) {
     setBit(memo.slots, s.bar);
@@ -174,7 +184,8 @@ RobotAssigner::Approach RobotAssigner::nearestApproach(const Task& t, std::span<
     return timing_.translateSeconds(index_.bar(s.bar));
   };
   Approach approach;
-  if (auto found = routes_.shortest(workStates(t), usable, goal, extra)) {
+  RoutePlanner::Found search = routes_.within(workStates(t), usable, goal, extra, limit);
+  if (auto& found = search.route) {
     std::reverse(found->begin(), found->end());
     const std::optional<std::size_t> robot = idleAt(found->front()) ? idleAt(found->front()) : idleOn_[found->front().bar];
     if (robot) {
@@ -185,7 +196,36 @@ RobotAssigner::Approach RobotAssigner::nearestApproach(const Task& t, std::span<
     approach.emplace(robot, std::move(*found));
   }
   forget();
-  return approach;
+  if (search.cut) ++counts_.cut;
+  return {std::move(approach), !search.cut};
+}
+
+// With few robots to find, a search outwards from the task may pass the whole structure and find
+// none, all of them walled in by held bars and nodes. So each is searched from first, over the
+// same states, for at most kWalledIn seconds: if every such search ends without reaching the
+// task's work states, the search from the task could reach none of them (its states and their
+// neighbours are the same both ways).
+bool RobotAssigner::enclosed(const Task& t, std::span<const std::size_t> excluded) const {
+  std::vector<std::size_t> robots;
+  for (std::size_t r : usable_) {
+    if (std::find(excluded.begin(), excluded.end(), r) != excluded.end()) continue;
+    if (robots.size() == kFewRobots) return false;
+    robots.push_back(r);
+  }
+  const std::vector<RouteState> work = workStates(t);
+  const auto usable = [&](const RouteState& s) { return usableState(t, s); };
+  const auto isWork = [&](const RouteState& s) { return std::find(work.begin(), work.end(), s) != work.end(); };
+  const auto none = [](const RouteState&) { return 0.0; };
+  for (std::size_t r : robots) {
+    const Seen& at = seen_[r];
+    std::vector<RouteState> from{{at.barId, 0}, {at.barId, 1}};
+    for (std::size_t bar : index_.barsAt(at.nodeId)) {
+      if (bar != at.barId) from.push_back(RouteState{bar, index_.endOf(bar, at.node)});
+    }
+    const RoutePlanner::Found found = routes_.within(from, usable, isWork, none, kWalledIn);
+    if (found.route || found.cut) return false;
+  }
+  return true;
 }
 
 void RobotAssigner::look() const {
@@ -260,10 +300,15 @@ bool RobotAssigner::holds(Memo& memo, const Task& t) const {
 
 bool RobotAssigner::sameAnswers(const Memo& memo, const Task& t, std::span<const std::size_t> slots) const {
   stand(memo.excluded);
+  // A search that found no robot finds none again while no state it asked about opens and no
+  // robot comes to one it could pass: every state next to one it passed was asked about.
+  const bool none = !memo.approach;
   const auto same = [&](const RouteState& s) {
     const Standing now = standingAt(s);
     if (!bitAt(memo.asked, now.vertex)) return true;
-    if (usableState(t, s) != bitAt(memo.usable, now.vertex)) return false;
+    const bool open = usableState(t, s);
+    if (none) return !open || (bitAt(memo.usable, now.vertex) && !now.at && !now.on);
+    if (open != bitAt(memo.usable, now.vertex)) return false;
     const auto then = std::find_if(memo.standing.begin(), memo.standing.end(),
                                    [&](const Standing& x) { return x.vertex == now.vertex; });
     return then == memo.standing.end() ? !now.at && !now.on : *then == now;
@@ -284,7 +329,7 @@ bool RobotAssigner::sameAnswers(const Memo& memo, const Task& t, std::span<const
 }
 
 RobotAssigner::Approach RobotAssigner::approachFor(const Task& t, std::size_t c, std::span<const std::size_t> excluded,
-                                                   bool depot) const {
+                                                   bool depot, double limit) const {
   const auto candidate = [&](const RobotState& r) {
     return usable(r) && std::find(excluded.begin(), excluded.end(), r.id) == excluded.end();
   };
@@ -300,10 +345,12 @@ RobotAssigner::Approach RobotAssigner::approachFor(const Task& t, std::size_t c,
   memo.asked.assign((2 * index_.size() + 63) / 64, 0);
   memo.usable.assign(memo.asked.size(), 0);
   memo.standing.clear();
-  memo.approach = nearestApproach(t, excluded, depot, memo);
+  auto [approach, keep] = nearestApproach(t, excluded, depot, memo, limit);
+  memo.kept = keep;
+  if (!keep) return std::nullopt;
+  memo.approach = std::move(approach);
   memo.excluded.assign(excluded.begin(), excluded.end());
   memo.depot = depot;
-  memo.kept = true;
   memo.claimed = claimedOn(memo.slots);
   memo.changes = changes_;
   memo.reservationChanges = reservations_.changes();
@@ -343,7 +390,11 @@ std::optional<Itinerary> RobotAssigner::itineraryFor(const Task& t, double now) 
            });
   };
   for (std::size_t c = 0; c < assignment_.candidates && left(); ++c) {
-    const auto approach = approachFor(t, c, tried, depot);
+    // A robot d seconds away by route estimate is ready at best at now + d * soonest_, so one
+    // (best->ready - now) / soonest_ away or more cannot beat the best.
+    const double limit =
+        prune_ && best && soonest_ > 0 ? (best->ready - now) / soonest_ + Reservations::kMargin : kForever;
+    const auto approach = approachFor(t, c, tried, depot, limit);
     if (!approach) break;
     const auto& [robot, route] = *approach;
     if (robot) {

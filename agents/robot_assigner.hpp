@@ -29,10 +29,20 @@ namespace trussmorph::agents {
 class RobotAssigner {
  public:
   // Reads the run's state through these references; `seed` rotates ties between depot robots.
+  // With `prune` false every search runs in full (the tests compare the pruned ones with that).
   RobotAssigner(const BarIndex& index, const HingeTiming& timing, const RoutePlanner& routes,
                 const ItineraryBuilder& build, const planning::LiveStructure& structure,
                 const Reservations& reservations, const std::vector<RobotState>& robots,
-                const Assignment& assignment, std::uint64_t seed);
+                const Assignment& assignment, std::uint64_t seed, bool prune = true);
+
+  // How many nearest-robot searches ran afresh (not kept), how many of them stopped at what
+  // could still beat the best candidate, and how many were not needed (every robot walled in).
+  struct SearchCounts {
+    std::size_t fresh = 0;
+    std::size_t cut = 0;
+    std::size_t walledIn = 0;
+  };
+  const SearchCounts& searchCounts() const { return counts_; }
 
   // The itinerary for task t of the robot, among the policy's number of candidates nearest by
   // route estimate, that stands ready to start it earliest (ties: the nearer); the candidates
@@ -132,9 +142,18 @@ class RobotAssigner {
   // pass or end there, and the robot at its node and on its bar.
   bool usableState(const Task& t, const RouteState& s) const;
   Standing standingAt(const RouteState& s) const;
-  // nearestApproach's c-th search for task t, kept or fresh.
-  Approach approachFor(const Task& t, std::size_t c, std::span<const std::size_t> excluded, bool depot) const;
-  Approach nearestApproach(const Task& t, std::span<const std::size_t> excluded, bool depot, Memo& memo) const;
+  // nearestApproach's c-th search for task t, kept or fresh; a fresh one only for robots less
+  // than `limit` seconds away by route estimate (nullopt beyond, and the search is not kept).
+  Approach approachFor(const Task& t, std::size_t c, std::span<const std::size_t> excluded, bool depot,
+                       double limit) const;
+  // The search and whether it may be kept (not when `limit` cut it, or enclosed() made it needless).
+  std::pair<Approach, bool> nearestApproach(const Task& t, std::span<const std::size_t> excluded, bool depot,
+                                            Memo& memo, double limit) const;
+  // Whether the robots (not in `excluded`, stand() done), at most kFewRobots of them, are all walled
+  // in away from task t; false when that is not known.
+  bool enclosed(const Task& t, std::span<const std::size_t> excluded) const;
+  static constexpr std::size_t kFewRobots = 4;
+  static constexpr double kWalledIn = 60;  // seconds of route estimate
   std::optional<std::size_t> firstInDepot() const;
 
   const BarIndex& index_;
@@ -146,6 +165,12 @@ class RobotAssigner {
   const std::vector<RobotState>& robots_;
   const Assignment& assignment_;
   std::uint64_t seed_;
+  // The least fraction of its route estimate a robot's real approach takes: a translate takes at
+  // least its estimate, a step at least its grip and release (the estimate adds a swing from
+  // straight, at most to the hinge's least angle).
+  double soonest_;
+  bool prune_;
+  mutable SearchCounts counts_;
   // scratch for stand(): the idle robot on each bar and at each node, empty between calls
   mutable std::vector<std::optional<std::size_t>> idleOn_;
   mutable std::vector<std::optional<std::size_t>> idleAt_;

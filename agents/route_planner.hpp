@@ -45,7 +45,17 @@ class RoutePlanner {
   // colour, distance and predecessor maps owned here and reset through the vertices the search
   // touched; its visitor tests goals and stops it by throwing (docs/decisions.md, #9 graph layer).
   template <class Usable, class Goal, class Extra>
-  std::optional<Route> shortest(std::span<const RouteState> sources, Usable usable, Goal goal, Extra extra) const;
+  std::optional<Route> shortest(std::span<const RouteState> sources, Usable usable, Goal goal, Extra extra) const {
+    return within(sources, usable, goal, extra, std::numeric_limits<double>::infinity()).route;
+  }
+  // The same search for goals costing less than `limit` seconds: it stops once every state left is
+  // `limit` away (`cut`: a goal might lie farther; no route then).
+  struct Found {
+    std::optional<Route> route;
+    bool cut = false;
+  };
+  template <class Usable, class Goal, class Extra>
+  Found within(std::span<const RouteState> sources, Usable usable, Goal goal, Extra extra, double limit) const;
   template <class Usable, class Goal>
   std::optional<Route> shortest(std::span<const RouteState> sources, Usable usable, Goal goal) const {
     return shortest(sources, usable, goal, [](const RouteState&) { return 0.0; });
@@ -102,10 +112,11 @@ class RoutePlanner {
     std::optional<Vertex> vertex;
     double cost = std::numeric_limits<double>::infinity();
   };
-  // Thrown by the visitor once no state left can beat the best goal.
+  // Thrown by the visitor once no state left can beat the best goal, or all are `limit` away.
   struct NothingBetter {};
+  struct Limit {};
   // Records the touched vertices; on examining a vertex (taken off the heap, so no cheaper one is
-  // left) stops when it cannot beat the best goal, else tests it as a goal.
+  // left) stops when it cannot beat the best goal or is `limit` away, else tests it as a goal.
   template <class Goal, class Extra>
   struct Search : boost::default_dijkstra_visitor {
     Best* best = nullptr;
@@ -113,6 +124,7 @@ class RoutePlanner {
     const Goal* goal = nullptr;
     const Extra* extra = nullptr;
     const Visit* visits = nullptr;
+    double limit = std::numeric_limits<double>::infinity();
     template <class G>
     void discover_vertex(Vertex v, const G&) const {
       touched->push_back(v);
@@ -121,6 +133,7 @@ class RoutePlanner {
     void examine_vertex(Vertex u, const G&) const {
       const double d = visits[u].distance;
       if (best->vertex && d >= best->cost) throw NothingBetter{};
+      if (d >= limit) throw Limit{};
       const RouteState at = stateOf(u);
       if (!(*goal)(at)) return;
       const double cost = d + (*extra)(at);
@@ -147,8 +160,8 @@ class RoutePlanner {
 };
 
 template <class Usable, class Goal, class Extra>
-std::optional<Route> RoutePlanner::shortest(std::span<const RouteState> sources, Usable usable, Goal goal,
-                                            Extra extra) const {
+RoutePlanner::Found RoutePlanner::within(std::span<const RouteState> sources, Usable usable, Goal goal, Extra extra,
+                                         double limit) const {
   sources_.clear();
   for (const RouteState& s : sources) {
     if (!usable(s)) continue;
@@ -157,7 +170,7 @@ std::optional<Route> RoutePlanner::shortest(std::span<const RouteState> sources,
     visits_[v].predecessor = v;
     sources_.push_back(v);
   }
-  if (sources_.empty()) return std::nullopt;
+  if (sources_.empty()) return {};
   Visit* visits = visits_.data();
   const boost::filtered_graph<Graph, boost::keep_all, UsableTarget<Usable>> g(
       graph_, boost::keep_all(), UsableTarget<Usable>{&usable, known_.data(), &asked_});
@@ -168,14 +181,18 @@ std::optional<Route> RoutePlanner::shortest(std::span<const RouteState> sources,
   search.goal = &goal;
   search.extra = &extra;
   search.visits = visits;
+  search.limit = limit;
+  bool cut = false;
   try {
     boost::dijkstra_shortest_paths_no_init(g, sources_.begin(), sources_.end(), PredecessorMap{visits},
                                            DistanceMap{visits}, get(&Arc::seconds, graph_),
                                            boost::typed_identity_property_map<Vertex>(), std::less<double>(),
                                            std::plus<double>(), 0.0, search, ColourMap{visits});
   } catch (const NothingBetter&) {
+  } catch (const Limit&) {
+    cut = true;
   }
-  return finish(best.vertex);
+  return Found{finish(cut ? std::nullopt : best.vertex), cut};
 }
 
 }  // namespace trussmorph::agents

@@ -56,7 +56,7 @@ struct World {
   BarIndex index{plan};
   trussmorph::planning::LiveStructure structure = liveStructure(index, plan);
   HingeTiming timing;
-  RoutePlanner routes{index, timing};
+  RoutePlanner routes;
   std::vector<Task> tasks = tasksFromPlan(plan, index);
   Reservations reservations{index.size() + index.nodeCount()};
   ItineraryBuilder build{index, timing, structure};
@@ -65,7 +65,7 @@ struct World {
   std::mt19937 rng{7};
   double now = 0;
 
-  World() {
+  explicit World(const HingeTiming& t = {}) : timing(t), routes(index, timing) {
     assignment.candidates = 4;
     assignment.innerWaits = true;
     assignment.takeFromWay = true;
@@ -76,8 +76,8 @@ struct World {
     }
   }
 
-  RobotAssigner assigner() const {
-    return RobotAssigner(index, timing, routes, build, structure, reservations, robots, assignment, 0);
+  RobotAssigner assigner(bool prune = true) const {
+    return RobotAssigner(index, timing, routes, build, structure, reservations, robots, assignment, 0, prune);
   }
 
   std::size_t pick(std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng); }
@@ -157,9 +157,15 @@ struct World {
 
 }  // namespace
 
-TEST_CASE("the assigner's kept searches answer as fresh ones after every change to robots, bars and holds",
+TEST_CASE("the assigner's kept and pruned searches answer as fresh full ones after every change to robots, bars and holds",
           "[assigner]") {
-  World w;
+  // With a quick hinge a step costs little more than its grip and release, so a search for a
+  // further candidate stops soon after the best one's ready time: the pruning is often at work.
+  HingeTiming quickHinge;
+  quickHinge.hinge_rate_deg_s = 3000;
+  const HingeTiming timing = GENERATE_COPY(HingeTiming{}, quickHinge);
+  INFO("hinge rate " << timing.hinge_rate_deg_s << " deg/s");
+  World w(timing);
   RobotAssigner kept = w.assigner();
   std::vector<std::optional<Itinerary>> last(w.tasks.size());
   std::vector<double> lastNow(w.tasks.size(), 0);
@@ -168,9 +174,11 @@ TEST_CASE("the assigner's kept searches answer as fresh ones after every change 
   for (int step = 0; step < 400; ++step) {
     w.change(kept);
     const RobotAssigner fresh = w.assigner();
+    const RobotAssigner full = w.assigner(false);
     for (const Task& t : w.tasks) {
       const std::optional<Itinerary> got = kept.itineraryFor(t, w.now);
       REQUIRE(same(got, fresh.itineraryFor(t, w.now)));
+      REQUIRE(same(got, full.itineraryFor(t, w.now)));
       std::optional<Itinerary>& before = last[t.move];
       if (!same(before, got)) {
         ++changed;
@@ -183,9 +191,62 @@ TEST_CASE("the assigner's kept searches answer as fresh ones after every change 
       lastNow[t.move] = w.now;
     }
   }
-  // The changes reach the answers often, so a kept answer served stale would be caught.
+  // The changes reach the answers often, so a kept answer served stale would be caught; and the
+  // pruning stops searches short, so one stopped too soon would be.
   CHECK(changed > 400);
   CHECK(startable > 0);
+  if (timing.hinge_rate_deg_s == quickHinge.hinge_rate_deg_s) CHECK(kept.searchCounts().cut > 0);
+}
+
+TEST_CASE("a search for a move whose only robot is walled in by held nodes is not needed, and finds it once a way opens",
+          "[assigner]") {
+  // Robot 0 idle, robot 1 at work, the others benched in the depot.
+  World w;
+  for (RobotState& r : w.robots) {
+    if (r.id == 1) r.mode = Mode::working;
+    if (r.id < 2) continue;
+    w.reservations.close(w.index.id(r.pose->bar), r.id, 0);
+    w.reservations.close(w.build.nodeSlot(r.pose->node), r.id, 0);
+    r.pose.reset();
+    r.benched = true;
+  }
+  // Robot 0 stands at node a of its bar; robot 1 holds for good the bar's other end and the far
+  // end of every other bar at a, so no way leads out.
+  const Bar& own = w.robots[0].pose->bar;
+  const trussmorph::planning::Node a = w.robots[0].pose->node;
+  std::vector<std::size_t> walls{w.build.nodeSlot(own.b)};
+  for (std::size_t b : w.index.barsAt(w.index.nodeId(a))) {
+    const Bar& bar = w.index.bar(b);
+    if (!(bar == own)) walls.push_back(w.build.nodeSlot(bar.a == a ? bar.b : bar.a));
+  }
+  std::erase_if(walls, [&](std::size_t slot) { return w.reservations.holderForever(slot, std::nullopt).has_value(); });
+  for (std::size_t slot : walls) w.reservations.add(slot, 1, 0, kForever);
+  // A full search kept from before the walls come down must be asked again after.
+  const RobotAssigner kept = w.assigner(false);
+  for (const Task& t : w.tasks) CHECK_FALSE(kept.itineraryFor(t, 0).has_value());
+  std::size_t asked = 0;
+  for (const Task& t : w.tasks) {
+    if (t.path.front() == a || t.path.front() == own.b) continue;
+    const RobotAssigner pruned = w.assigner();
+    const RobotAssigner full = w.assigner(false);
+    const std::optional<Itinerary> got = pruned.itineraryFor(t, 0);
+    REQUIRE(same(got, full.itineraryFor(t, 0)));
+    if (pruned.searchCounts().fresh == 0) continue;  // the move's own way is held
+    ++asked;
+    CHECK_FALSE(got.has_value());
+    CHECK(pruned.searchCounts().walledIn == pruned.searchCounts().fresh);
+  }
+  REQUIRE(asked > 0);
+  // The walls come down: robot 1's own places aside, moves find robot 0 again, in both.
+  for (std::size_t slot : walls) w.reservations.close(slot, 1, 0);
+  std::size_t found = 0;
+  for (const Task& t : w.tasks) {
+    const std::optional<Itinerary> got = w.assigner().itineraryFor(t, 0);
+    REQUIRE(same(got, w.assigner(false).itineraryFor(t, 0)));
+    REQUIRE(same(got, kept.itineraryFor(t, 0)));
+    if (got) ++found;
+  }
+  CHECK(found > 0);
 }
 
 TEST_CASE("a robot climbs on from the depot by the seed's turn among the robots used, as if the benched were not there",
