@@ -5,7 +5,7 @@
 // policy's rule (independentAndSafe()), a refused one not holding back later ones, and given at
 // once the robot that can start it earliest, never one that would have to wait for its way. Robots beyond
 // those its own estimate finds helpful (a list schedule of the graph at minimum durations in
-// which no two moves at one hinge node overlap, estimate()) stay in the depot (docs/simulator.md).
+// which no two robots stay at one node at a time, estimate()) stay in the depot (docs/simulator.md).
 #include <algorithm>
 #include <array>
 #include <functional>
@@ -56,10 +56,8 @@ class CriticalPathPolicy final : public DispatchPolicy {
       for (std::size_t m = deps_.epochStart[k]; m < end; ++m) epochOf_[m] = k;
     }
     done_.assign(deps_.moves, 0);
-    hinges_.clear();
-    for (const Task& t : setup.tasks) {
-      hinges_.push_back({setup.index->nodeId(t.path.front()), setup.index->nodeId(t.path.back())});
-    }
+    stays_.clear();
+    for (std::size_t m = 0; m < setup.tasks.size(); ++m) stays_.push_back(staysOf(setup.tasks[m], seconds[m], setup));
     nodes_ = setup.index->nodeCount();
     Assignment a;
     a.byPriority = true;
@@ -133,12 +131,31 @@ class CriticalPathPolicy final : public DispatchPolicy {
     return std::max(kEpochs, (kMovesPerRobot * robots * deps_.epochStart.size() + deps_.moves - 1) / deps_.moves);
   }
 
+  // Where a move's robot stays longest, at minimum durations from the move's start: at its detach
+  // (or retrieve) node from the start to the end of its first translate, at its attach (or store)
+  // node from the start of its last translate to the end; with its body on a bar at the node
+  // meanwhile, no other robot passes there.
+  struct Stay {
+    std::size_t node = 0;
+    double from = 0;
+    double to = 0;
+  };
+  static std::array<Stay, 2> staysOf(const Task& t, double seconds, const DispatchSetup& setup) {
+    const HingeTiming& timing = *setup.timing;
+    const double first = t.pathBars.empty() ? 0.0 : timing.translateSeconds(setup.index->bar(t.pathBars.front()));
+    const double last = t.pathBars.empty() ? 0.0 : timing.translateSeconds(setup.index->bar(t.pathBars.back()));
+    const double detach = t.fromBar ? timing.grip_s + timing.detach_s : timing.retrieve_s;
+    const double attach = t.toBar ? timing.attach_s : timing.store_s;
+    return {Stay{setup.index->nodeId(t.path.front()), 0, detach + first},
+            Stay{setup.index->nodeId(t.path.back()), seconds - attach - last, seconds}};
+  }
+
   // The policy's own estimate of its makespan with `robots` robots, before the run: a list
   // schedule at minimum durations, without routes. A move is ready once its element and bar
   // predecessors have finished and it lies in the epochsFor(robots) earliest unfinished epochs (what
   // offer() and admission() ask, less the structure's safety); free robots take ready moves in
-  // prioritize()'s order, but not one whose detach or attach node (hinges_) a running move's is:
-  // two robot hinges are never at one node, and those are where a move's robot stays longest.
+  // prioritize()'s order, but not one whose stays (stays_) would meet a running move's at a node:
+  // two robot hinges are never at one node at a time.
   double estimate(const std::vector<double>& seconds, std::size_t robots) const {
     const DependencyGraph& g = deps_.graph;
     const std::size_t moves = deps_.moves;
@@ -146,8 +163,8 @@ class CriticalPathPolicy final : public DispatchPolicy {
     std::vector<std::size_t> waiting(waiting_.begin(), waiting_.begin() + static_cast<std::ptrdiff_t>(moves));
     std::vector<char> done(moves, 0);
     std::set<Key> ready;
-    using End = std::pair<double, std::size_t>;
-    std::priority_queue<End, std::vector<End>, std::greater<>> running;
+    using Event = std::pair<double, std::size_t>;  // (time, move); move == moves: a stay's end
+    std::priority_queue<Event, std::vector<Event>, std::greater<>> events;
     std::size_t first = 0;   // the first unfinished move
     std::size_t window = 0;  // moves [0, window) lie in the offered epochs
     const auto widen = [&] {
@@ -158,25 +175,34 @@ class CriticalPathPolicy final : public DispatchPolicy {
     };
     double now = 0;
     std::size_t free = robots;
-    std::vector<std::size_t> busy(nodes_, 0);  // per node: running moves with a hinge there
+    std::vector<std::vector<std::pair<double, double>>> busy(nodes_);  // per node: running moves' stays
+    const auto clear = [&](const Stay& s) {
+      std::vector<std::pair<double, double>>& at = busy[s.node];
+      std::erase_if(at, [&](const auto& stay) { return stay.second <= now; });
+      return std::none_of(at.begin(), at.end(),
+                          [&](const auto& stay) { return stay.first < now + s.to && now + s.from < stay.second; });
+    };
     widen();
     for (;;) {
       for (auto it = ready.begin(); free > 0 && it != ready.end();) {
         const std::size_t m = it->second;
-        if (busy[hinges_[m][0]] > 0 || busy[hinges_[m][1]] > 0) {
+        if (!std::all_of(stays_[m].begin(), stays_[m].end(), clear)) {
           ++it;
           continue;
         }
-        for (std::size_t node : hinges_[m]) ++busy[node];
+        for (const Stay& s : stays_[m]) {
+          busy[s.node].emplace_back(now + s.from, now + s.to);
+          events.emplace(now + s.to, moves);
+        }
         it = ready.erase(it);
         --free;
-        running.emplace(now + seconds[m], m);
+        events.emplace(now + seconds[m], m);
       }
-      if (running.empty()) return now;
-      const auto [end, m] = running.top();
-      running.pop();
-      for (std::size_t node : hinges_[m]) --busy[node];
+      if (events.empty()) return now;
+      const auto [end, m] = events.top();
+      events.pop();
       now = end;
+      if (m == moves) continue;
       ++free;
       done[m] = 1;
       for (const auto e : boost::make_iterator_range(boost::out_edges(m, g))) {
@@ -197,7 +223,7 @@ class CriticalPathPolicy final : public DispatchPolicy {
   }
 
   MoveDependencies deps_;
-  std::vector<std::array<std::size_t, 2>> hinges_;  // per move: the nodes of its detach and attach
+  std::vector<std::array<Stay, 2>> stays_;  // per move: staysOf()
   std::size_t nodes_ = 0;
   std::vector<double> tail_;
   std::vector<std::size_t> epochOf_;
