@@ -9,6 +9,8 @@
 #include <boost/graph/topological_sort.hpp>
 #include <boost/range/iterator_range.hpp>
 
+#include "agents/structure_asks.hpp"
+
 namespace trussmorph::agents {
 
 namespace {
@@ -72,18 +74,9 @@ std::vector<std::size_t> epochs(std::span<const Task> tasks, planning::LiveStruc
     std::size_t e = s;
     while (e < tasks.size()) {
       const Task& t = tasks[e];
-      std::vector<std::size_t> detaches;
-      std::vector<std::size_t> touching;
-      std::vector<std::size_t> nodes;
-      if (t.fromBar) {
-        detaches.push_back(*t.fromBar);
-        touching.push_back(*t.fromBar);
-      }
-      if (t.toBar) touching.push_back(*t.toBar);
-      if (t.toNode) nodes.push_back(*t.toNode);
-      if (t.path.size() == 1) nodes.push_back(*live.findNode(t.path.front()));
-      if (e > s && series.without(detaches, touching, nodes)) break;
-      series.keep(detaches, touching, nodes);
+      const StructureAsks asks(t, false, t.path.size() == 1 ? live.findNode(t.path.front()) : std::nullopt);
+      if (e > s && series.without(asks.detaches(), asks.touching(), asks.nodes())) break;
+      series.keep(asks.detaches(), asks.touching(), asks.nodes());
       ++e;
     }
     for (std::size_t m = s; m < e; ++m) {
