@@ -57,7 +57,7 @@ class CriticalPathPolicy final : public DispatchPolicy {
     }
     done_.assign(deps_.moves, 0);
     stays_.clear();
-    for (std::size_t m = 0; m < setup.tasks.size(); ++m) stays_.push_back(staysOf(setup.tasks[m], seconds[m], setup));
+    for (const Task& t : setup.tasks) stays_.push_back(staysOf(t, setup));
     nodes_ = setup.index->nodeCount();
     Assignment a;
     a.byPriority = true;
@@ -140,14 +140,10 @@ class CriticalPathPolicy final : public DispatchPolicy {
     double from = 0;
     double to = 0;
   };
-  static std::array<Stay, 2> staysOf(const Task& t, double seconds, const DispatchSetup& setup) {
-    const HingeTiming& timing = *setup.timing;
-    const double first = t.pathBars.empty() ? 0.0 : timing.translateSeconds(setup.index->bar(t.pathBars.front()));
-    const double last = t.pathBars.empty() ? 0.0 : timing.translateSeconds(setup.index->bar(t.pathBars.back()));
-    const double detach = t.fromBar ? timing.grip_s + timing.detach_s : timing.retrieve_s;
-    const double attach = t.toBar ? timing.attach_s : timing.store_s;
-    return {Stay{setup.index->nodeId(t.path.front()), 0, detach + first},
-            Stay{setup.index->nodeId(t.path.back()), seconds - attach - last, seconds}};
+  static std::array<Stay, 2> staysOf(const Task& t, const DispatchSetup& setup) {
+    const MinimumPhases p = minimumPhases(t, *setup.index, *setup.timing);
+    return {Stay{setup.index->nodeId(t.path.front()), 0, p.take + p.firstTranslate},
+            Stay{setup.index->nodeId(t.path.back()), p.seconds - p.put - p.lastTranslate, p.seconds}};
   }
 
   // The policy's own estimate of its makespan with `robots` robots, before the run: a list

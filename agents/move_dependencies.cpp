@@ -170,18 +170,26 @@ CriticalPath criticalPath(const MoveDependencies& deps, std::span<const double> 
   return path;
 }
 
+MinimumPhases minimumPhases(const Task& t, const BarIndex& index, const HingeTiming& timing) {
+  MinimumPhases p;
+  p.take = t.fromBar ? timing.grip_s + timing.detach_s : timing.retrieve_s;
+  p.seconds = p.take;
+  for (std::size_t i = 0; i < t.pathBars.size(); ++i) {
+    const double translate = timing.translateSeconds(index.bar(t.pathBars[i]));
+    if (i == 0) p.firstTranslate = translate;
+    p.lastTranslate = translate;
+    p.seconds += translate;
+    if (i + 1 < t.pathBars.size() && t.pathBars[i + 1] != t.pathBars[i]) p.seconds += timing.grip_s + timing.release_s;
+  }
+  p.put = t.toBar ? timing.attach_s : timing.store_s;
+  p.seconds += p.put;
+  return p;
+}
+
 std::vector<double> minimumSeconds(std::span<const Task> tasks, const BarIndex& index, const HingeTiming& timing) {
   std::vector<double> out;
   out.reserve(tasks.size());
-  for (const Task& t : tasks) {
-    double s = t.fromBar ? timing.grip_s + timing.detach_s : timing.retrieve_s;
-    for (std::size_t i = 0; i < t.pathBars.size(); ++i) {
-      s += timing.translateSeconds(index.bar(t.pathBars[i]));
-      if (i + 1 < t.pathBars.size() && t.pathBars[i + 1] != t.pathBars[i]) s += timing.grip_s + timing.release_s;
-    }
-    s += t.toBar ? timing.attach_s : timing.store_s;
-    out.push_back(s);
-  }
+  for (const Task& t : tasks) out.push_back(minimumPhases(t, index, timing).seconds);
   return out;
 }
 

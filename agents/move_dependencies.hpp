@@ -59,4 +59,15 @@ CriticalPath criticalPath(const MoveDependencies& deps, std::span<const double> 
 // store). Rotations and swings, which can take no time, are not counted.
 std::vector<double> minimumSeconds(std::span<const Task> tasks, const BarIndex& index, const HingeTiming& timing);
 
+// That shortest duration and its parts: the grip + detach (or retrieve), the path's first and
+// last translate, and the attach (or store).
+struct MinimumPhases {
+  double seconds = 0;
+  double take = 0;
+  double firstTranslate = 0;
+  double lastTranslate = 0;
+  double put = 0;
+};
+MinimumPhases minimumPhases(const Task& t, const BarIndex& index, const HingeTiming& timing);
+
 }  // namespace trussmorph::agents
