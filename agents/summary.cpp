@@ -1,5 +1,6 @@
 #include "agents/summary.hpp"
 
+#include <algorithm>
 #include <iomanip>
 
 namespace trussmorph::agents {
@@ -19,6 +20,7 @@ SimSummary summarize(const SimResult& result, const SimOptions& options, std::si
   s.movesDone = result.movesDone;
   s.events = result.events;
   std::vector<double> busy(static_cast<std::size_t>(options.robots), 0.0);
+  std::vector<char> carried(busy.size(), 0);
   for (const TraceRow& row : result.trace) {
     const double seconds = row.end - row.start;
     ActionStats& a = s.actions[static_cast<std::size_t>(row.action)];
@@ -26,6 +28,7 @@ SimSummary summarize(const SimResult& result, const SimOptions& options, std::si
     a.seconds += seconds;
     if (row.action == Action::step) ++(row.element ? s.loadedSteps : s.emptySteps);
     if (row.action == Action::translate && row.element) ++s.loadedHops;
+    if ((row.action == Action::detach || row.action == Action::retrieve) && row.robot < carried.size()) carried[row.robot] = 1;
     if (row.action == Action::wait) {
       s.waitSeconds += seconds;
     } else if (row.robot < busy.size()) {
@@ -33,6 +36,7 @@ SimSummary summarize(const SimResult& result, const SimOptions& options, std::si
     }
   }
   for (double b : busy) s.utilisation.push_back(s.endTime > 0 ? b / s.endTime : 0.0);
+  s.robotsCarrying = static_cast<std::size_t>(std::count(carried.begin(), carried.end(), 1));
   return s;
 }
 
@@ -43,7 +47,8 @@ nlohmann::json toJson(const SimSummary& s) {
                                                               {"seconds", s.actions[i].seconds}};
   }
   return {{"status", s.status},       {"reason", s.reason},           {"policy", s.policy},
-          {"robots", s.robots},       {"seed", s.seed},               {"makespan_s", s.makespan},
+          {"robots", s.robots},       {"robots_carrying", s.robotsCarrying}, {"seed", s.seed},
+          {"makespan_s", s.makespan},
           {"end_s", s.endTime},       {"lower_bound_s", s.bound.seconds},
           {"critical_path_s", s.bound.criticalPath}, {"work_s", s.bound.work},
           {"efficiency", s.efficiency ? nlohmann::json(*s.efficiency) : nlohmann::json()}, {"moves", s.moves},             {"moves_done", s.movesDone},
@@ -57,7 +62,8 @@ void printSummary(const SimSummary& s, std::ostream& out) {
   const auto precision = out.precision();
   out << std::fixed << std::setprecision(1);
   out << "status      " << s.status << (s.reason.empty() ? "" : ": " + s.reason) << "\n"
-      << "robots      " << s.robots << ", policy " << s.policy << ", seed " << s.seed << "\n"
+      << "robots      " << s.robots << ", " << s.robotsCarrying << " of them carried elements; policy " << s.policy
+      << ", seed " << s.seed << "\n"
       << "moves       " << s.movesDone << " of " << s.moves << " done\n"
       << "makespan    " << s.makespan << " s (last element in place; robots clear at " << s.endTime << " s)\n"
       << "bound       " << s.bound.seconds << " s = max(critical path " << s.bound.criticalPath << " s, work "

@@ -42,6 +42,7 @@ struct SimSummary {
   std::size_t loadedHops = 0;             // translates while carrying: element hops along paths
   double waitSeconds = 0;
   std::vector<double> utilisation;        // per robot: seconds of non-wait actions / endTime
+  std::size_t robotsCarrying = 0;         // robots that carried an element (a detach or retrieve row)
   std::uint64_t events = 0;
 };
 

@@ -124,6 +124,7 @@ std::vector<RunColumn> buildColumns() {
                 column("loaded_hops", "hops", [](auto& r) -> auto& { return r.loadedHops; }),
                 column("wait_s", "s", [](auto& r) -> auto& { return r.waitS; }),
                 column("mean_utilisation", "1", [](auto& r) -> auto& { return r.meanUtilisation; }),
+                column("robots_carrying", "robots", [](auto& r) -> auto& { return r.robotsCarrying; }),
                 column("events", "events", [](auto& r) -> auto& { return r.events; }),
                 column("structural_model", "", [](auto& r) -> auto& { return r.structuralModel; }),
                 column("structural_steps", "steps", [](auto& r) -> auto& { return r.structuralSteps; }),
@@ -185,6 +186,7 @@ void setSim(RunRecord& r, const agents::SimSummary& s, bool completed, double wa
     r.meanUtilisation =
         std::accumulate(s.utilisation.begin(), s.utilisation.end(), 0.0) / static_cast<double>(s.utilisation.size());
   }
+  r.robotsCarrying = s.robotsCarrying;
   r.events = s.events;
   r.simWallS = wallSeconds;
 }

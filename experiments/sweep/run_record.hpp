@@ -68,6 +68,7 @@ struct RunRecord {
   std::optional<std::size_t> loadedHops;
   std::optional<double> waitS;
   std::optional<double> meanUtilisation;
+  std::optional<std::size_t> robotsCarrying;
   std::optional<std::uint64_t> events;
   std::string structuralModel;
   std::optional<std::size_t> structuralSteps;

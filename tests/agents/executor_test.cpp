@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <deque>
 #include <map>
 #include <random>
@@ -99,6 +100,35 @@ TEST_CASE("an element stored at a node and retrieved later", "[executor]") {
       CHECK(s.actions[static_cast<std::size_t>(Action::retrieve)].count == 1);
     }
   }
+}
+
+TEST_CASE("the summary counts the robots that carried an element", "[executor][summary]") {
+  const planning::Structure cube = unitCube();
+  const planning::Plan one = handPlan(cube, {oneHopMove(cube)});
+  for (const DispatchPolicyEntry& policy : dispatchPolicies()) {
+    INFO(policy.name);
+    const CheckedRun run = simulateChecked(one, 3, policy.name);
+    requireGoodRun(run, one);
+    SimOptions options;
+    options.robots = 3;
+    const SimSummary s = summarize(run.result, options, one.moves.size());
+    CHECK(s.robotsCarrying == 1);
+    CHECK(toJson(s).at("robots_carrying") == 1);
+  }
+  // More robots than moves: each move is carried by one robot, so at most as many carry.
+  const planning::Plan& plan = builtinPlan("G1", "G6");
+  const CheckedRun run = simulateChecked(plan, 64, "critical-path");
+  requireGoodRun(run, plan);
+  std::vector<char> carried(64, 0);
+  for (const TraceRow& r : run.result.trace) {
+    if (r.action == Action::detach || r.action == Action::retrieve) carried.at(r.robot) = 1;
+  }
+  SimOptions options;
+  options.robots = 64;
+  const SimSummary s = summarize(run.result, options, plan.moves.size());
+  CHECK(s.robotsCarrying == static_cast<std::size_t>(std::count(carried.begin(), carried.end(), 1)));
+  CHECK(s.robotsCarrying >= 1);
+  CHECK(s.robotsCarrying <= plan.moves.size());
 }
 
 TEST_CASE("every built-in pair, K in {1,2,4,8,16}, every policy: completes, checks and stays above the lower bound", "[executor][builtin]") {

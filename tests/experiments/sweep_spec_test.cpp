@@ -137,7 +137,7 @@ TEST_CASE("runs.csv columns are unique snake_case, run_id and spec_id first") {
     CHECK(c.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") == std::string::npos);
   }
   for (const char* c : {"makespan_s", "plan_wall_s", "sim_wall_s", "status", "trussmorph_version", "grip_s",
-                        "action_grip_s", "mean_utilisation", "events", "moving", "seed"}) {
+                        "action_grip_s", "mean_utilisation", "robots_carrying", "events", "moving", "seed"}) {
     CHECK(std::find(columns.begin(), columns.end(), c) != columns.end());
   }
 }
