@@ -12,6 +12,7 @@ add_library(trussmorph_agents
   reservations.cpp
   itinerary.cpp
   robot_assigner.cpp
+  step_off.cpp
   trace_recorder.cpp
   rule_monitor.cpp
   dispatch_policy.cpp

@@ -67,6 +67,7 @@ class CriticalPathPolicy final : public DispatchPolicy {
     a.innerWaits = true;
     a.takeFromWay = true;
     a.refusedYield = true;
+    a.stepOff = true;
     const RobotCount used = robotsThatHelp(seconds, setup.robots);
     a.robotsUsed = used.robots;
     planOrder_ = a.robotsUsed <= kPlanOrderRobots;  // after the estimates, which rank by chains
@@ -94,13 +95,15 @@ class CriticalPathPolicy final : public DispatchPolicy {
                         planning::RemovalSeries& structure) const override {
     // Element and bar edges are exactly the dependent pairs (a later move in flight has none
     // to `next`: it would have waited for it), so this is independentAndSafe()'s first half.
-    if (waiting_[next.move] > 0) return "waits for an earlier move it depends on";
+    if (!predecessorsDone(next)) return "waits for an earlier move it depends on";
     return safeWithPending(next, pending, structure);
   }
 
   void prioritize(std::vector<const Task*>& moves) const override {
     std::stable_sort(moves.begin(), moves.end(), [&](const Task* x, const Task* y) { return key(x->move) < key(y->move); });
   }
+
+  bool predecessorsDone(const Task& move) const override { return waiting_[move.move] == 0; }
 
   void finished(const Task& move) override {
     done_[move.move] = 1;

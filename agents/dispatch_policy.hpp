@@ -42,6 +42,8 @@ struct Assignment {
   bool takeFromWay = false;    // an idle robot on a move's path may take it (not only be sent home)
   bool byPriority = false;     // ask the offered moves in prioritize() order (the first unstarted one first), not plan order
   bool refusedYield = false;   // a refused offered move (but the first unstarted) is not pending for later ones
+  bool stepOff = false;        // while more robots are free than moves ready, a robot whose move ends on the way of
+                               // a move the free robots could take next steps off it (docs/simulator.md)
   std::size_t robotsUsed = 0;  // robots [0, robotsUsed) work; the others stay in (or go to) the depot
 };
 
@@ -74,6 +76,10 @@ class DispatchPolicy {
 
   // Told when a move has finished (its attach or store ended).
   virtual void finished(const Task&) {}
+
+  // Whether the earlier moves `move` must wait for (sharing its element or a bar) have finished:
+  // a move a free robot could take now, as Assignment::stepOff counts them. The default: true.
+  virtual bool predecessorsDone(const Task&) const { return true; }
 };
 
 // The rule of the window and critical-path policies (docs/simulator.md): empty when `next` is

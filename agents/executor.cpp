@@ -1,6 +1,7 @@
 #include "agents/executor.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <memory>
 #include <span>
 
@@ -14,6 +15,7 @@
 #include "agents/robot_assigner.hpp"
 #include "agents/route_planner.hpp"
 #include "agents/rule_monitor.hpp"
+#include "agents/step_off.hpp"
 #include "agents/task.hpp"
 #include "agents/trace_recorder.hpp"
 #include "core/errors.hpp"
@@ -54,6 +56,7 @@ class Executor {
         started_(tasks_.size(), 0),
         build_(index_, timing_, structure_),
         assign_(index_, timing_, routes_, build_, structure_, reservations_, robots_, assignment_, options.seed),
+        stepOff_(index_.size() + index_.nodeCount()),
         recorder_(index_),
         monitor_(plan, index_, structure_, reservations_, robots_, options.check) {
     assignment_ = policy_->prepare(DispatchSetup{tasks_, &index_, &structure_, &timing_, starts.size()});
@@ -168,14 +171,22 @@ class Executor {
       const auto first = std::find_if(order.begin(), order.end(), [&](const Task* t) { return t->move == nextMove_; });
       if (first != order.end()) std::rotate(order.begin(), first, first + 1);
     }
+    std::size_t readyLeft = 0;  // ready offered moves after the one asked
+    if (assignment_.stepOff) {
+      std::vector<const Task*> ready;
+      std::copy_if(order.begin(), order.end(), std::back_inserter(ready), [&](const Task* t) { return policy_->predecessorsDone(*t); });
+      stepOff_.set(ready, build_);
+      readyLeft = ready.size();
+    }
     planning::RemovalSeries structure(structure_);
     std::size_t failed = 0;
     for (const Task* t : order) {
       if (!assign_.robotAvailable() || (assignment_.byPriority && failed > kMaxFailedStarts)) break;
+      if (assignment_.stepOff && policy_->predecessorsDone(*t)) --readyLeft;
       std::string why = admit(*t, pending, structure);
       const bool admitted = why.empty();
       if (admitted) {
-        why = start(*t);
+        why = start(*t, assignment_.stepOff && assign_.robotsAvailable() - 1 > readyLeft);
         failed += why.empty() ? 0 : 1;
       }
       if (t->move == nextMove_ && !why.empty()) blocked_ = why;
@@ -194,10 +205,11 @@ class Executor {
     return open ? policy_->admission(t, pending, structure) : "waits: its element or a bar of its path is held";
   }
 
-  // Starts admitted task t with the robot that can be ready for it first; else why not (a
-  // waitless policy's move whose robot would have to wait dispatches again when it could go).
-  std::string start(const Task& t) {
-    auto it = assign_.itineraryFor(t, sim_.now());
+  // Starts admitted task t with the robot that can be ready for it first, stepping off the ways
+  // of stepOff_ at its end if `stepOff`; else why not (a waitless policy's move whose robot would
+  // have to wait dispatches again when it could go).
+  std::string start(const Task& t, bool stepOff) {
+    auto it = assign_.itineraryFor(t, sim_.now(), stepOff ? &stepOff_ : nullptr);
     if (!it) {
       if (t.move == nextMove_ || assignment_.evictForAll) evictFor(t);
       return "cannot start: idle robots or elements about to move stand on every way to it";
@@ -214,9 +226,7 @@ class Executor {
   // Idle robots on some way to task t (on its bars or nodes) go home.
   void evictFor(const Task& t) {
     if (const auto route = assign_.approachIgnoringIdle(t)) {
-      std::vector<std::size_t> slots = t.pathBars;
-      if (t.fromBar) slots.push_back(*t.fromBar);
-      for (const Node& n : t.path) slots.push_back(build_.nodeSlot(n));
+      std::vector<std::size_t> slots = build_.taskSlots(t);
       for (const RouteState& s : *route) {
         slots.push_back(s.bar);
         slots.push_back(build_.nodeSlot(s));
@@ -411,6 +421,7 @@ class Executor {
   std::vector<char> started_;
   ItineraryBuilder build_;
   RobotAssigner assign_;
+  StepOffWays stepOff_;  // the ways robots step off this dispatch (Assignment::stepOff)
   TraceRecorder recorder_;
   RuleMonitor monitor_;
   const std::vector<ExecutionObserver*> observers_{&recorder_, &monitor_};

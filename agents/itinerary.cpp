@@ -84,6 +84,14 @@ void ItineraryBuilder::leaveOps(std::vector<Op>& ops, const Pose& pose) const {
   push(ops, Action::release, index_.id(pose.bar), pose.node, std::nullopt, timing_.release_s, std::nullopt);
 }
 
+std::vector<std::size_t> ItineraryBuilder::taskSlots(const Task& t) const {
+  std::vector<std::size_t> slots;
+  if (t.fromBar) slots.push_back(*t.fromBar);
+  slots.insert(slots.end(), t.pathBars.begin(), t.pathBars.end());
+  for (const Node& n : t.path) slots.push_back(nodeSlot(n));
+  return slots;
+}
+
 double ItineraryBuilder::seconds(std::span<const Op> ops) {
   double total = 0;
   for (const Op& op : ops) total += op.seconds;

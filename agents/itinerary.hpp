@@ -72,6 +72,8 @@ class ItineraryBuilder {
   // The reservation slot of a node: slots [0, bars) are the bars, then one per node.
   std::size_t nodeSlot(const planning::Node& node) const { return index_.size() + index_.nodeId(node); }
   std::size_t nodeSlot(const RouteState& s) const { return index_.size() + index_.endNode(s.bar, s.end); }
+  // Task t's way as reservation slots: its element's bar (if it detaches one), its path's bars, then its path's nodes.
+  std::vector<std::size_t> taskSlots(const Task& t) const;
 
   // The bars and nodes the itinerary's ops hold and when, relative to their start, into
   // it.holds and it.heldUntil. A bar: from the start of the step onto it while present (or the

@@ -379,7 +379,7 @@ std::optional<std::size_t> RobotAssigner::firstInDepot() const {
   return best;
 }
 
-std::optional<Itinerary> RobotAssigner::itineraryFor(const Task& t, double now) const {
+std::optional<Itinerary> RobotAssigner::itineraryFor(const Task& t, double now, const StepOffWays* stepOff) const {
   look();
   std::optional<Itinerary> best;
   std::vector<std::size_t> tried;
@@ -409,6 +409,7 @@ std::optional<Itinerary> RobotAssigner::itineraryFor(const Task& t, double now) 
     const std::size_t approachOps = it.ops.size();
     const double arrival = ItineraryBuilder::seconds(it.ops);
     build_.taskOps(it.ops, t, pose);
+    if (stepOff) stepOffOps(it, t, *stepOff, pose);
     if (!schedule(it, robot, now, approachOps)) {
       if (assignment_.candidates == 1) break;
       continue;
@@ -524,9 +525,30 @@ std::optional<Itinerary> RobotAssigner::withInnerWaits(const Itinerary& it, std:
   return out;
 }
 
-bool RobotAssigner::robotAvailable() const {
-  return std::any_of(robots_.begin(), robots_.end(),
-                     [](const RobotState& r) { return r.mode == Mode::idle && !r.benched && !r.claimed; });
+namespace {
+bool available(const RobotState& r) { return r.mode == Mode::idle && !r.benched && !r.claimed; }
+}  // namespace
+
+bool RobotAssigner::robotAvailable() const { return std::any_of(robots_.begin(), robots_.end(), available); }
+
+std::size_t RobotAssigner::robotsAvailable() const {
+  return static_cast<std::size_t>(std::count_if(robots_.begin(), robots_.end(), available));
+}
+
+void RobotAssigner::stepOffOps(Itinerary& it, const Task& t, const StepOffWays& ways, Pose& pose) const {
+  const std::vector<std::size_t> own = ways.own(t, build_);
+  const auto inTheWay = [&](const RouteState& s) {
+    return ways.onOtherWay(s.bar, own) || ways.onOtherWay(build_.nodeSlot(s), own);
+  };
+  const RouteState end = stateOf(pose);
+  if (!inTheWay(end)) return;
+  const auto usable = [&](const RouteState& s) { return s.bar != t.fromBar && stateOpen(s, it.robot, false); };
+  const auto off = [&](const RouteState& s) { return s != end && !inTheWay(s); };
+  const RouteState from[] = {end};
+  if (const auto route = routes_.shortest(from, usable, off)) {
+    const std::vector<Op> more = build_.routeOps(*route, false, pose);
+    it.ops.insert(it.ops.end(), more.begin(), more.end());
+  }
 }
 
 std::optional<Route> RobotAssigner::homeRoute(const RobotState& r, bool ignoreIdle) const {

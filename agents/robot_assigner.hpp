@@ -21,6 +21,7 @@
 #include "agents/itinerary.hpp"
 #include "agents/reservations.hpp"
 #include "agents/route_planner.hpp"
+#include "agents/step_off.hpp"
 #include "agents/task.hpp"
 #include "planning/live_structure.hpp"
 
@@ -46,8 +47,12 @@ class RobotAssigner {
 
   // The itinerary for task t of the robot, among the policy's number of candidates nearest by
   // route estimate, that stands ready to start it earliest (ties: the nearer); the candidates
-  // after one that can set off at once are not tried. nullopt: no robot has a way to it.
-  std::optional<Itinerary> itineraryFor(const Task& t, double now) const;
+  // after one that can set off at once are not tried. nullopt: no robot has a way to it. With
+  // `stepOff`, a robot whose move ends on one of its ways (not counting t's own) goes on to the
+  // nearest state off them, if it has a way there.
+  std::optional<Itinerary> itineraryFor(const Task& t, double now, const StepOffWays* stepOff = nullptr) const;
+  // How many robots are idle (anywhere), not benched and not claimed.
+  std::size_t robotsAvailable() const;
 
   // Times the itinerary (ops already in it) for `robot` (nullopt: from the depot) from `now`,
   // it.ready at the start of op `readyOp`; false when an open-ended hold is in the way. As a
@@ -73,6 +78,8 @@ class RobotAssigner {
 
  private:
   std::size_t tieKey(std::size_t robot) const;
+  // The step-off of itineraryFor: route ops from `pose` (t's end) to the nearest state off the ways.
+  void stepOffOps(Itinerary& it, const Task& t, const StepOffWays& ways, Pose& pose) const;
   bool pathOpenFor(const Task& t, const std::function<bool(const RobotState&)>& candidate) const;
   // The one rule behind taskOpen and pathOpenFor: the element's bar and the path's bars present,
   // and they and the path's nodes held for good by nobody, or only by robots `mayHold` accepts.

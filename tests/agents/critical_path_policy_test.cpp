@@ -2,12 +2,16 @@
 
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <random>
 #include <set>
+#include <span>
 #include <string>
 #include <utility>
 
 #include "agents/bar_index.hpp"
+#include "agents/dispatch_policies.hpp"
+#include "agents/dispatch_policy.hpp"
 #include "agents/robot_count.hpp"
 #include "agents/start_positions.hpp"
 #include "agents/task.hpp"
@@ -73,6 +77,34 @@ void requireRespectsOrder(const CheckedRun& run, const planning::Plan& plan) {
     REQUIRE(intervals[j].start >= intervals[i].end - 1e-9);
   }
 }
+
+// critical-path with Assignment::stepOff switched off, for comparison.
+class WithoutStepOff final : public DispatchPolicy {
+ public:
+  Assignment prepare(const DispatchSetup& setup) override {
+    Assignment a = inner_->prepare(setup);
+    a.stepOff = false;
+    return a;
+  }
+  std::size_t lookahead(std::size_t robots) const override { return inner_->lookahead(robots); }
+  std::vector<const Task*> offer(std::span<const Task> tasks, std::span<const char> started, std::size_t first,
+                                 std::size_t robots) const override {
+    return inner_->offer(tasks, started, first, robots);
+  }
+  std::string admission(const Task& move, std::span<const Pending> pending,
+                        planning::RemovalSeries& structure) const override {
+    return inner_->admission(move, pending, structure);
+  }
+  void prioritize(std::vector<const Task*>& moves) const override { inner_->prioritize(moves); }
+  void finished(const Task& move) override { inner_->finished(move); }
+  bool predecessorsDone(const Task& move) const override { return inner_->predecessorsDone(move); }
+
+ private:
+  std::unique_ptr<DispatchPolicy> inner_ = findDispatchPolicy("critical-path")->make();
+};
+
+std::unique_ptr<DispatchPolicy> makeWithoutStepOff() { return std::make_unique<WithoutStepOff>(); }
+const DispatchPolicyEntry withoutStepOff{"critical-path-without-step-off", "for comparison", makeWithoutStepOff};
 
 }  // namespace
 
@@ -378,4 +410,31 @@ TEST_CASE("critical-path puts more robots to work as they grow on a 1k-bar pair,
   CHECK(working(sixteen.result.trace) <= 16);
   CHECK(working(sixtyFour.result.trace) > 32);
   CHECK(sixtyFour.result.makespan >= sixtyFour.result.bound.seconds);
+}
+
+TEST_CASE("critical-path robots step off the ways of ready moves only while robots are to spare", "[critical_path][step_off]") {
+  // One robot is never to spare: every built-in pair runs exactly as without the step-off. With
+  // sixteen on G2 -> G3 robots step off, and the run still completes, checks and keeps the order.
+  const std::vector<std::string> names = planning::builtinNames();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    for (std::size_t j = i + 1; j < names.size(); ++j) {
+      INFO(names[i] << " -> " << names[j]);
+      const planning::Plan& plan = builtinPlan(names[i], names[j]);
+      const CheckedRun with = simulateChecked(plan, 1, "critical-path");
+      requireGoodRun(with, plan);
+      SimOptions options;
+      options.policy = &withoutStepOff;
+      CHECK(with.result.trace == simulate(plan, options).trace);
+    }
+  }
+  const planning::Plan& plan = builtinPlan("G2", "G3");
+  const CheckedRun with = simulateChecked(plan, 16, "critical-path");
+  requireGoodRun(with, plan);
+  requireRespectsOrder(with, plan);
+  SimOptions options;
+  options.robots = 16;
+  options.policy = &withoutStepOff;
+  const SimResult without = simulate(plan, options);
+  REQUIRE(without.status == SimStatus::completed);
+  CHECK_FALSE(with.result.trace == without.trace);
 }

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <optional>
 #include <random>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "agents/reservations.hpp"
 #include "agents/robot_assigner.hpp"
 #include "agents/route_planner.hpp"
+#include "agents/step_off.hpp"
 #include "agents/task.hpp"
 #include "sim_fixtures.hpp"
 
@@ -272,4 +274,70 @@ TEST_CASE("a robot climbs on from the depot by the seed's turn among the robots 
       CHECK(it->robot == seed % 3);
     }
   }
+}
+
+TEST_CASE("a robot whose move would end on another move's way steps off it, and stays on its own way or off theirs",
+          "[assigner][step_off]") {
+  // Six robots idle on G1 -> G2's source. For every move and every other move u: with u's way to
+  // step off (alone, or with the move's own), the itinerary is the move's and then motions only,
+  // to a state off u's way, exactly when it would end on that way; else it is the plain one.
+  World w;
+  const RobotAssigner assign = w.assigner();
+  const auto slotsOf = [&](const Task& u) {
+    std::vector<std::size_t> slots(u.pathBars.begin(), u.pathBars.end());
+    if (u.fromBar) slots.push_back(*u.fromBar);
+    for (const trussmorph::planning::Node& n : u.path) slots.push_back(w.index.size() + w.index.nodeId(n));
+    return slots;
+  };
+  const auto endOf = [&](const Itinerary& it) {
+    const Pose& p = *it.ops.back().after;
+    return std::array<std::size_t, 2>{w.index.id(p.bar), w.index.size() + w.index.nodeId(p.node)};
+  };
+  StepOffWays ways(w.index.size() + w.index.nodeCount());
+  std::size_t steppedOff = 0;
+  std::size_t stayed = 0;
+  for (const Task& t : w.tasks) {
+    const std::optional<Itinerary> plain = assign.itineraryFor(t, w.now);
+    if (!plain) continue;
+    const std::array<const Task*, 1> own{&t};
+    ways.set(own, w.build);
+    REQUIRE(same(assign.itineraryFor(t, w.now, &ways), plain));
+    for (const Task& u : w.tasks) {
+      if (&u == &t) continue;
+      INFO("move " << t.move << ", way of move " << u.move);
+      const std::vector<std::size_t> theirs = slotsOf(u);
+      const auto onTheirs = [&](std::size_t slot) { return std::find(theirs.begin(), theirs.end(), slot) != theirs.end(); };
+      const std::array<const Task*, 1> alone{&u};
+      ways.set(alone, w.build);
+      const std::optional<Itinerary> it = assign.itineraryFor(t, w.now, &ways);
+      const std::array<const Task*, 2> both{&t, &u};
+      ways.set(both, w.build);
+      REQUIRE(same(assign.itineraryFor(t, w.now, &ways), it));
+      const std::array<std::size_t, 2> end = endOf(*plain);
+      if (!onTheirs(end[0]) && !onTheirs(end[1])) {
+        REQUIRE(same(it, plain));
+        ++stayed;
+        continue;
+      }
+      REQUIRE(it.has_value());
+      if (it->robot != plain->robot || it->ops.size() == plain->ops.size()) continue;  // another robot; no way off
+      ++steppedOff;
+      REQUIRE(it->ops.size() > plain->ops.size());
+      for (std::size_t k = 0; k < plain->ops.size(); ++k) {
+        CHECK(it->ops[k].action == plain->ops[k].action);
+        CHECK(it->ops[k].bar == plain->ops[k].bar);
+        CHECK(it->ops[k].node == plain->ops[k].node);
+      }
+      for (std::size_t k = plain->ops.size(); k < it->ops.size(); ++k) {
+        const Action a = it->ops[k].action;
+        CHECK((a == Action::step || a == Action::rotate || a == Action::translate || a == Action::grip ||
+               a == Action::release));
+      }
+      const std::array<std::size_t, 2> off = endOf(*it);
+      CHECK_FALSE(onTheirs(off[0]));
+      CHECK_FALSE(onTheirs(off[1]));
+    }
+  }
+  CHECK(steppedOff > 10);
+  CHECK(stayed > 10);
 }
