@@ -171,13 +171,13 @@ class Executor {
       const auto first = std::find_if(order.begin(), order.end(), [&](const Task* t) { return t->move == nextMove_; });
       if (first != order.end()) std::rotate(order.begin(), first, first + 1);
     }
-    std::size_t readyLeft = 0;  // ready offered moves after the one asked
+    // The step-off's ways are the ready offered moves', set once a robot is to spare.
+    std::vector<const Task*> ready;
     if (assignment_.stepOff) {
-      std::vector<const Task*> ready;
       std::copy_if(order.begin(), order.end(), std::back_inserter(ready), [&](const Task* t) { return policy_->predecessorsDone(*t); });
-      stepOff_.set(ready, build_);
-      readyLeft = ready.size();
     }
+    std::size_t readyLeft = ready.size();  // ready offered moves after the one asked
+    bool waysSet = false;
     planning::RemovalSeries structure(structure_);
     std::size_t failed = 0;
     for (const Task* t : order) {
@@ -186,7 +186,12 @@ class Executor {
       std::string why = admit(*t, pending, structure);
       const bool admitted = why.empty();
       if (admitted) {
-        why = start(*t, assignment_.stepOff && assign_.robotsAvailable() - 1 > readyLeft);
+        const bool stepOff = assignment_.stepOff && readyLeft + 1 < robots_.size() && readyLeft + 1 < assign_.robotsAvailable();
+        if (stepOff && !waysSet) {
+          stepOff_.set(ready, build_);
+          waysSet = true;
+        }
+        why = start(*t, stepOff);
         failed += why.empty() ? 0 : 1;
       }
       if (t->move == nextMove_ && !why.empty()) blocked_ = why;
