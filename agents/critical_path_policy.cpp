@@ -3,9 +3,11 @@
 // (agents/move_dependencies.hpp) are offered longest remaining chain first (in plan order with one
 // or two robots working), the first unstarted move before them; each is admitted by the window
 // policy's rule (independentAndSafe()), a refused one not holding back later ones, and given at
-// once the robot that can start it earliest, never one that would have to wait for its way. Robots beyond
-// those its own estimate finds helpful (a list schedule of the graph at minimum durations in
-// which no two robots stay at one node at a time, estimate()) stay in the depot (docs/simulator.md).
+// once the robot that can start it earliest, never one that would have to wait for its way; while
+// robots are to spare, a robot whose move would end on a ready move's way steps off it
+// (Assignment::stepOff). Robots beyond those its own estimate finds helpful (a list schedule of
+// the graph at minimum durations in which no two robots stay at one node at a time, estimate())
+// stay in the depot (docs/simulator.md).
 #include <algorithm>
 #include <array>
 #include <functional>
